@@ -1,0 +1,32 @@
+// The one executable: `glassbot SUBCOMMAND ...`. Turns errors into one line and an exit code:
+// 2 for bad input (a file, a flag, a value), 1 for an internal failure.
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+#include "glassbot/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"glassbot: detect and avoid semi-transparent obstacles in simulation"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Print help for every subcommand");
+  glassbot::cli::AddVersionCommand(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const glassbot::Error& e) {
+    std::cerr << "glassbot: error: " << e.what() << "\n";
+    return e.kind() == glassbot::Error::Kind::kBadInput ? 2 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "glassbot: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,6 @@
+# glassbot::scenes: the scene model, its YAML loader, meshes (assimp), procedural textures.
+glassbot_add_library(scenes
+  SOURCES
+    src/scene.cpp
+  PUBLIC_DEPS Eigen3::Eigen glassbot::error
+  PRIVATE_DEPS yaml-cpp assimp::assimp ${OpenCV_LIBS})

@@ -1,0 +1,163 @@
+// What a scene is: materials, objects with their triangle meshes, lights, the robot and its
+// camera, the goal. Immutable after loading and shared by the physics world and the renderer.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace glassbot::scenes {
+
+// A pose as written in scene files: position (m) and roll/pitch/yaw (rad, applied as
+// R = Rz(yaw) * Ry(pitch) * Rx(roll)).
+struct Pose {
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
+  double roll = 0.0, pitch = 0.0, yaw = 0.0;
+
+  Eigen::Isometry3d ToIsometry() const;
+};
+
+// A planar pose of the robot on the floor: x, y (m), yaw (rad).
+struct Pose2 {
+  double x = 0.0, y = 0.0, yaw = 0.0;
+};
+
+enum class TextureKind { kNone, kTiles, kWood, kCarpet, kBrick, kStripes, kPoster, kImage };
+std::string ToString(TextureKind kind);
+TextureKind TextureKindFromString(const std::string& text);  // throws Error naming the value
+
+// A procedural or image texture, mapped by the mesh's uv coordinates (in metres for
+// primitives, so `scale_m` is the world size of one repeat).
+struct Texture {
+  TextureKind kind = TextureKind::kNone;
+  Eigen::Vector3f color_a{0.8f, 0.8f, 0.8f};  // linear RGB in [0, 1]
+  Eigen::Vector3f color_b{0.3f, 0.3f, 0.3f};
+  double scale_m = 0.5;   // world size of one repeat of the pattern
+  std::string image;      // path of the image file, resolved against the scene file (kImage)
+  std::uint64_t seed = 1; // for the noise of procedural families
+};
+
+struct OpaqueMaterial {
+  Eigen::Vector3f color{0.7f, 0.7f, 0.7f};  // linear RGB, multiplies the texture
+  Texture texture;
+  float specular = 0.2f;   // Blinn-Phong specular weight in [0, 1]
+  float shininess = 16.0f; // Blinn-Phong exponent, > 0
+};
+
+struct GlassMaterial {
+  Eigen::Vector3f tint{0.92f, 0.97f, 0.95f};  // transmitted colour, linear RGB in [0, 1]
+  float opacity = 0.15f;           // alpha of the surface colour in [0, 1]
+  float ior = 1.5f;                // index of refraction, >= 1 (drives Fresnel)
+  float refraction_px = 12.0f;     // screen-space refraction offset at 640 px width, >= 0
+  float blur_px = 2.0f;            // blur radius of what is seen through, at 640 px width, >= 0
+  float specular = 1.0f;           // highlight weight in [0, 1]
+  float shininess = 200.0f;        // highlight exponent, > 0: high = small sharp highlights
+};
+
+struct Material {
+  std::string name;
+  bool transparent = false;  // selects glass over opaque
+  OpaqueMaterial opaque;
+  GlassMaterial glass;
+};
+
+// A triangle mesh in the object's local frame, scale already applied.
+struct Mesh {
+  std::vector<Eigen::Vector3f> positions;
+  std::vector<Eigen::Vector3f> normals;  // one per position
+  std::vector<Eigen::Vector2f> uvs;      // one per position
+  std::vector<std::uint32_t> indices;    // three per triangle, counter-clockwise outward
+};
+
+enum class Shape { kMesh, kBox, kCylinder, kSphere, kPlane, kPane };
+std::string ToString(Shape shape);
+Shape ShapeFromString(const std::string& text);
+
+enum class Physics {
+  kStatic,   // immovable collider
+  kDynamic,  // rigid body with mass
+  kHazard,   // no solid: a trigger volume reported when entered (a water spill)
+  kNone,     // visual only
+};
+std::string ToString(Physics physics);
+Physics PhysicsFromString(const std::string& text);
+
+// Which ground-truth class an object's pixels get.
+enum class Role {
+  kStructure,  // floor, walls, ceiling: background
+  kObstacle,   // an object placed in the scene (opaque or transparent, by its material)
+};
+
+struct Object {
+  std::string name;            // unique in the scene; collision reports use it
+  Shape shape = Shape::kBox;
+  Role role = Role::kObstacle;
+  // Primitive dimensions (m): box/pane: x, y, z extents (a pane is a thin box, thickness x);
+  // cylinder: radius, radius, height; sphere: radius in x; plane: x, y extents.
+  Eigen::Vector3d size = Eigen::Vector3d::Ones();
+  std::string mesh_file;       // kMesh: path resolved against the scene file
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();  // applied to mesh files
+  Pose pose;                   // X_WO
+  int material = 0;            // index into Scene::materials
+  Physics physics = Physics::kStatic;
+  double mass_kg = 0.0;        // kDynamic only, > 0
+  std::shared_ptr<const Mesh> mesh;  // always filled by the loader (primitives tessellated)
+};
+
+struct Light {
+  enum class Type { kDirectional, kPoint };
+  Type type = Type::kDirectional;
+  Eigen::Vector3d direction{-0.3, 0.2, -1.0};  // kDirectional: direction light travels (world)
+  Eigen::Vector3d position{0.0, 0.0, 2.5};     // kPoint: world position (m)
+  Eigen::Vector3f color{1.0f, 1.0f, 1.0f};
+  float intensity = 1.0f;                       // >= 0
+};
+
+struct CameraSpec {
+  int width = 320, height = 240;  // pixels
+  double hfov_deg = 60.0;         // horizontal field of view, (0, 180)
+  double mount_x = 0.10;          // forward of the robot origin (m)
+  double mount_height = 0.35;     // above the floor (m)
+  double mount_pitch_deg = 15.0;  // downward tilt (deg), positive looks at the floor
+  double rate_hz = 10.0;          // frames per simulated second, > 0
+};
+
+// The differential-drive robot: chassis box, two wheels, a caster.
+struct RobotSpec {
+  Pose2 start;
+  CameraSpec camera;
+  double wheel_radius = 0.05;        // m
+  double track_width = 0.30;         // distance between the wheels (m)
+  Eigen::Vector3d chassis_size{0.36, 0.28, 0.12};  // m
+  double chassis_mass = 5.0;         // kg
+  double wheel_mass = 0.3;           // kg
+  double max_wheel_speed = 20.0;     // rad/s
+  double max_wheel_torque = 2.0;     // N m
+  double max_speed = 0.5;            // cruise forward speed (m/s)
+};
+
+struct Goal {
+  Eigen::Vector2d position{5.0, 0.0};  // m
+  double radius = 0.3;                 // m
+};
+
+struct Scene {
+  std::string name;         // file stem
+  std::string source_path;  // the file it was loaded from, for messages
+  std::vector<Material> materials;
+  std::vector<Object> objects;
+  std::vector<Light> lights;
+  Eigen::Vector3f ambient{0.25f, 0.25f, 0.25f};
+  Eigen::Vector3f sky{0.85f, 0.88f, 0.9f};  // clear colour
+  RobotSpec robot;
+  Goal goal;
+  double time_limit_s = 60.0;
+
+  const Material& MaterialOf(const Object& object) const { return materials[object.material]; }
+  bool IsTransparent(const Object& object) const { return MaterialOf(object).transparent; }
+};
+
+}  // namespace glassbot::scenes

@@ -1,0 +1,76 @@
+// Pose conversion and the string forms of the scene enums (as written in scene files).
+#include "glassbot/scenes/scene.hpp"
+
+#include <array>
+#include <utility>
+
+#include "glassbot/error.hpp"
+
+namespace glassbot::scenes {
+namespace {
+
+template <typename Enum, std::size_t N>
+std::string NameOf(const std::array<std::pair<Enum, const char*>, N>& table, Enum value) {
+  for (const auto& [e, name] : table)
+    if (e == value) return name;
+  GLASSBOT_CHECK(false);
+}
+
+template <typename Enum, std::size_t N>
+Enum ValueOf(const std::array<std::pair<Enum, const char*>, N>& table, const std::string& text,
+             const char* what) {
+  std::string choices;
+  for (const auto& [e, name] : table) {
+    if (text == name) return e;
+    choices += choices.empty() ? name : std::string(", ") + name;
+  }
+  throw Error(std::string(what) + ": '" + text + "' is not one of " + choices);
+}
+
+constexpr std::array<std::pair<TextureKind, const char*>, 8> kTextureKinds{{
+    {TextureKind::kNone, "none"},
+    {TextureKind::kTiles, "tiles"},
+    {TextureKind::kWood, "wood"},
+    {TextureKind::kCarpet, "carpet"},
+    {TextureKind::kBrick, "brick"},
+    {TextureKind::kStripes, "stripes"},
+    {TextureKind::kPoster, "poster"},
+    {TextureKind::kImage, "image"},
+}};
+constexpr std::array<std::pair<Shape, const char*>, 6> kShapes{{
+    {Shape::kMesh, "mesh"},
+    {Shape::kBox, "box"},
+    {Shape::kCylinder, "cylinder"},
+    {Shape::kSphere, "sphere"},
+    {Shape::kPlane, "plane"},
+    {Shape::kPane, "pane"},
+}};
+constexpr std::array<std::pair<Physics, const char*>, 4> kPhysics{{
+    {Physics::kStatic, "static"},
+    {Physics::kDynamic, "dynamic"},
+    {Physics::kHazard, "hazard"},
+    {Physics::kNone, "none"},
+}};
+
+}  // namespace
+
+Eigen::Isometry3d Pose::ToIsometry() const {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  X.translation() = xyz;
+  return X;
+}
+
+std::string ToString(TextureKind kind) { return NameOf(kTextureKinds, kind); }
+TextureKind TextureKindFromString(const std::string& text) {
+  return ValueOf(kTextureKinds, text, "texture");
+}
+std::string ToString(Shape shape) { return NameOf(kShapes, shape); }
+Shape ShapeFromString(const std::string& text) { return ValueOf(kShapes, text, "shape"); }
+std::string ToString(Physics physics) { return NameOf(kPhysics, physics); }
+Physics PhysicsFromString(const std::string& text) { return ValueOf(kPhysics, text, "physics"); }
+
+}  // namespace glassbot::scenes

@@ -1,0 +1,1 @@
+# Google Benchmark suites; scripts/bench runs them and writes results/bench.json.

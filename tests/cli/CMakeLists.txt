@@ -1,0 +1,4 @@
+glassbot_add_test(cli_test
+  SOURCES cli_test.cpp
+  LIBS glassbot::error)
+add_dependencies(cli_test glassbot)

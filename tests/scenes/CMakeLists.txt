@@ -1,0 +1,3 @@
+glassbot_add_test(scenes_test
+  SOURCES scene_test.cpp
+  LIBS glassbot::scenes)
