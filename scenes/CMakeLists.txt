@@ -2,5 +2,5 @@
 glassbot_add_library(scenes
   SOURCES
     src/scene.cpp
-  PUBLIC_DEPS Eigen3::Eigen glassbot::error
+  PUBLIC_DEPS Eigen3::Eigen glassbot::base
   PRIVATE_DEPS yaml-cpp assimp::assimp ${OpenCV_LIBS})

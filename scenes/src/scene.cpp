@@ -2,6 +2,7 @@
 #include "glassbot/scenes/scene.hpp"
 
 #include <array>
+#include <numbers>
 #include <utility>
 
 #include "glassbot/error.hpp"
@@ -61,6 +62,26 @@ Eigen::Isometry3d Pose::ToIsometry() const {
                 Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
                    .toRotationMatrix();
   X.translation() = xyz;
+  return X;
+}
+
+Eigen::Isometry3d CameraSpec::X_RC() const {
+  // the optical axis is the robot's x axis pitched down; image x is the robot's -y
+  Eigen::Matrix3d R_level;
+  R_level.col(0) = -Eigen::Vector3d::UnitY();  // camera x (right)
+  R_level.col(1) = -Eigen::Vector3d::UnitZ();  // camera y (down)
+  R_level.col(2) = Eigen::Vector3d::UnitX();   // camera z (forward)
+  const double pitch = mount_pitch_deg * std::numbers::pi / 180.0;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix() * R_level;
+  X.translation() = Eigen::Vector3d(mount_x, 0.0, mount_height);
+  return X;
+}
+
+Eigen::Isometry3d Scene::RobotPose(const Pose2& pose) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(pose.x, pose.y, 0.0);
   return X;
 }
 

@@ -123,6 +123,10 @@ struct CameraSpec {
   double mount_height = 0.35;     // above the floor (m)
   double mount_pitch_deg = 15.0;  // downward tilt (deg), positive looks at the floor
   double rate_hz = 10.0;          // frames per simulated second, > 0
+
+  // X_RC: the camera C (OpenCV frame: x right, y down, z forward) in the robot frame R
+  // (x forward, y left, z up, origin on the floor between the wheels).
+  Eigen::Isometry3d X_RC() const;
 };
 
 // The differential-drive robot: chassis box, two wheels, a caster.
@@ -145,6 +149,9 @@ struct Goal {
 };
 
 struct Scene {
+  // X_WR for a planar robot pose.
+  static Eigen::Isometry3d RobotPose(const Pose2& pose);
+
   std::string name;         // file stem
   std::string source_path;  // the file it was loaded from, for messages
   std::vector<Material> materials;
