@@ -1,0 +1,96 @@
+// Algorithm 1 of the paper with its closed-loop turn maneuver: a small state machine that turns
+// the 3x4 region grid of a Detection, the odometry pose and the goal into a command (v, omega).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "glassbot/detector/detection.hpp"
+
+namespace glassbot::controller {
+
+// Which perception feeds the controller; the state machine is the same for all three.
+enum class Kind {
+  kCrba,    // the collective-reward based detector on the rendered image (the paper)
+  kOracle,  // the same region ratios computed from the ground-truth label image
+  kBlind,   // no camera: drives straight to the goal
+};
+std::string ToString(Kind kind);
+Kind KindFromString(const std::string& text);  // throws Error naming the value and the choices
+
+// The maneuver's states (see Controller::Step for the transitions).
+enum class State {
+  kCruise,        // nothing seen: cruise speed, steering towards the goal
+  kSlow,          // top row highlighted (N_topR > 0): glass ahead at a distance, slow down
+  kTurnLeft,      // bottom row highlighted, more on the right: turn left until clear
+  kTurnRight,     // bottom row highlighted, left >= right: turn right until clear
+  kDriveOn,       // bottom row clear for clear_frames: drive straight past the obstacle
+  kReturnToGoal,  // steer back to the goal heading, then cruise
+};
+std::string ToString(State state);
+State StateFromString(const std::string& text);  // throws Error naming the value
+
+// Velocity command of the differential drive: forward speed (m/s) and yaw rate (rad/s, + = left).
+struct Command {
+  double v = 0.0;
+  double omega = 0.0;
+};
+
+// A planar pose estimate (odometry), world frame: x, y (m), yaw (rad).
+struct Pose {
+  double x = 0.0, y = 0.0, yaw = 0.0;
+};
+
+struct Options {
+  double cruise_speed = 0.5;      // m/s, > 0: forward speed with nothing in view
+  double slow_speed = 0.25;       // m/s, (0, cruise_speed]: speed while the top row is highlighted
+  double turn_speed = 0.0;        // m/s, [0, slow_speed]: forward speed while turning (0 = in place)
+  double turn_rate = 1.0;         // rad/s, > 0: yaw rate of the turn maneuver
+  int clear_frames = 3;           // >= 1: bottom-row-clear frames that end a turn (more = wider berth)
+  double drive_on_m = 0.6;        // m, >= 0: straight run after a turn before steering back
+  double heading_gain = 1.5;      // 1/s, > 0: yaw rate per radian of heading error towards the goal
+  double max_goal_rate = 0.8;     // rad/s, > 0: yaw-rate limit when steering to the goal
+  double heading_tolerance = 0.15;  // rad, > 0: heading error at which kReturnToGoal becomes kCruise
+
+  void Validate() const;  // throws Error naming the field and the bound it breaks
+};
+
+// The per-frame inputs the maneuver reads from a Detection (paper sec. IV).
+struct RegionCounts {
+  int top = 0;           // N_topR: highlighted regions in the top row
+  int bottom_left = 0;   // N_bottomR^left: highlighted in the left half of the bottom row
+  int bottom_right = 0;  // N_bottomR^right: highlighted in the right half of the bottom row
+  int total = 0;         // highlighted regions anywhere
+};
+// With an odd column count the middle column counts for both halves.
+RegionCounts CountRegions(const detector::Detection& detection);
+
+class Controller {
+ public:
+  explicit Controller(Options options = {});  // throws Error if options are invalid
+
+  // One camera frame. `detection` is null when there is no camera (blind); the command holds
+  // until the next frame. Transitions:
+  //   any but a turn, bottom row highlighted -> kTurnRight if left >= right, else kTurnLeft
+  //   kTurn*: bottom row clear for clear_frames consecutive frames -> kDriveOn (else keep turning
+  //           in the committed direction, whatever the halves say)
+  //   kDriveOn: drove drive_on_m (odometry) -> kReturnToGoal
+  //   kReturnToGoal: |heading error| < heading_tolerance -> kCruise / kSlow
+  //   kCruise <-> kSlow: top row highlighted or not (the slow-down also caps kDriveOn/kReturn)
+  Command Step(const detector::Detection* detection, const Pose& odometry,
+               const Eigen::Vector2d& goal);
+
+  State state() const { return state_; }
+  const Options& options() const { return options_; }
+  void Reset();
+
+ private:
+  Command SteerToGoal(const Pose& odometry, const Eigen::Vector2d& goal, double speed) const;
+
+  Options options_;
+  State state_ = State::kCruise;
+  int clear_count_ = 0;                           // consecutive bottom-clear frames in a turn
+  Eigen::Vector2d drive_on_start_ = Eigen::Vector2d::Zero();  // where kDriveOn began
+};
+
+}  // namespace glassbot::controller

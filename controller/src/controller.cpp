@@ -1,0 +1,166 @@
+// The turn-maneuver state machine of Algorithm 1 and the string forms of its enums.
+#include "glassbot/controller/controller.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <utility>
+
+#include "glassbot/error.hpp"
+
+namespace glassbot::controller {
+namespace {
+
+constexpr std::array<std::pair<Kind, const char*>, 3> kKinds{{
+    {Kind::kCrba, "crba"},
+    {Kind::kOracle, "oracle"},
+    {Kind::kBlind, "blind"},
+}};
+constexpr std::array<std::pair<State, const char*>, 6> kStates{{
+    {State::kCruise, "cruise"},
+    {State::kSlow, "slow"},
+    {State::kTurnLeft, "turn_left"},
+    {State::kTurnRight, "turn_right"},
+    {State::kDriveOn, "drive_on"},
+    {State::kReturnToGoal, "return_to_goal"},
+}};
+
+template <typename Enum, std::size_t N>
+std::string NameOf(const std::array<std::pair<Enum, const char*>, N>& table, Enum value) {
+  for (const auto& [e, name] : table)
+    if (e == value) return name;
+  GLASSBOT_CHECK(false);
+}
+
+template <typename Enum, std::size_t N>
+Enum ValueOf(const std::array<std::pair<Enum, const char*>, N>& table, const std::string& text,
+             const char* what) {
+  std::string choices;
+  for (const auto& [e, name] : table) {
+    if (text == name) return e;
+    choices += choices.empty() ? name : std::string(", ") + name;
+  }
+  throw Error(std::string(what) + ": '" + text + "' is not one of " + choices);
+}
+
+void Require(bool ok, const char* field, const std::string& bound, double value) {
+  if (ok) return;
+  std::ostringstream out;
+  out << "controller option " << field << " = " << value << " must be " << bound;
+  throw Error(out.str());
+}
+
+double WrapAngle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+
+bool IsTurn(State s) { return s == State::kTurnLeft || s == State::kTurnRight; }
+
+}  // namespace
+
+std::string ToString(Kind kind) { return NameOf(kKinds, kind); }
+Kind KindFromString(const std::string& text) { return ValueOf(kKinds, text, "controller"); }
+std::string ToString(State state) { return NameOf(kStates, state); }
+State StateFromString(const std::string& text) { return ValueOf(kStates, text, "state"); }
+
+void Options::Validate() const {
+  Require(std::isfinite(cruise_speed) && cruise_speed > 0, "cruise_speed", "> 0", cruise_speed);
+  Require(std::isfinite(slow_speed) && slow_speed > 0 && slow_speed <= cruise_speed, "slow_speed",
+          "in (0, cruise_speed]", slow_speed);
+  Require(std::isfinite(turn_speed) && turn_speed >= 0 && turn_speed <= slow_speed, "turn_speed",
+          "in [0, slow_speed]", turn_speed);
+  Require(std::isfinite(turn_rate) && turn_rate > 0, "turn_rate", "> 0", turn_rate);
+  Require(clear_frames >= 1, "clear_frames", ">= 1", clear_frames);
+  Require(std::isfinite(drive_on_m) && drive_on_m >= 0, "drive_on_m", ">= 0", drive_on_m);
+  Require(std::isfinite(heading_gain) && heading_gain > 0, "heading_gain", "> 0", heading_gain);
+  Require(std::isfinite(max_goal_rate) && max_goal_rate > 0, "max_goal_rate", "> 0",
+          max_goal_rate);
+  Require(std::isfinite(heading_tolerance) && heading_tolerance > 0, "heading_tolerance", "> 0",
+          heading_tolerance);
+}
+
+RegionCounts CountRegions(const detector::Detection& detection) {
+  RegionCounts counts;
+  if (detection.rows <= 0 || detection.cols <= 0) return counts;
+  GLASSBOT_CHECK_MSG(static_cast<int>(detection.regions.size()) == detection.rows * detection.cols,
+                     detection.regions.size() << " regions for a " << detection.rows << "x"
+                                              << detection.cols << " grid");
+  const int bottom = detection.rows - 1;
+  for (int col = 0; col < detection.cols; ++col) {
+    if (detection.At(0, col).highlighted) ++counts.top;
+    if (!detection.At(bottom, col).highlighted) continue;
+    // the middle column of an odd grid is straight ahead: it belongs to both halves
+    if (2 * col + 1 <= detection.cols) ++counts.bottom_left;
+    if (2 * col + 1 >= detection.cols) ++counts.bottom_right;
+  }
+  counts.total = detection.HighlightedCount();
+  return counts;
+}
+
+Controller::Controller(Options options) : options_(options) { options_.Validate(); }
+
+void Controller::Reset() {
+  state_ = State::kCruise;
+  clear_count_ = 0;
+  drive_on_start_.setZero();
+}
+
+Command Controller::SteerToGoal(const Pose& odometry, const Eigen::Vector2d& goal,
+                                double speed) const {
+  const Eigen::Vector2d to_goal = goal - Eigen::Vector2d(odometry.x, odometry.y);
+  const double error = WrapAngle(std::atan2(to_goal.y(), to_goal.x()) - odometry.yaw);
+  Command command;
+  // facing away from the goal: rotate first rather than drive a wide arc
+  command.v = speed * std::max(0.0, std::cos(error));
+  command.omega =
+      std::clamp(options_.heading_gain * error, -options_.max_goal_rate, options_.max_goal_rate);
+  return command;
+}
+
+Command Controller::Step(const detector::Detection* detection, const Pose& odometry,
+                         const Eigen::Vector2d& goal) {
+  const RegionCounts counts = detection ? CountRegions(*detection) : RegionCounts{};
+  const bool bottom = counts.bottom_left + counts.bottom_right > 0;
+  const bool top = counts.top > 0;
+  const Eigen::Vector2d position(odometry.x, odometry.y);
+
+  // transitions
+  if (IsTurn(state_)) {
+    // committed: the direction never flips while turning, only a clear bottom row ends it
+    clear_count_ = bottom ? 0 : clear_count_ + 1;
+    if (clear_count_ >= options_.clear_frames) {
+      state_ = State::kDriveOn;
+      drive_on_start_ = position;
+    }
+  } else if (bottom) {
+    // Algorithm 1: N_bottom^left >= N_bottom^right turns right, else left
+    state_ = counts.bottom_left >= counts.bottom_right ? State::kTurnRight : State::kTurnLeft;
+    clear_count_ = 0;
+  } else if (state_ == State::kDriveOn) {
+    if ((position - drive_on_start_).norm() >= options_.drive_on_m) state_ = State::kReturnToGoal;
+  } else if (state_ == State::kReturnToGoal) {
+    const Eigen::Vector2d to_goal = goal - position;
+    const double error = WrapAngle(std::atan2(to_goal.y(), to_goal.x()) - odometry.yaw);
+    if (std::abs(error) < options_.heading_tolerance) state_ = top ? State::kSlow : State::kCruise;
+  } else {
+    state_ = top ? State::kSlow : State::kCruise;
+  }
+
+  // outputs; N_topR > 0 reduces the speed in every driving state
+  const double speed = top ? options_.slow_speed : options_.cruise_speed;
+  switch (state_) {
+    case State::kTurnLeft:
+      return {options_.turn_speed, options_.turn_rate};
+    case State::kTurnRight:
+      return {options_.turn_speed, -options_.turn_rate};
+    case State::kDriveOn:
+      return {speed, 0.0};
+    case State::kCruise:
+    case State::kSlow:
+    case State::kReturnToGoal:
+      return SteerToGoal(odometry, goal, speed);
+  }
+  GLASSBOT_CHECK(false);
+}
+
+}  // namespace glassbot::controller

@@ -1,0 +1,250 @@
+// Every branch of the turn-maneuver state machine, driven with hand-made region grids.
+#include "glassbot/controller/controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <initializer_list>
+#include <limits>
+#include <numbers>
+#include <utility>
+
+#include "glassbot/error.hpp"
+
+namespace glassbot::controller {
+namespace {
+
+using detector::Detection;
+
+// A rows x cols detection with the listed (row, col) regions highlighted.
+Detection Grid(std::initializer_list<std::pair<int, int>> highlighted, int rows = 3, int cols = 4) {
+  Detection d;
+  d.rows = rows;
+  d.cols = cols;
+  d.width = 320;
+  d.height = 240;
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      detector::Region region;
+      region.row = r;
+      region.col = c;
+      d.regions.push_back(region);
+    }
+  for (auto [r, c] : highlighted) {
+    d.regions[r * cols + c].highlighted = true;
+    d.regions[r * cols + c].ratio = 0.5;
+  }
+  return d;
+}
+
+const Eigen::Vector2d kGoal(5.0, 0.0);
+const Pose kStart{0.0, 0.0, 0.0};
+
+TEST(ControllerTest, EnumsRoundTripAndRejectUnknownNames) {
+  for (Kind k : {Kind::kCrba, Kind::kOracle, Kind::kBlind})
+    EXPECT_EQ(KindFromString(ToString(k)), k);
+  for (State s : {State::kCruise, State::kSlow, State::kTurnLeft, State::kTurnRight,
+                  State::kDriveOn, State::kReturnToGoal})
+    EXPECT_EQ(StateFromString(ToString(s)), s);
+  EXPECT_EQ(ToString(Kind::kCrba), "crba");
+  try {
+    KindFromString("lidar");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'lidar'"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("oracle"), std::string::npos);
+  }
+  EXPECT_THROW(StateFromString("spin"), Error);
+}
+
+TEST(ControllerTest, InvalidOptionsNameTheField) {
+  Options o;
+  o.slow_speed = 2.0 * o.cruise_speed;
+  try {
+    Controller c(o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("slow_speed"), std::string::npos) << e.what();
+  }
+  o = Options{};
+  o.clear_frames = 0;
+  EXPECT_THROW(Controller{o}, Error);
+  o = Options{};
+  o.turn_rate = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(Controller{o}, Error);
+}
+
+TEST(ControllerTest, CountsTopRowAndBottomHalves) {
+  RegionCounts c = CountRegions(Grid({{0, 1}, {0, 2}, {2, 0}, {2, 1}, {2, 3}, {1, 1}}));
+  EXPECT_EQ(c.top, 2);
+  EXPECT_EQ(c.bottom_left, 2);
+  EXPECT_EQ(c.bottom_right, 1);
+  EXPECT_EQ(c.total, 6);
+  // odd grid: the middle column is straight ahead and counts on both sides
+  RegionCounts odd = CountRegions(Grid({{2, 1}}, 3, 3));
+  EXPECT_EQ(odd.bottom_left, 1);
+  EXPECT_EQ(odd.bottom_right, 1);
+}
+
+TEST(ControllerTest, CruisesTowardsTheGoalWhenNothingIsSeen) {
+  Controller c;
+  Detection empty = Grid({});
+  Command cmd = c.Step(&empty, kStart, kGoal);
+  EXPECT_EQ(c.state(), State::kCruise);
+  EXPECT_DOUBLE_EQ(cmd.v, c.options().cruise_speed);
+  EXPECT_DOUBLE_EQ(cmd.omega, 0.0);
+  // goal on the left: steers left, speed limited
+  cmd = c.Step(&empty, kStart, Eigen::Vector2d(1.0, 1.0));
+  EXPECT_GT(cmd.omega, 0.0);
+  EXPECT_LE(cmd.omega, c.options().max_goal_rate);
+  // goal behind: turns on the spot instead of driving away
+  cmd = c.Step(&empty, kStart, Eigen::Vector2d(-3.0, -0.1));
+  EXPECT_DOUBLE_EQ(cmd.v, 0.0);
+  EXPECT_LT(cmd.omega, 0.0);
+}
+
+TEST(ControllerTest, BlindNeverLeavesCruise) {
+  Controller c;
+  for (int i = 0; i < 5; ++i) {
+    Command cmd = c.Step(nullptr, kStart, kGoal);
+    EXPECT_EQ(c.state(), State::kCruise);
+    EXPECT_DOUBLE_EQ(cmd.v, c.options().cruise_speed);
+  }
+}
+
+TEST(ControllerTest, TopRowSlowsDownAndClearingResumesCruise) {
+  Controller c;
+  Detection top = Grid({{0, 2}});
+  Command cmd = c.Step(&top, kStart, kGoal);
+  EXPECT_EQ(c.state(), State::kSlow);
+  EXPECT_DOUBLE_EQ(cmd.v, c.options().slow_speed);
+  Detection middle_only = Grid({{1, 2}});  // the middle row neither slows nor turns
+  cmd = c.Step(&middle_only, kStart, kGoal);
+  EXPECT_EQ(c.state(), State::kCruise);
+  EXPECT_DOUBLE_EQ(cmd.v, c.options().cruise_speed);
+}
+
+TEST(ControllerTest, BottomLeftAtLeastRightTurnsRight) {
+  Controller c;
+  Detection tie = Grid({{2, 1}, {2, 2}});
+  Command cmd = c.Step(&tie, kStart, kGoal);
+  EXPECT_EQ(c.state(), State::kTurnRight);
+  EXPECT_DOUBLE_EQ(cmd.omega, -c.options().turn_rate);
+  EXPECT_DOUBLE_EQ(cmd.v, c.options().turn_speed);
+}
+
+TEST(ControllerTest, BottomRightHeavierTurnsLeftEvenFromSlow) {
+  Controller c;
+  Detection top = Grid({{0, 0}});
+  c.Step(&top, kStart, kGoal);
+  ASSERT_EQ(c.state(), State::kSlow);
+  Detection right = Grid({{0, 0}, {2, 2}, {2, 3}});
+  Command cmd = c.Step(&right, kStart, kGoal);
+  EXPECT_EQ(c.state(), State::kTurnLeft);
+  EXPECT_DOUBLE_EQ(cmd.omega, c.options().turn_rate);
+}
+
+TEST(ControllerTest, TurnIsCommittedUntilTheBottomRowStaysClear) {
+  Options o;
+  o.clear_frames = 3;
+  Controller c(o);
+  Detection right = Grid({{2, 3}});
+  Detection left = Grid({{2, 0}, {2, 1}});
+  Detection clear = Grid({});
+  c.Step(&right, kStart, kGoal);
+  ASSERT_EQ(c.state(), State::kTurnLeft);
+  // the glass now shows on the left: no flip-flop, keep turning left
+  Command cmd = c.Step(&left, kStart, kGoal);
+  EXPECT_EQ(c.state(), State::kTurnLeft);
+  EXPECT_GT(cmd.omega, 0.0);
+  // two clear frames, then a sighting: the clear count starts again
+  c.Step(&clear, kStart, kGoal);
+  c.Step(&clear, kStart, kGoal);
+  c.Step(&right, kStart, kGoal);
+  c.Step(&clear, kStart, kGoal);
+  c.Step(&clear, kStart, kGoal);
+  EXPECT_EQ(c.state(), State::kTurnLeft);
+  cmd = c.Step(&clear, kStart, kGoal);
+  EXPECT_EQ(c.state(), State::kDriveOn);
+  EXPECT_DOUBLE_EQ(cmd.omega, 0.0);
+  EXPECT_DOUBLE_EQ(cmd.v, o.cruise_speed);
+}
+
+// Brings a controller to kDriveOn at `pose` after a right turn.
+Controller AfterTurn(const Pose& pose) {
+  Options o;
+  o.clear_frames = 1;
+  o.drive_on_m = 0.5;
+  Controller c(o);
+  Detection bottom = Grid({{2, 0}});
+  Detection clear = Grid({});
+  c.Step(&bottom, pose, kGoal);
+  c.Step(&clear, pose, kGoal);
+  GLASSBOT_CHECK(c.state() == State::kDriveOn);
+  return c;
+}
+
+TEST(ControllerTest, DriveOnGoesStraightForItsDistanceThenReturnsToGoal) {
+  const Pose turned{0.0, 0.0, -1.0};  // heading away from the goal after a right turn
+  Controller c = AfterTurn(turned);
+  Detection clear = Grid({});
+  Command cmd = c.Step(&clear, Pose{0.3 * std::cos(-1.0), 0.3 * std::sin(-1.0), -1.0}, kGoal);
+  EXPECT_EQ(c.state(), State::kDriveOn);
+  EXPECT_DOUBLE_EQ(cmd.omega, 0.0);
+  const Pose further{0.6 * std::cos(-1.0), 0.6 * std::sin(-1.0), -1.0};
+  cmd = c.Step(&clear, further, kGoal);
+  EXPECT_EQ(c.state(), State::kReturnToGoal);
+  EXPECT_GT(cmd.omega, 0.0);  // the goal is to the left now
+  // still far off the goal heading: stays in kReturnToGoal
+  cmd = c.Step(&clear, further, kGoal);
+  EXPECT_EQ(c.state(), State::kReturnToGoal);
+  // heading onto the goal: cruise again
+  const Eigen::Vector2d to_goal = kGoal - Eigen::Vector2d(further.x, further.y);
+  const Pose aligned{further.x, further.y, std::atan2(to_goal.y(), to_goal.x()) + 0.05};
+  c.Step(&clear, aligned, kGoal);
+  EXPECT_EQ(c.state(), State::kCruise);
+}
+
+TEST(ControllerTest, TopRowCapsTheSpeedWhileDrivingOn) {
+  Controller c = AfterTurn(kStart);
+  Detection top = Grid({{0, 1}});
+  Command cmd = c.Step(&top, kStart, kGoal);
+  EXPECT_EQ(c.state(), State::kDriveOn);
+  EXPECT_DOUBLE_EQ(cmd.v, c.options().slow_speed);
+}
+
+TEST(ControllerTest, ReturnToGoalEndsInSlowWhenTopIsHighlighted) {
+  Options o;
+  o.clear_frames = 1;
+  o.drive_on_m = 0.0;
+  Controller c(o);
+  Detection bottom = Grid({{2, 3}});
+  Detection clear = Grid({});
+  Detection top = Grid({{0, 0}});
+  c.Step(&bottom, kStart, kGoal);
+  c.Step(&clear, kStart, kGoal);
+  ASSERT_EQ(c.state(), State::kDriveOn);
+  c.Step(&clear, kStart, kGoal);
+  ASSERT_EQ(c.state(), State::kReturnToGoal);
+  c.Step(&top, kStart, kGoal);  // aligned with the goal already
+  EXPECT_EQ(c.state(), State::kSlow);
+}
+
+TEST(ControllerTest, NewSightingAfterATurnDecidesAfresh) {
+  Controller c = AfterTurn(kStart);  // turned right before
+  Detection right = Grid({{2, 3}});
+  c.Step(&right, kStart, kGoal);
+  EXPECT_EQ(c.state(), State::kTurnLeft);  // paper Fig. 9: left, then right between two panes
+}
+
+TEST(ControllerTest, ResetReturnsToCruise) {
+  Controller c;
+  Detection bottom = Grid({{2, 0}});
+  c.Step(&bottom, kStart, kGoal);
+  ASSERT_EQ(c.state(), State::kTurnRight);
+  c.Reset();
+  EXPECT_EQ(c.state(), State::kCruise);
+}
+
+}  // namespace
+}  // namespace glassbot::controller
