@@ -19,6 +19,7 @@ include(cmake/GlassbotTargets.cmake)
 add_subdirectory(detector)
 add_subdirectory(scenes)
 add_subdirectory(controller)
+add_subdirectory(sim)
 add_subdirectory(cli)
 
 if(GLASSBOT_BUILD_TESTS)

@@ -2,6 +2,7 @@
 add_subdirectory(detector)
 add_subdirectory(scenes)
 add_subdirectory(controller)
+add_subdirectory(sim)
 add_subdirectory(cli)
 if(GLASSBOT_BUILD_BENCHMARKS)
   add_subdirectory(bench)

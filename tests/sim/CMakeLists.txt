@@ -1,0 +1,3 @@
+glassbot_add_test(sim_test
+  SOURCES world_test.cpp
+  LIBS glassbot::sim)

@@ -1,0 +1,155 @@
+// The Bullet robot as a user of the simulator sees it: it drives and turns as commanded, its
+// odometry follows, and every contact with an obstacle or a hazard is reported by name.
+#include "glassbot/sim/world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "glassbot/error.hpp"
+#include "test_scenes.hpp"
+
+namespace glassbot::sim {
+namespace {
+
+using testing::AddBox;
+using testing::EmptyScene;
+
+void Drive(World& world, double v, double omega, double seconds) {
+  world.SetCommand(v, omega);
+  world.Advance(seconds);
+}
+
+TEST(WorldTest, StraightDriveCoversVTimesTWithinFivePercent) {
+  scenes::Scene scene = EmptyScene();
+  World world(scene);
+  const double v = 0.4, t = 5.0;
+  Drive(world, v, 0.0, t);
+  const State& s = world.state();
+  EXPECT_NEAR(s.pose.x, v * t, 0.05 * v * t);
+  EXPECT_NEAR(s.pose.y, 0.0, 0.05);
+  EXPECT_NEAR(s.pose.yaw, 0.0, 0.05);
+  EXPECT_NEAR(s.v, v, 0.05 * v);
+  // odometry follows the truth on a flat floor without noise
+  EXPECT_NEAR(s.odometry.x, s.pose.x, 0.02 * v * t);
+  EXPECT_TRUE(s.collisions.empty());
+  EXPECT_EQ(s.anomalies.Total(), 0);
+}
+
+TEST(WorldTest, InPlaceTurnTurnsOmegaTimesTWithinFivePercent) {
+  scenes::Scene scene = EmptyScene();
+  World world(scene);
+  const double omega = 0.8, t = 2.0;  // 1.6 rad, below pi so the yaw does not wrap
+  Drive(world, 0.0, omega, t);
+  const State& s = world.state();
+  EXPECT_NEAR(s.pose.yaw, omega * t, 0.05 * omega * t);
+  EXPECT_NEAR(std::hypot(s.pose.x, s.pose.y), 0.0, 0.05);
+  EXPECT_NEAR(s.odometry.yaw, s.pose.yaw, 0.05);
+  EXPECT_NEAR(s.omega, omega, 0.05 * omega);
+}
+
+TEST(WorldTest, RightTurnIsNegativeAndStartPoseIsHonoured) {
+  scenes::Scene scene = EmptyScene();
+  scene.robot.start = {1.0, 2.0, std::numbers::pi / 2};
+  World world(scene);
+  EXPECT_NEAR(world.state().pose.x, 1.0, 1e-3);
+  EXPECT_NEAR(world.state().pose.y, 2.0, 1e-3);
+  Drive(world, 0.3, 0.0, 2.0);  // heading +y
+  EXPECT_NEAR(world.state().pose.y, 2.6, 0.03);
+  Drive(world, 0.0, -0.5, 1.0);
+  EXPECT_NEAR(world.state().pose.yaw, std::numbers::pi / 2 - 0.5, 0.05);
+}
+
+TEST(WorldTest, CollisionWithABoxIsReportedWithItsName) {
+  scenes::Scene scene = EmptyScene();
+  AddBox(scene, "crate", 1.5, 0.0, {0.4, 1.0, 0.5});
+  World world(scene);
+  Drive(world, 0.4, 0.0, 5.0);
+  const State& s = world.state();
+  ASSERT_FALSE(s.collisions.empty());
+  const CollisionEvent& e = s.collisions.front();
+  EXPECT_EQ(e.obstacle, "crate");
+  EXPECT_FALSE(e.hazard);
+  EXPECT_GT(e.impulse, 0.0);
+  // the front of the chassis meets the box face at x = 1.3
+  EXPECT_NEAR(e.point.x(), 1.3, 0.05);
+  EXPECT_GT(e.t, 2.0);
+  EXPECT_LT(e.t, 3.5);
+  EXPECT_LT(s.pose.x, 1.3);  // it stopped at the box, did not pass through
+  EXPECT_NEAR(world.Clearance(1), 0.0, 0.02);
+  // the floor is never a collision
+  for (const CollisionEvent& c : s.collisions) EXPECT_NE(c.obstacle, "floor");
+  EXPECT_FALSE(world.IsCollider(0));
+}
+
+TEST(WorldTest, ClearanceToABoxIsTheGapBetweenFootprints) {
+  scenes::Scene scene = EmptyScene();
+  AddBox(scene, "crate", 2.0, 0.0, {0.4, 1.0, 0.5});
+  World world(scene);
+  // chassis front at x = 0.36 * (0.5 - 0.15) = 0.126, box face at 1.8
+  EXPECT_NEAR(world.Clearance(1), 1.8 - 0.126, 0.01);
+  EXPECT_TRUE(std::isinf(world.Clearance(0)));
+}
+
+TEST(WorldTest, EnteringAHazardIsReportedButDoesNotStopTheRobot) {
+  scenes::Scene scene = EmptyScene();
+  AddBox(scene, "spill", 1.0, 0.0, {0.6, 0.6, 0.002}, scenes::Physics::kHazard);
+  World world(scene);
+  Drive(world, 0.4, 0.0, 5.0);
+  const State& s = world.state();
+  ASSERT_EQ(s.collisions.size(), 1u);
+  EXPECT_EQ(s.collisions[0].obstacle, "spill");
+  EXPECT_TRUE(s.collisions[0].hazard);
+  EXPECT_GT(s.pose.x, 1.8);  // drove right through it
+}
+
+TEST(WorldTest, PushingADynamicBoxReportsItAndMovesIt) {
+  scenes::Scene scene = EmptyScene();
+  AddBox(scene, "carton", 1.0, 0.0, {0.3, 0.3, 0.3}, scenes::Physics::kDynamic);
+  World world(scene);
+  Drive(world, 0.4, 0.0, 4.0);
+  const State& s = world.state();
+  ASSERT_FALSE(s.collisions.empty());
+  EXPECT_EQ(s.collisions[0].obstacle, "carton");
+  EXPECT_GT(s.X_WO[1].translation().x(), 1.2);
+  EXPECT_EQ(s.anomalies.Total(), 0);
+}
+
+TEST(WorldTest, SameSeedSameRunAndNoiseChangesOdometryOnly) {
+  scenes::Scene scene = EmptyScene();
+  WorldOptions noisy;
+  noisy.odometry_noise = 0.05;
+  World a(scene, noisy, 7), b(scene, noisy, 7), c(scene, noisy, 8);
+  for (World* w : {&a, &b, &c}) Drive(*w, 0.3, 0.4, 3.0);
+  EXPECT_EQ(a.state().odometry.x, b.state().odometry.x);
+  EXPECT_EQ(a.state().pose.x, b.state().pose.x);
+  EXPECT_NE(a.state().odometry.x, c.state().odometry.x);
+  EXPECT_EQ(a.state().pose.x, c.state().pose.x);  // the truth does not depend on the noise
+}
+
+TEST(WorldTest, BadOptionsAndScenesThrowNamingTheProblem) {
+  scenes::Scene scene = EmptyScene();
+  WorldOptions o;
+  o.step_hz = 10;
+  try {
+    World w(scene, o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("step_hz"), std::string::npos);
+  }
+  scene.robot.wheel_radius = -1;
+  EXPECT_THROW(World{scene}, Error);
+  scene = EmptyScene();
+  AddBox(scene, "heavy", 1.0, 0.0, {0.3, 0.3, 0.3}, scenes::Physics::kDynamic);
+  scene.objects.back().mass_kg = 0;
+  try {
+    World w(scene);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("heavy"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace glassbot::sim
