@@ -1,3 +1,3 @@
 glassbot_add_test(sim_test
-  SOURCES world_test.cpp
+  SOURCES world_test.cpp episode_test.cpp
   LIBS glassbot::sim)

@@ -1,0 +1,128 @@
+// One closed-loop episode: the camera renders at its own rate from the robot, the detector (or
+// the ground truth) finds the glass, the controller turns away, Bullet moves the robot; the
+// result is a summary (outcome, collisions, clearances, timing) and a per-frame trajectory.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "glassbot/controller/controller.hpp"
+#include "glassbot/detector/detection.hpp"
+#include "glassbot/scenes/scene.hpp"
+#include "glassbot/sim/world.hpp"
+
+#if GLASSBOT_SIM_CLOSED_LOOP
+#include "glassbot/detector/detector.hpp"
+#include "glassbot/render/renderer.hpp"
+#endif
+
+namespace cv {
+class Mat;
+}
+
+namespace glassbot::sim {
+
+enum class Outcome {
+  kGoal,       // the robot origin came within the goal radius
+  kCollision,  // it touched an obstacle or entered a hazard (first event ends the episode
+               // unless continue_after_collision)
+  kTimeout,    // the time limit passed first (or the run was aborted by an anomaly, see message)
+};
+std::string ToString(Outcome outcome);
+Outcome OutcomeFromString(const std::string& text);  // throws Error naming the value
+
+struct EpisodeOptions {
+  double max_time_s = 0.0;        // s, >= 0: simulated time limit; 0 = the scene's time_limit_s
+  bool continue_after_collision = false;  // keep going after the first collision (to the goal/limit)
+  double camera_rate_hz = 0.0;    // Hz, >= 0: camera and control rate; 0 = the scene's camera rate
+  double latency_s = 0.0;         // s, [0, 1]: capture-to-actuation delay of each command
+  int width = 0, height = 0;      // px, >= 0: camera resolution; 0 = the scene's camera
+  int threads = 1;                // [1, 64]: detector threads (results identical for any value)
+  std::string model_path;         // reward model for crba; empty = detector::DefaultModelPath()
+  WorldOptions world;             // physics
+  controller::Options controller; // the turn maneuver
+#if GLASSBOT_SIM_CLOSED_LOOP
+  detector::Options detector;     // region grid and detector; `threads` above overrides its threads
+  render::Options render;         // sensor model of the camera
+#endif
+
+  void Validate() const;  // throws Error naming the field and the bound it breaks
+};
+
+// One row per camera frame, written as trajectory.csv.
+struct TrajectoryRow {
+  double t = 0.0;                  // s
+  double x = 0.0, y = 0.0, yaw = 0.0;  // true robot pose (m, rad)
+  double v = 0.0, omega = 0.0;     // the command issued at this frame (m/s, rad/s)
+  controller::State state = controller::State::kCruise;  // after this frame
+  int highlighted = 0;             // highlighted regions in this frame
+};
+
+struct ObstacleClearance {
+  std::string obstacle;            // Scene::objects name (role obstacle, colliders only)
+  double min_clearance_m = 0.0;    // smallest footprint distance over the episode (0 = touched)
+};
+
+// Mean wall-clock milliseconds per camera frame.
+struct StageTiming {
+  double physics = 0.0, render = 0.0, detect = 0.0, control = 0.0;
+};
+
+struct EpisodeSummary {
+  std::string scene;
+  std::string controller;
+  std::uint64_t seed = 0;
+  Outcome outcome = Outcome::kTimeout;
+  std::string message;             // a sentence on how it ended
+  double time_s = 0.0;             // simulated time at the end
+  double path_length_m = 0.0;      // true distance driven
+  std::vector<CollisionEvent> collisions;
+  std::vector<ObstacleClearance> min_clearance;
+  int frames = 0;
+  int highlighted_frames = 0;      // frames with at least one highlighted region
+  StageTiming timing_ms;
+  double wall_s = 0.0;             // wall-clock seconds of the whole episode
+  double real_time_factor = 0.0;   // time_s / wall_s
+  Anomalies anomalies;
+};
+
+struct EpisodeResult {
+  EpisodeSummary summary;
+  std::vector<TrajectoryRow> trajectory;
+};
+
+// What one camera frame saw and did, for video and frame writers. Pointers are valid during
+// the callback only; `bgr` is null when nothing was rendered.
+struct FrameView {
+  int index = 0;
+  double t = 0.0;
+  const cv::Mat* bgr = nullptr;
+  const cv::Mat* labels = nullptr;    // render::Label per pixel (CV_8UC1), with bgr
+  const cv::Mat* instance = nullptr;  // 0 = none, else 1 + Scene::objects index (CV_16UC1)
+  const detector::Detection* detection = nullptr;  // null for blind
+  const State* state = nullptr;
+  controller::State controller_state = controller::State::kCruise;
+  controller::Command command;
+};
+using FrameCallback = std::function<void(const FrameView&)>;
+
+// Whether this build has the renderer and detector (crba and oracle need them).
+bool ClosedLoopAvailable();
+
+// Runs one episode. A pure function of (scene, kind, seed, options): the trajectory and every
+// summary field except the timings are the same on every call. With `on_frame`, every frame is
+// rendered (also for blind) and handed to it; it does not change the result.
+// Throws Error for invalid options or a scene the world cannot build.
+EpisodeResult RunEpisode(const scenes::Scene& scene, controller::Kind kind, std::uint64_t seed,
+                         const EpisodeOptions& options = {}, const FrameCallback& on_frame = {});
+
+// summary.json as issue 4 lists it (plus message, anomalies, highlighted_frames, wall_s).
+std::string SummaryToJson(const EpisodeSummary& summary);
+// trajectory.csv: header t,x,y,yaw,v,omega,state,highlighted then one row per frame.
+std::string TrajectoryToCsv(const std::vector<TrajectoryRow>& trajectory);
+// Writes DIR/summary.json and DIR/trajectory.csv atomically (creates DIR).
+void WriteEpisode(const std::string& dir, const EpisodeResult& result);
+
+}  // namespace glassbot::sim

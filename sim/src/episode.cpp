@@ -1,0 +1,367 @@
+// The episode loop: camera frames at their own rate, perception, the controller, fixed-step
+// physics in between; outcome, clearances and timing; summary.json and trajectory.csv.
+#include "glassbot/sim/episode.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <utility>
+
+#include "glassbot/error.hpp"
+#include "glassbot/file_io.hpp"
+
+#if GLASSBOT_SIM_CLOSED_LOOP
+#include <opencv2/core.hpp>
+
+#include "glassbot/detector/reward_model.hpp"
+#include "glassbot/render/camera.hpp"
+#endif
+
+namespace glassbot::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// SplitMix64: independent streams (world noise, frame k's render and detector seeds) from one seed
+std::uint64_t Mix(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+void Require(bool ok, const char* field, const std::string& bound, double value) {
+  if (ok) return;
+  std::ostringstream out;
+  out << "episode option " << field << " = " << value << " must be " << bound;
+  throw Error(out.str());
+}
+
+// The camera and the perception that turns its frames into detections, per controller kind.
+class Perception {
+ public:
+  Perception(const scenes::Scene& scene, controller::Kind kind, const EpisodeOptions& options,
+             bool render_always)
+      : kind_(kind) {
+#if GLASSBOT_SIM_CLOSED_LOOP
+    const scenes::CameraSpec& spec = scene.robot.camera;
+    camera_ = render::CameraModel::FromFov(options.width > 0 ? options.width : spec.width,
+                                           options.height > 0 ? options.height : spec.height,
+                                           spec.hfov_deg);
+    detector_options_ = options.detector;
+    detector_options_.threads = options.threads;
+    detector_options_.Validate();
+    if (kind != controller::Kind::kBlind || render_always)
+      renderer_ = std::make_unique<render::Renderer>(scene, options.render);
+    if (kind == controller::Kind::kCrba) {
+      const std::string path =
+          options.model_path.empty() ? detector::DefaultModelPath() : options.model_path;
+      detector_.emplace(detector::RewardModel::Load(path), detector_options_);
+    }
+#else
+    if (kind != controller::Kind::kBlind || render_always)
+      throw Error("controller '" + controller::ToString(kind) +
+                      "' and frame output need the renderer and the detector, which this build "
+                      "does not have",
+                  Error::Kind::kInternal);
+#endif
+  }
+
+  bool renders() const {
+#if GLASSBOT_SIM_CLOSED_LOOP
+    return renderer_ != nullptr;
+#else
+    return false;
+#endif
+  }
+
+  // Renders the frame at X_WR (when this perception renders) and detects in it; null for blind.
+  const detector::Detection* See(const Eigen::Isometry3d& X_WR, const scenes::CameraSpec& spec,
+                                 const State& state, std::uint64_t frame_seed, FrameView& view,
+                                 double& render_ms, double& detect_ms) {
+#if GLASSBOT_SIM_CLOSED_LOOP
+    if (!renderer_) return nullptr;
+    auto start = Clock::now();
+    const Eigen::Isometry3d X_WC = X_WR * spec.X_RC();
+    const render::Frame& frame = renderer_->Render(camera_, X_WC, state.X_WO, Mix(frame_seed, 0));
+    render_ms += MsSince(start);
+    view.bgr = &frame.bgr;
+    view.labels = &frame.labels;
+    view.instance = &frame.instance;
+    start = Clock::now();
+    const detector::Detection* result = nullptr;
+    if (kind_ == controller::Kind::kCrba) {
+      detection_ = detector_->Detect(frame.bgr, Mix(frame_seed, 1));
+      result = &detection_;
+    } else if (kind_ == controller::Kind::kOracle) {
+      const cv::Mat mask = frame.labels == render::kLabelTransparent;
+      detection_ = detector::DetectFromMask(mask, detector_options_);
+      result = &detection_;
+    }
+    detect_ms += MsSince(start);
+    return result;
+#else
+    return nullptr;
+#endif
+  }
+
+ private:
+  controller::Kind kind_;
+#if GLASSBOT_SIM_CLOSED_LOOP
+  render::CameraModel camera_;
+  detector::Options detector_options_;
+  std::unique_ptr<render::Renderer> renderer_;
+  std::optional<detector::Detector> detector_;
+  detector::Detection detection_;
+#endif
+};
+
+std::string Fixed(double value, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
+  return buffer;
+}
+
+}  // namespace
+
+std::string ToString(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::kGoal:
+      return "goal";
+    case Outcome::kCollision:
+      return "collision";
+    case Outcome::kTimeout:
+      return "timeout";
+  }
+  GLASSBOT_CHECK(false);
+}
+
+Outcome OutcomeFromString(const std::string& text) {
+  for (Outcome o : {Outcome::kGoal, Outcome::kCollision, Outcome::kTimeout})
+    if (ToString(o) == text) return o;
+  throw Error("outcome: '" + text + "' is not one of goal, collision, timeout");
+}
+
+bool ClosedLoopAvailable() { return GLASSBOT_SIM_CLOSED_LOOP != 0; }
+
+void EpisodeOptions::Validate() const {
+  Require(std::isfinite(max_time_s) && max_time_s >= 0, "max_time_s", ">= 0", max_time_s);
+  Require(std::isfinite(camera_rate_hz) && camera_rate_hz >= 0, "camera_rate_hz", ">= 0",
+          camera_rate_hz);
+  Require(std::isfinite(latency_s) && latency_s >= 0 && latency_s <= 1, "latency_s", "in [0, 1]",
+          latency_s);
+  Require(width >= 0 && width <= 8192, "width", "in [0, 8192]", width);
+  Require(height >= 0 && height <= 8192, "height", "in [0, 8192]", height);
+  Require(threads >= 1 && threads <= 64, "threads", "in [1, 64]", threads);
+  world.Validate();
+  controller.Validate();
+#if GLASSBOT_SIM_CLOSED_LOOP
+  render.Validate();
+#endif
+}
+
+EpisodeResult RunEpisode(const scenes::Scene& scene, controller::Kind kind, std::uint64_t seed,
+                         const EpisodeOptions& options, const FrameCallback& on_frame) {
+  options.Validate();
+  const auto wall_start = Clock::now();
+  const scenes::CameraSpec& camera = scene.robot.camera;
+  const double rate = options.camera_rate_hz > 0 ? options.camera_rate_hz : camera.rate_hz;
+  const double t_max = options.max_time_s > 0 ? options.max_time_s : scene.time_limit_s;
+  if (!(rate > 0) || !std::isfinite(rate))
+    throw Error(scene.source_path + ": robot.camera.rate_hz = " + std::to_string(rate) +
+                " must be > 0");
+  if (!(t_max > 0) || !std::isfinite(t_max))
+    throw Error(scene.source_path + ": time_limit_s = " + std::to_string(t_max) + " must be > 0");
+
+  World world(scene, options.world, Mix(seed, 100));
+  controller::Controller control(options.controller);
+  Perception perception(scene, kind, options, static_cast<bool>(on_frame));
+
+  const double dt = world.dt();
+  const long steps_per_frame = std::max(1L, std::lround(1.0 / (rate * dt)));
+  const long latency_steps = std::lround(options.latency_s / dt);
+  const long max_steps = std::max(1L, std::lround(t_max / dt));
+
+  EpisodeResult result;
+  EpisodeSummary& summary = result.summary;
+  summary.scene = scene.name;
+  summary.controller = controller::ToString(kind);
+  summary.seed = seed;
+
+  // clearance is tracked for the placed obstacles (and hazards), not for walls
+  std::vector<int> tracked;
+  for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i)
+    if (scene.objects[i].role == scenes::Role::kObstacle && world.IsCollider(i)) {
+      tracked.push_back(i);
+      summary.min_clearance.push_back(
+          {scene.objects[i].name, std::numeric_limits<double>::infinity()});
+    }
+  auto update_clearance = [&] {
+    for (std::size_t k = 0; k < tracked.size(); ++k)
+      summary.min_clearance[k].min_clearance_m =
+          std::min(summary.min_clearance[k].min_clearance_m, world.Clearance(tracked[k]));
+  };
+  update_clearance();
+
+  double physics_ms = 0, render_ms = 0, detect_ms = 0, control_ms = 0;
+  std::deque<std::pair<long, controller::Command>> pending;  // (step it takes effect, command)
+  long step = 0;
+  bool done = false;
+  std::size_t collisions_seen = 0;
+  const Eigen::Vector2d goal = scene.goal.position;
+
+  auto finish = [&](Outcome outcome, std::string message) {
+    summary.outcome = outcome;
+    summary.message = std::move(message);
+    done = true;
+  };
+
+  for (int frame = 0; !done; ++frame) {
+    const State& state = world.state();
+    FrameView view;
+    view.index = frame;
+    view.t = state.t;
+    view.state = &state;
+    const detector::Detection* detection = perception.See(
+        state.X_WR, camera, state, Mix(seed, 1000 + frame), view, render_ms, detect_ms);
+
+    auto start = Clock::now();
+    const controller::Pose odometry{state.odometry.x, state.odometry.y, state.odometry.yaw};
+    const controller::Command command = control.Step(detection, odometry, goal);
+    control_ms += MsSince(start);
+    pending.emplace_back(step + latency_steps, command);
+
+    TrajectoryRow row;
+    row.t = state.t;
+    row.x = state.pose.x;
+    row.y = state.pose.y;
+    row.yaw = state.pose.yaw;
+    row.v = command.v;
+    row.omega = command.omega;
+    row.state = control.state();
+    row.highlighted = detection ? detection->HighlightedCount() : 0;
+    if (row.highlighted > 0) ++summary.highlighted_frames;
+    result.trajectory.push_back(row);
+    ++summary.frames;
+    if (on_frame) {
+      view.detection = detection;
+      view.controller_state = control.state();
+      view.command = command;
+      on_frame(view);
+    }
+
+    start = Clock::now();
+    for (long i = 0; i < steps_per_frame && !done; ++i) {
+      while (!pending.empty() && pending.front().first <= step) {
+        world.SetCommand(pending.front().second.v, pending.front().second.omega);
+        pending.pop_front();
+      }
+      const Eigen::Vector2d before(world.state().pose.x, world.state().pose.y);
+      world.Step();
+      ++step;
+      const State& now = world.state();
+      summary.path_length_m += (Eigen::Vector2d(now.pose.x, now.pose.y) - before).norm();
+      update_clearance();
+
+      if (now.collisions.size() > collisions_seen) {
+        collisions_seen = now.collisions.size();
+        if (!options.continue_after_collision) {
+          const CollisionEvent& e = now.collisions.back();
+          finish(Outcome::kCollision, std::string(e.hazard ? "entered " : "hit ") + e.obstacle);
+          break;
+        }
+      }
+      if ((Eigen::Vector2d(now.pose.x, now.pose.y) - goal).norm() <= scene.goal.radius) {
+        finish(Outcome::kGoal, now.collisions.empty()
+                                   ? "reached the goal"
+                                   : "reached the goal after " +
+                                         std::to_string(now.collisions.size()) + " collision(s)");
+      } else if (now.anomalies.nan_state > 0) {
+        finish(Outcome::kTimeout, "aborted: the robot state became NaN");
+      } else if (step >= max_steps) {
+        finish(Outcome::kTimeout, "time limit of " + Fixed(t_max, 1) + " s reached");
+      }
+    }
+    physics_ms += MsSince(start);
+  }
+
+  const State& final_state = world.state();
+  summary.time_s = final_state.t;
+  summary.collisions = final_state.collisions;
+  summary.anomalies = final_state.anomalies;
+  const double frames = std::max(1, summary.frames);
+  summary.timing_ms = {physics_ms / frames, render_ms / frames, detect_ms / frames,
+                       control_ms / frames};
+  summary.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  summary.real_time_factor = summary.wall_s > 0 ? summary.time_s / summary.wall_s : 0.0;
+  return result;
+}
+
+std::string SummaryToJson(const EpisodeSummary& s) {
+  using nlohmann::json;
+  json collisions = json::array();
+  for (const CollisionEvent& e : s.collisions)
+    collisions.push_back({{"t", e.t},
+                          {"obstacle", e.obstacle},
+                          {"x", e.point.x()},
+                          {"y", e.point.y()},
+                          {"impulse", e.impulse},
+                          {"hazard", e.hazard}});
+  json clearance = json::object();
+  for (const ObstacleClearance& c : s.min_clearance)
+    clearance[c.obstacle] = std::isfinite(c.min_clearance_m) ? json(c.min_clearance_m) : json();
+  json j = {{"scene", s.scene},
+            {"controller", s.controller},
+            {"seed", s.seed},
+            {"outcome", ToString(s.outcome)},
+            {"message", s.message},
+            {"time_s", s.time_s},
+            {"path_length_m", s.path_length_m},
+            {"collisions", collisions},
+            {"min_clearance_m", clearance},
+            {"frames", s.frames},
+            {"highlighted_frames", s.highlighted_frames},
+            {"timing_ms",
+             {{"physics", s.timing_ms.physics},
+              {"render", s.timing_ms.render},
+              {"detect", s.timing_ms.detect},
+              {"control", s.timing_ms.control}}},
+            {"wall_s", s.wall_s},
+            {"real_time_factor", s.real_time_factor},
+            {"anomalies", {{"left_world", s.anomalies.left_world},
+                           {"nan_state", s.anomalies.nan_state}}}};
+  return j.dump(2) + "\n";
+}
+
+std::string TrajectoryToCsv(const std::vector<TrajectoryRow>& trajectory) {
+  std::string out = "t,x,y,yaw,v,omega,state,highlighted\n";
+  for (const TrajectoryRow& r : trajectory) {
+    out += Fixed(r.t, 4) + "," + Fixed(r.x, 5) + "," + Fixed(r.y, 5) + "," + Fixed(r.yaw, 5) +
+           "," + Fixed(r.v, 4) + "," + Fixed(r.omega, 4) + "," + controller::ToString(r.state) +
+           "," + std::to_string(r.highlighted) + "\n";
+  }
+  return out;
+}
+
+void WriteEpisode(const std::string& dir, const EpisodeResult& result) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw Error(dir + ": cannot create the output directory: " + ec.message());
+  WriteFileAtomically(std::filesystem::path(dir) / "trajectory.csv",
+                      TrajectoryToCsv(result.trajectory));
+  WriteFileAtomically(std::filesystem::path(dir) / "summary.json", SummaryToJson(result.summary));
+}
+
+}  // namespace glassbot::sim

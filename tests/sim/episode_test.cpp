@@ -1,0 +1,151 @@
+// Episodes without a camera (blind) on tiny code-built scenes: ending at the goal, at the first
+// collision or at the time limit; determinism; the files a run writes.
+#include "glassbot/sim/episode.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "glassbot/error.hpp"
+#include "glassbot/file_io.hpp"
+#include "test_scenes.hpp"
+
+namespace glassbot::sim {
+namespace {
+
+using controller::Kind;
+using testing::AddBox;
+using testing::EmptyScene;
+
+scenes::Scene GoalAhead() {
+  scenes::Scene scene = EmptyScene();
+  scene.goal.position = {2.0, 0.5};
+  scene.time_limit_s = 20.0;
+  return scene;
+}
+
+TEST(EpisodeTest, BlindReachesAFreeGoal) {
+  const EpisodeResult r = RunEpisode(GoalAhead(), Kind::kBlind, 1);
+  EXPECT_EQ(r.summary.outcome, Outcome::kGoal) << r.summary.message;
+  EXPECT_TRUE(r.summary.collisions.empty());
+  EXPECT_GT(r.summary.path_length_m, 1.7);
+  EXPECT_LT(r.summary.path_length_m, 2.5);
+  // 10 Hz camera: one trajectory row per frame
+  EXPECT_EQ(static_cast<int>(r.trajectory.size()), r.summary.frames);
+  EXPECT_NEAR(r.summary.frames, r.summary.time_s * 10.0, 1.5);
+  EXPECT_EQ(r.summary.controller, "blind");
+  EXPECT_EQ(r.summary.anomalies.Total(), 0);
+}
+
+TEST(EpisodeTest, BlindHitsTheBoxInItsWayAndTheReportNamesIt) {
+  scenes::Scene scene = GoalAhead();
+  scene.goal.position = {4.0, 0.0};
+  AddBox(scene, "crate", 2.0, 0.0, {0.3, 0.8, 0.6});
+  const EpisodeResult r = RunEpisode(scene, Kind::kBlind, 1);
+  EXPECT_EQ(r.summary.outcome, Outcome::kCollision);
+  ASSERT_EQ(r.summary.collisions.size(), 1u);
+  EXPECT_EQ(r.summary.collisions[0].obstacle, "crate");
+  EXPECT_NE(r.summary.message.find("crate"), std::string::npos);
+  ASSERT_EQ(r.summary.min_clearance.size(), 1u);
+  EXPECT_EQ(r.summary.min_clearance[0].obstacle, "crate");
+  EXPECT_LT(r.summary.min_clearance[0].min_clearance_m, 0.01);
+  // the episode stopped at the collision, long before the time limit
+  EXPECT_LT(r.summary.time_s, 6.0);
+}
+
+TEST(EpisodeTest, ContinueAfterCollisionRunsToTheLimit) {
+  scenes::Scene scene = GoalAhead();
+  scene.goal.position = {4.0, 0.0};
+  AddBox(scene, "crate", 2.0, 0.0, {0.3, 0.8, 0.6});
+  EpisodeOptions options;
+  options.continue_after_collision = true;
+  options.max_time_s = 8.0;
+  const EpisodeResult r = RunEpisode(scene, Kind::kBlind, 1, options);
+  EXPECT_EQ(r.summary.outcome, Outcome::kTimeout);
+  EXPECT_FALSE(r.summary.collisions.empty());
+  EXPECT_NEAR(r.summary.time_s, 8.0, 1e-6);
+}
+
+TEST(EpisodeTest, TimeLimitEndsAnUnreachableGoal) {
+  scenes::Scene scene = GoalAhead();
+  scene.goal.position = {30.0, 0.0};
+  EpisodeOptions options;
+  options.max_time_s = 3.0;
+  const EpisodeResult r = RunEpisode(scene, Kind::kBlind, 1, options);
+  EXPECT_EQ(r.summary.outcome, Outcome::kTimeout);
+  EXPECT_NEAR(r.summary.time_s, 3.0, 1e-6);
+  EXPECT_NEAR(r.trajectory.back().x, 1.4, 0.2);  // ~0.5 m/s after the start-up
+}
+
+TEST(EpisodeTest, LatencyDelaysTheStart) {
+  EpisodeOptions late;
+  late.latency_s = 0.5;
+  late.max_time_s = 1.0;
+  EpisodeOptions prompt = late;
+  prompt.latency_s = 0.0;
+  scenes::Scene scene = GoalAhead();
+  const EpisodeResult a = RunEpisode(scene, Kind::kBlind, 1, prompt);
+  const EpisodeResult b = RunEpisode(scene, Kind::kBlind, 1, late);
+  EXPECT_NEAR(b.trajectory[4].x, 0.0, 0.01);  // t = 0.4 s: no command has arrived yet
+  EXPECT_GT(a.trajectory[4].x, 0.1);
+  EXPECT_LT(b.summary.path_length_m, a.summary.path_length_m - 0.15);
+}
+
+TEST(EpisodeTest, SameSeedGivesAnIdenticalTrajectory) {
+  scenes::Scene scene = GoalAhead();
+  AddBox(scene, "carton", 1.2, 0.3, {0.3, 0.3, 0.3}, scenes::Physics::kDynamic);
+  EpisodeOptions options;
+  options.world.odometry_noise = 0.02;
+  options.continue_after_collision = true;
+  options.max_time_s = 6.0;
+  const std::string a = TrajectoryToCsv(RunEpisode(scene, Kind::kBlind, 5, options).trajectory);
+  const std::string b = TrajectoryToCsv(RunEpisode(scene, Kind::kBlind, 5, options).trajectory);
+  const std::string c = TrajectoryToCsv(RunEpisode(scene, Kind::kBlind, 6, options).trajectory);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);  // the seed drives the odometry noise
+}
+
+TEST(EpisodeTest, WritesSummaryAndTrajectoryFiles) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "glassbot_episode_test";
+  std::filesystem::remove_all(dir);
+  scenes::Scene scene = GoalAhead();
+  AddBox(scene, "crate", 1.0, 2.0, {0.3, 0.3, 0.3});
+  WriteEpisode(dir.string(), RunEpisode(scene, Kind::kBlind, 3));
+  const std::string csv = ReadFile(dir / "trajectory.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,x,y,yaw,v,omega,state,highlighted");
+  EXPECT_NE(csv.find(",cruise,0\n"), std::string::npos);
+  const std::string json = ReadFile(dir / "summary.json");
+  for (const char* key : {"\"scene\"", "\"controller\"", "\"seed\"", "\"outcome\"", "\"time_s\"",
+                          "\"path_length_m\"", "\"collisions\"", "\"min_clearance_m\"",
+                          "\"crate\"", "\"frames\"", "\"timing_ms\"", "\"physics\"",
+                          "\"render\"", "\"detect\"", "\"control\"", "\"real_time_factor\""})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  EXPECT_NE(json.find("\"goal\""), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(EpisodeTest, BadOptionsThrowNamingTheField) {
+  EpisodeOptions options;
+  options.latency_s = -1;
+  try {
+    RunEpisode(GoalAhead(), Kind::kBlind, 1, options);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("latency_s"), std::string::npos);
+  }
+  options = {};
+  options.controller.turn_rate = 0;
+  EXPECT_THROW(RunEpisode(GoalAhead(), Kind::kBlind, 1, options), Error);
+}
+
+TEST(EpisodeTest, OutcomeNamesRoundTrip) {
+  for (Outcome o : {Outcome::kGoal, Outcome::kCollision, Outcome::kTimeout})
+    EXPECT_EQ(OutcomeFromString(ToString(o)), o);
+  EXPECT_THROW(OutcomeFromString("crash"), Error);
+}
+
+}  // namespace
+}  // namespace glassbot::sim
