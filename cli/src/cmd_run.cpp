@@ -1,0 +1,119 @@
+// `glassbot run SCENE.yaml`: one closed-loop episode; writes summary.json, trajectory.csv and
+// optionally video.mp4 and the camera frames, and prints one line with the outcome.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "commands.hpp"
+#include "glassbot/error.hpp"
+#include "glassbot/scenes/loader.hpp"
+#include "glassbot/sim/episode.hpp"
+#if GLASSBOT_SIM_CLOSED_LOOP
+#include "glassbot/sim/video.hpp"
+#endif
+
+namespace glassbot::cli {
+namespace {
+
+struct RunArgs {
+  std::string scene;
+  std::string controller = "crba";
+  std::uint64_t seed = 1;
+  double max_time = 0.0;
+  std::string out = "out/run";
+  bool video = false;
+  bool frames = false;
+  int threads = 1;
+  bool continue_after_collision = false;
+  double latency = 0.0;
+  std::string model;
+};
+
+void Run(const RunArgs& args) {
+  const scenes::Scene scene = scenes::LoadScene(args.scene);
+  const controller::Kind kind = controller::KindFromString(args.controller);
+  sim::EpisodeOptions options;
+  options.max_time_s = args.max_time;
+  options.threads = args.threads;
+  options.continue_after_collision = args.continue_after_collision;
+  options.latency_s = args.latency;
+  options.model_path = args.model;
+  options.Validate();
+  if ((args.video || args.frames || kind != controller::Kind::kBlind) &&
+      !sim::ClosedLoopAvailable())
+    throw Error("--controller " + args.controller +
+                    ", --video and --frames need the renderer and detector, not in this build",
+                Error::Kind::kInternal);
+
+  const std::filesystem::path out(args.out);
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) throw Error(args.out + ": cannot create the output directory: " + ec.message());
+
+  sim::FrameCallback on_frame;
+#if GLASSBOT_SIM_CLOSED_LOOP
+  // the video is written under a temporary name and renamed once the episode has finished
+  const std::filesystem::path video_path = out / "video.mp4";
+  const std::filesystem::path partial = out / "video.partial.mp4";
+  std::unique_ptr<sim::EpisodeVideo> video;
+  if (args.video) {
+    const double fps = scene.robot.camera.rate_hz;
+    video = std::make_unique<sim::EpisodeVideo>(partial.string(), scene, fps);
+  }
+  if (args.video || args.frames) {
+    on_frame = [&](const sim::FrameView& view) {
+      if (video) video->Add(view);
+      if (args.frames) sim::WriteFrameImages((out / "frames").string(), view);
+    };
+  }
+#endif
+  const sim::EpisodeResult result = sim::RunEpisode(scene, kind, args.seed, options, on_frame);
+  sim::WriteEpisode(out.string(), result);
+#if GLASSBOT_SIM_CLOSED_LOOP
+  if (video) {
+    video->Close();
+    std::filesystem::rename(partial, video_path);
+  }
+#endif
+
+  const sim::EpisodeSummary& s = result.summary;
+  std::printf("%s: %s %s seed %llu, %s after %.1f s, %zu collision(s), path %.2f m, %d frames, "
+              "%.1fx real time -> %s\n",
+              sim::ToString(s.outcome).c_str(), s.scene.c_str(), s.controller.c_str(),
+              static_cast<unsigned long long>(s.seed), s.message.c_str(), s.time_s,
+              s.collisions.size(), s.path_length_m, s.frames, s.real_time_factor,
+              args.out.c_str());
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand("run", "Run one closed-loop episode in a scene");
+  cmd->add_option("scene", args->scene, "Scene file (YAML)")->required();
+  cmd->add_option("--controller", args->controller, "crba (the detector), oracle (ground truth) or blind")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the episode (renderer noise, detector, odometry)")
+      ->capture_default_str();
+  cmd->add_option("--max-time", args->max_time,
+                  "Simulated time limit in seconds (0 = the scene's time_limit_s)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", args->out, "Output directory")->capture_default_str();
+  cmd->add_flag("--video", args->video, "Write video.mp4: camera view with regions beside the map");
+  cmd->add_flag("--frames", args->frames,
+                "Write the camera frames as frames/images/*.png and frames/masks/*.png");
+  cmd->add_option("--threads", args->threads, "Detector threads")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  cmd->add_flag("--continue-after-collision", args->continue_after_collision,
+                "Keep driving after the first collision");
+  cmd->add_option("--latency", args->latency, "Capture-to-actuation delay of commands (s)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--model", args->model, "Reward model file for crba (default: the shipped one)");
+  cmd->callback([args] { Run(*args); });
+}
+
+}  // namespace glassbot::cli

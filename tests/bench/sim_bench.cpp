@@ -1,0 +1,62 @@
+// Simulator speed: one physics step of the robot among obstacles, and whole episodes.
+// The closed-loop episode (two_panes_gap, crba, 320x240 at 10 Hz) reports its real-time factor
+// and the per-frame split; run it with LP_NUM_THREADS=1 and --threads=1 for the one-core figure.
+#include <benchmark/benchmark.h>
+
+#include "../sim/test_scenes.hpp"
+#include "glassbot/sim/episode.hpp"
+#include "glassbot/sim/world.hpp"
+
+#if GLASSBOT_HAVE_LOADER
+#include "glassbot/scenes/loader.hpp"
+#endif
+
+namespace glassbot::sim {
+namespace {
+
+void BM_PhysicsStep(benchmark::State& bench) {
+  scenes::Scene scene = testing::EmptyScene();
+  testing::AddBox(scene, "crate", 3.0, 0.5, {0.4, 0.4, 0.6});
+  testing::AddBox(scene, "carton", 2.0, -0.5, {0.3, 0.3, 0.3}, scenes::Physics::kDynamic);
+  World world(scene);
+  world.SetCommand(0.3, 0.2);
+  for (auto _ : bench) world.Step();
+  bench.SetItemsProcessed(bench.iterations());
+}
+BENCHMARK(BM_PhysicsStep);
+
+// One blind episode: physics and control only, the floor of what an episode costs.
+void BM_BlindEpisode(benchmark::State& bench) {
+  scenes::Scene scene = testing::EmptyScene();
+  scene.goal.position = {5.0, 0.0};
+  double rtf = 0;
+  for (auto _ : bench) rtf = RunEpisode(scene, controller::Kind::kBlind, 1).summary.real_time_factor;
+  bench.counters["real_time_factor"] = rtf;
+}
+BENCHMARK(BM_BlindEpisode)->Unit(benchmark::kMillisecond);
+
+#if GLASSBOT_HAVE_LOADER && GLASSBOT_SIM_CLOSED_LOOP
+// two_panes_gap with crba at 320x240, 10 Hz; arg = detector threads
+void BM_ClosedLoopEpisode(benchmark::State& bench) {
+  const scenes::Scene scene = scenes::LoadScene(GLASSBOT_SOURCE_DIR "/scenes/two_panes_gap.yaml");
+  EpisodeOptions options;
+  options.width = 320;
+  options.height = 240;
+  options.camera_rate_hz = 10.0;
+  options.threads = static_cast<int>(bench.range(0));
+  EpisodeSummary s;
+  for (auto _ : bench) s = RunEpisode(scene, controller::Kind::kCrba, 1, options).summary;
+  bench.counters["real_time_factor"] = s.real_time_factor;
+  bench.counters["sim_s"] = s.time_s;
+  bench.counters["physics_ms"] = s.timing_ms.physics;
+  bench.counters["render_ms"] = s.timing_ms.render;
+  bench.counters["detect_ms"] = s.timing_ms.detect;
+  bench.counters["control_ms"] = s.timing_ms.control;
+}
+BENCHMARK(BM_ClosedLoopEpisode)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
+#endif
+
+}  // namespace
+}  // namespace glassbot::sim
+
+BENCHMARK_MAIN();
