@@ -2,5 +2,6 @@
 glassbot_add_library(scenes
   SOURCES
     src/scene.cpp
+    src/primitives.cpp
   PUBLIC_DEPS Eigen3::Eigen glassbot::base
   PRIVATE_DEPS yaml-cpp assimp::assimp ${OpenCV_LIBS})
