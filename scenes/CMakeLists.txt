@@ -3,5 +3,6 @@ glassbot_add_library(scenes
   SOURCES
     src/scene.cpp
     src/primitives.cpp
+    src/mesh_io.cpp
   PUBLIC_DEPS Eigen3::Eigen glassbot::base
   PRIVATE_DEPS yaml-cpp assimp::assimp ${OpenCV_LIBS})

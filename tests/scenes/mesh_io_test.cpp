@@ -1,0 +1,162 @@
+// Meshes load through assimp from OBJ, STL and PLY; bad files are clear errors.
+#include "glassbot/scenes/mesh_io.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "glassbot/error.hpp"
+#include "glassbot/scenes/primitives.hpp"
+#include "mesh_checks.hpp"
+#include "temp_dir.hpp"
+
+namespace glassbot::scenes {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::ClosedAndOriented;
+using testing::SignedVolume;
+using testing::TempDir;
+using testing::WellFormed;
+using testing::WindingMatchesNormals;
+
+void WriteText(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+
+// the 12 triangles of a box as flat (a, b, c) position triples
+std::vector<std::array<Eigen::Vector3f, 3>> Triangles(const Mesh& mesh) {
+  std::vector<std::array<Eigen::Vector3f, 3>> out;
+  for (std::size_t t = 0; t < mesh.indices.size(); t += 3)
+    out.push_back({mesh.positions[mesh.indices[t]], mesh.positions[mesh.indices[t + 1]],
+                   mesh.positions[mesh.indices[t + 2]]});
+  return out;
+}
+
+std::string AsciiStl(const Mesh& mesh) {
+  std::ostringstream out;
+  out << "solid box\n";
+  for (const auto& tri : Triangles(mesh)) {
+    const Eigen::Vector3f n = (tri[1] - tri[0]).cross(tri[2] - tri[0]).normalized();
+    out << " facet normal " << n.x() << " " << n.y() << " " << n.z() << "\n  outer loop\n";
+    for (const auto& p : tri) out << "   vertex " << p.x() << " " << p.y() << " " << p.z() << "\n";
+    out << "  endloop\n endfacet\n";
+  }
+  out << "endsolid box\n";
+  return out.str();
+}
+
+// a PLY without normals: the loader has to generate them
+std::string AsciiPly(const Mesh& mesh) {
+  std::ostringstream out;
+  out << "ply\nformat ascii 1.0\nelement vertex " << mesh.positions.size()
+      << "\nproperty float x\nproperty float y\nproperty float z\nelement face "
+      << mesh.indices.size() / 3 << "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (const auto& p : mesh.positions) out << p.x() << " " << p.y() << " " << p.z() << "\n";
+  for (std::size_t t = 0; t < mesh.indices.size(); t += 3)
+    out << "3 " << mesh.indices[t] << " " << mesh.indices[t + 1] << " " << mesh.indices[t + 2]
+        << "\n";
+  return out.str();
+}
+
+void ExpectBoxOfSize(const Mesh& mesh, const Eigen::Vector3f& size) {
+  ASSERT_TRUE(WellFormed(mesh));
+  EXPECT_TRUE(ClosedAndOriented(mesh));
+  EXPECT_TRUE(WindingMatchesNormals(mesh));
+  EXPECT_TRUE(Bounds(mesh).sizes().isApprox(size, 1e-5f)) << Bounds(mesh).sizes().transpose();
+  EXPECT_NEAR(SignedVolume(mesh), size.prod(), 1e-5);
+}
+
+std::string ErrorOf(const std::string& path) {
+  try {
+    LoadMesh(path);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), Error::Kind::kBadInput);
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(LoadMeshTest, ObjWrittenByWriteObjRoundTripsWithScale) {
+  TempDir dir;
+  const Mesh box = MakeBox({1.0, 2.0, 3.0});
+  WriteObj(dir.File("box.obj"), box, "a test box\nsecond line");
+  const Mesh loaded = LoadMesh(dir.File("box.obj"), {2.0, 1.0, 0.5});
+  ExpectBoxOfSize(loaded, {2.0f, 2.0f, 1.5f});
+  // uvs come from the file: the largest metre coordinate of the unscaled box is 3
+  float max_uv = 0.0f;
+  for (const auto& uv : loaded.uvs) max_uv = std::max(max_uv, uv.maxCoeff());
+  EXPECT_NEAR(max_uv, 3.0f, 1e-5f);
+}
+
+TEST(LoadMeshTest, StlJoinsIdenticalVertices) {
+  TempDir dir;
+  WriteText(dir.File("box.stl"), AsciiStl(MakeBox({0.5, 0.5, 0.5})));
+  const Mesh loaded = LoadMesh(dir.File("box.stl"));
+  ExpectBoxOfSize(loaded, {0.5f, 0.5f, 0.5f});
+  // STL repeats every corner per triangle (36); joined, a flat-shaded box keeps 4 per face
+  EXPECT_LE(loaded.positions.size(), 24u);
+}
+
+TEST(LoadMeshTest, PlyWithoutNormalsGetsOutwardNormals) {
+  TempDir dir;
+  WriteText(dir.File("box.ply"), AsciiPly(MakeBox({0.4, 0.6, 0.8})));
+  const Mesh loaded = LoadMesh(dir.File("box.ply"));
+  ExpectBoxOfSize(loaded, {0.4f, 0.6f, 0.8f});
+  for (std::size_t i = 0; i < loaded.positions.size(); ++i)
+    EXPECT_GT(loaded.normals[i].dot(loaded.positions[i]), 0.0f);
+}
+
+TEST(LoadMeshTest, LatheBottleSurvivesTheObjRoundTrip) {
+  TempDir dir;
+  const Mesh bottle = MakeLathe({{0.04, 0.0}, {0.04, 0.16}, {0.015, 0.22}, {0.015, 0.25}}, 16);
+  WriteObj(dir.File("bottle.obj"), bottle);
+  const Mesh loaded = LoadMesh(dir.File("bottle.obj"));
+  ASSERT_TRUE(WellFormed(loaded));
+  EXPECT_TRUE(ClosedAndOriented(loaded));
+  EXPECT_NEAR(SignedVolume(loaded), SignedVolume(bottle), 1e-6);
+}
+
+TEST(LoadMeshTest, MissingFileNamesThePath) {
+  TempDir dir;
+  const std::string path = dir.File("nope.obj");
+  EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": mesh file not found"));
+}
+
+TEST(LoadMeshTest, UnparsableFileIsAnErrorWithAssimpsReason) {
+  TempDir dir;
+  const std::string path = dir.File("broken.ply");
+  WriteText(path, "ply\nformat ascii 1.0\nelement vertex banana\nend_header\n1 2\n");
+  const std::string message = ErrorOf(path);
+  EXPECT_THAT(message, HasSubstr(path + ": cannot read mesh: "));
+  EXPECT_GT(message.size(), (path + ": cannot read mesh: ").size() + 5);  // assimp said why
+}
+
+TEST(LoadMeshTest, UnknownFormatIsAnError) {
+  TempDir dir;
+  const std::string path = dir.File("box.xyz123");
+  WriteText(path, "this is not a mesh\n");
+  EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": cannot read mesh"));
+}
+
+TEST(LoadMeshTest, FileWithoutTrianglesIsAnError) {
+  TempDir dir;
+  const std::string path = dir.File("points.obj");
+  WriteText(path, "v 0 0 0\nv 1 0 0\nl 1 2\n");
+  EXPECT_THAT(ErrorOf(path), HasSubstr(path));
+}
+
+TEST(LoadMeshTest, NonPositiveScaleIsAnError) {
+  TempDir dir;
+  WriteObj(dir.File("box.obj"), MakeBox({1.0, 1.0, 1.0}));
+  try {
+    LoadMesh(dir.File("box.obj"), {1.0, -1.0, 1.0});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("scale"));
+  }
+}
+
+}  // namespace
+}  // namespace glassbot::scenes
