@@ -4,5 +4,7 @@ glassbot_add_library(scenes
     src/scene.cpp
     src/primitives.cpp
     src/mesh_io.cpp
+    src/yaml_reader.cpp
+    src/loader.cpp
   PUBLIC_DEPS Eigen3::Eigen glassbot::base
   PRIVATE_DEPS yaml-cpp assimp::assimp ${OpenCV_LIBS})

@@ -154,6 +154,7 @@ struct Scene {
 
   std::string name;         // file stem
   std::string source_path;  // the file it was loaded from, for messages
+  std::string description;  // free text from the file: what case of the paper it shows
   std::vector<Material> materials;
   std::vector<Object> objects;
   std::vector<Light> lights;

@@ -1,0 +1,508 @@
+// Scene files: YAML to scenes::Scene. Each section has one parse function that validates
+// every key it reads; shorthand sections (floor, walls, room) expand into structure objects.
+#include "glassbot/scenes/loader.hpp"
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <numbers>
+#include <set>
+
+#include "glassbot/error.hpp"
+#include "glassbot/file_io.hpp"
+#include "glassbot/scenes/mesh_io.hpp"
+#include "glassbot/scenes/primitives.hpp"
+#include "yaml_reader.hpp"
+
+namespace glassbot::scenes {
+namespace internal {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// defaults of the shorthand sections (m)
+constexpr double kWallHeight = 2.5;
+constexpr double kWallThickness = 0.1;
+constexpr double kFloorThickness = 0.1;
+constexpr double kPaneThickness = 0.012;
+constexpr int kCylinderSegments = 32;
+constexpr int kSphereSegments = 24;
+
+// One of `choices` (an enum written as text), with a suggestion for a near miss.
+int Choice(const Value& v, const std::vector<std::string>& choices) {
+  const std::string text = v.String();
+  for (std::size_t i = 0; i < choices.size(); ++i)
+    if (text == choices[i]) return static_cast<int>(i);
+  std::string list;
+  for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+  const std::string guess = ClosestMatch(text, choices);
+  v.Fail("expected one of " + list + (guess.empty() ? "" : " (did you mean '" + guess + "'?)"));
+}
+
+// Paths in a scene file are relative to the file's folder.
+std::string Resolve(const std::string& base_dir, const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute()) return p.lexically_normal().string();
+  return (std::filesystem::path(base_dir) / p).lexically_normal().string();
+}
+
+Eigen::Vector2d Vec2(const Value& v) { return v.Numbers(2); }
+Eigen::Vector3d Vec3(const Value& v) { return v.Numbers(3); }
+
+// a list of positive numbers, e.g. a box size
+Eigen::VectorXd PositiveNumbers(const Value& v, int count) {
+  const Eigen::VectorXd numbers = v.Numbers(count);
+  const std::vector<Value> items = v.Items();
+  for (int i = 0; i < count; ++i)
+    if (numbers[i] <= 0.0) items[i].Fail("must be > 0");
+  return numbers;
+}
+
+class SceneParser {
+ public:
+  SceneParser(const std::string& source, const std::string& base_dir)
+      : source_(source), base_dir_(base_dir) {}
+
+  Scene Parse(const YAML::Node& root) {
+    const Value top(&source_, root, "", YAML::Mark());
+    if (!root.IsDefined() || root.IsNull())
+      top.FailWithoutValue("the scene file is empty; expected a mapping with objects, robot, ...");
+    const Map map(top, {"description", "materials", "floor", "room", "walls", "objects", "lights",
+                        "robot", "goal", "time_limit", "ambient", "sky"});
+    Scene scene;
+    scene.description = map.String("description", "");
+    if (auto v = map.Get("materials"))
+      for (const Value& item : v->Items()) scene.materials.push_back(ParseMaterial(item));
+    if (auto v = map.Get("floor")) AddObject(scene, ParseFloor(*v));
+    if (auto v = map.Get("room")) ParseRoom(*v, scene);
+    if (auto v = map.Get("walls")) {
+      const std::vector<Value> items = v->Items();
+      for (std::size_t i = 0; i < items.size(); ++i) AddObject(scene, ParseWall(items[i], i));
+    }
+    if (auto v = map.Get("objects"))
+      for (const Value& item : v->Items()) AddObject(scene, ParseObject(item));
+    if (auto v = map.Get("lights")) {
+      for (const Value& item : v->Items()) scene.lights.push_back(ParseLight(item));
+    } else {
+      scene.lights.push_back(Light{});  // without a lights section the scene is not left dark
+    }
+    if (auto v = map.Get("robot")) scene.robot = ParseRobot(*v);
+    if (auto v = map.Get("goal")) scene.goal = ParseGoal(*v);
+    scene.time_limit_s = map.Positive("time_limit", scene.time_limit_s);
+    scene.ambient = map.Color("ambient", scene.ambient);
+    scene.sky = map.Color("sky", scene.sky);
+    return scene;
+  }
+
+ private:
+  Material ParseMaterial(const Value& v) {
+    const Map m(v, {"name", "type", "color", "texture", "specular", "shininess", "tint", "opacity",
+                    "ior", "refraction", "blur"});
+    Material material;
+    const Value name = m.Required("name");
+    material.name = name.String();
+    if (const auto it = material_lines_.find(material.name); it != material_lines_.end())
+      name.Fail("duplicate material name (first defined on line " + std::to_string(it->second) +
+                ")");
+    material_lines_[material.name] = name.mark().line + 1;
+    material_index_[material.name] = static_cast<int>(material_index_.size());
+    if (auto t = m.Get("type")) material.transparent = Choice(*t, {"opaque", "glass"}) == 1;
+
+    if (material.transparent) {
+      for (const char* key : {"color", "texture"})
+        m.Forbid(key, "glass takes tint, opacity, ior, refraction, blur, specular, shininess");
+      GlassMaterial& g = material.glass;
+      g.tint = m.Color("tint", g.tint);
+      g.opacity = float(m.InRange("opacity", 0.0, 1.0, g.opacity));
+      if (auto ior = m.Get("ior")) {
+        g.ior = float(ior->Number());
+        if (g.ior < 1.0f) ior->Fail("index of refraction must be >= 1");
+      }
+      g.refraction_px = float(m.NonNegative("refraction", g.refraction_px));
+      g.blur_px = float(m.NonNegative("blur", g.blur_px));
+      g.specular = float(m.InRange("specular", 0.0, 1.0, g.specular));
+      g.shininess = float(m.Positive("shininess", g.shininess));
+    } else {
+      for (const char* key : {"tint", "opacity", "ior", "refraction", "blur"})
+        m.Forbid(key, "it is a glass property; add 'type: glass' or remove it");
+      OpaqueMaterial& o = material.opaque;
+      o.color = m.Color("color", o.color);
+      if (auto t = m.Get("texture")) o.texture = ParseTexture(*t);
+      o.specular = float(m.InRange("specular", 0.0, 1.0, o.specular));
+      o.shininess = float(m.Positive("shininess", o.shininess));
+    }
+    return material;
+  }
+
+  // `texture: brick` or `texture: {kind: brick, scale: 0.25, ...}`
+  Texture ParseTexture(const Value& v) {
+    static const std::vector<std::string> kKinds = {"none",    "tiles",   "wood",   "carpet",
+                                                     "brick",   "stripes", "poster", "image"};
+    Texture texture;
+    if (v.IsScalar()) {
+      texture.kind = TextureKindFromString(kKinds[Choice(v, kKinds)]);
+      if (texture.kind == TextureKind::kImage)
+        v.Fail("an image texture needs its file: texture: {kind: image, image: FILE}");
+      return texture;
+    }
+    const Map m(v, {"kind", "scale", "color_a", "color_b", "seed", "image"});
+    texture.kind = TextureKindFromString(kKinds[Choice(m.Required("kind"), kKinds)]);
+    texture.scale_m = m.Positive("scale", texture.scale_m);
+    texture.color_a = m.Color("color_a", texture.color_a);
+    texture.color_b = m.Color("color_b", texture.color_b);
+    if (auto seed = m.Get("seed")) texture.seed = seed->Uint64();
+    if (texture.kind == TextureKind::kImage) {
+      const Value image = m.Required("image");
+      texture.image = Resolve(base_dir_, image.String());
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(texture.image, ec))
+        image.Fail("image file not found (looked for " + texture.image + ")");
+    } else {
+      m.Forbid("image", "only 'kind: image' reads a file");
+    }
+    return texture;
+  }
+
+  int MaterialRef(const Value& v) {
+    const std::string name = v.String();
+    if (const auto it = material_index_.find(name); it != material_index_.end()) return it->second;
+    std::vector<std::string> names;
+    for (const auto& [n, i] : material_index_) names.push_back(n);
+    const std::string guess = ClosestMatch(name, names);
+    if (names.empty()) v.Fail("unknown material: the scene defines no materials");
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    v.Fail("unknown material" +
+           (guess.empty() ? " (defined: " + list + ")" : " (did you mean '" + guess + "'?)"));
+  }
+
+  Pose ParsePose(const Value& v) {
+    const Map m(v, {"xyz", "roll", "pitch", "yaw"});
+    Pose pose;
+    if (auto xyz = m.Get("xyz")) pose.xyz = Vec3(*xyz);
+    pose.roll = m.Number("roll", 0.0) * kDegToRad;
+    pose.pitch = m.Number("pitch", 0.0) * kDegToRad;
+    pose.yaw = m.Number("yaw", 0.0) * kDegToRad;
+    return pose;
+  }
+
+  Object ParseObject(const Value& v) {
+    const Map m(v, {"name", "shape", "size", "width", "height", "thickness", "radius", "segments",
+                    "mesh", "scale", "pose", "material", "physics", "mass", "role"});
+    Object object;
+    const Value name = m.Required("name");
+    object.name = ClaimName(name, name.String());
+    static const std::vector<std::string> kShapes = {"mesh",  "box",   "cylinder",
+                                                      "sphere", "plane", "pane"};
+    if (auto s = m.Get("shape"))
+      object.shape = ShapeFromString(kShapes[Choice(*s, kShapes)]);
+    else if (m.Has("mesh"))
+      object.shape = Shape::kMesh;
+    else
+      v.FailWithoutValue("missing required key 'shape' (box, pane, cylinder, sphere, plane, or "
+                         "give 'mesh: FILE')");
+
+    // each shape reads its own dimension keys and refuses the others
+    const std::string shape_name = ToString(object.shape);
+    auto forbid_all_but = [&](std::initializer_list<const char*> own, const char* takes) {
+      for (const char* key : {"size", "width", "height", "thickness", "radius", "segments", "mesh",
+                              "scale"}) {
+        if (std::find_if(own.begin(), own.end(), [&](const char* k) {
+              return std::string(k) == key;
+            }) == own.end())
+          m.Forbid(key, "shape " + shape_name + " takes " + takes);
+      }
+    };
+    auto segments = [&](int fallback) {
+      const auto s = m.Get("segments");
+      const int n = s ? s->PositiveInt() : fallback;
+      if (s && n < 3) s->Fail("must be >= 3");
+      return n;
+    };
+    Mesh mesh;
+    switch (object.shape) {
+      case Shape::kBox: {
+        forbid_all_but({"size"}, "size: [x, y, z]");
+        object.size = PositiveNumbers(m.Required("size"), 3);
+        mesh = MakeBox(object.size);
+        break;
+      }
+      case Shape::kPane: {
+        forbid_all_but({"width", "height", "thickness"}, "width, height and thickness");
+        const double width = m.Required("width").Positive();
+        const double height = m.Required("height").Positive();
+        const double thickness = m.Positive("thickness", kPaneThickness);
+        object.size = Eigen::Vector3d(thickness, width, height);
+        mesh = MakeBox(object.size);
+        break;
+      }
+      case Shape::kCylinder: {
+        forbid_all_but({"radius", "height", "segments"}, "radius, height and segments");
+        const double radius = m.Required("radius").Positive();
+        const double height = m.Required("height").Positive();
+        object.size = Eigen::Vector3d(radius, radius, height);
+        mesh = MakeCylinder(radius, height, segments(kCylinderSegments));
+        break;
+      }
+      case Shape::kSphere: {
+        forbid_all_but({"radius", "segments"}, "radius and segments");
+        const double radius = m.Required("radius").Positive();
+        object.size = Eigen::Vector3d::Constant(radius);
+        const int n = segments(kSphereSegments);
+        if (n < 4) m.Get("segments")->Fail("a sphere needs >= 4");
+        mesh = MakeSphere(radius, n);
+        break;
+      }
+      case Shape::kPlane: {
+        forbid_all_but({"size"}, "size: [x, y]");
+        const Eigen::Vector2d size = PositiveNumbers(m.Required("size"), 2);
+        object.size = Eigen::Vector3d(size.x(), size.y(), 0.0);
+        mesh = MakePlane(size);
+        break;
+      }
+      case Shape::kMesh: {
+        forbid_all_but({"mesh", "scale"}, "mesh: FILE and scale");
+        const Value file = m.Required("mesh");
+        if (auto s = m.Get("scale"))
+          object.scale = s->IsScalar() ? Eigen::Vector3d::Constant(s->Positive())
+                                       : Eigen::Vector3d(PositiveNumbers(*s, 3));
+        object.mesh_file = Resolve(base_dir_, file.String());
+        object.mesh = LoadCached(file, object.mesh_file, object.scale);
+        object.size = Bounds(*object.mesh).sizes().cast<double>();
+        break;
+      }
+    }
+    if (!object.mesh) object.mesh = std::make_shared<const Mesh>(std::move(mesh));
+
+    if (auto p = m.Get("pose")) object.pose = ParsePose(*p);
+    object.material = MaterialRef(m.Required("material"));
+    static const std::vector<std::string> kPhysicsNames = {"static", "dynamic", "hazard", "none"};
+    if (auto p = m.Get("physics"))
+      object.physics = PhysicsFromString(kPhysicsNames[Choice(*p, kPhysicsNames)]);
+    if (object.physics == Physics::kDynamic)
+      object.mass_kg = m.Required("mass").Positive();
+    else
+      m.Forbid("mass", "only 'physics: dynamic' bodies have a mass");
+    if (auto r = m.Get("role"))
+      object.role = Choice(*r, {"obstacle", "structure"}) == 0 ? Role::kObstacle : Role::kStructure;
+    return object;
+  }
+
+  std::shared_ptr<const Mesh> LoadCached(const Value& at, const std::string& path,
+                                         const Eigen::Vector3d& scale) {
+    const auto key = std::make_pair(path, std::array<double, 3>{scale.x(), scale.y(), scale.z()});
+    if (const auto it = mesh_cache_.find(key); it != mesh_cache_.end()) return it->second;
+    try {
+      auto mesh = std::make_shared<const Mesh>(LoadMesh(path, scale));
+      mesh_cache_.emplace(key, mesh);
+      return mesh;
+    } catch (const Error& e) {
+      at.FailWithoutValue(e.what());
+    }
+  }
+
+  // a structure box: walls, floor
+  Object StructureBox(const std::string& name, const Eigen::Vector3d& size, const Pose& pose,
+                      int material) {
+    Object o;
+    o.name = name;
+    o.shape = Shape::kBox;
+    o.role = Role::kStructure;
+    o.size = size;
+    o.pose = pose;
+    o.material = material;
+    o.physics = Physics::kStatic;
+    o.mesh = std::make_shared<const Mesh>(MakeBox(size));
+    return o;
+  }
+
+  // floor: {material: tiles, size: [x, y], center: [x, y], thickness: 0.1}: a slab whose top is
+  // the plane z = 0
+  Object ParseFloor(const Value& v) {
+    const Map m(v, {"material", "size", "center", "thickness", "name"});
+    const int material = MaterialRef(m.Required("material"));
+    const Eigen::Vector2d size = PositiveNumbers(m.Required("size"), 2);
+    const Eigen::Vector2d center = m.Has("center") ? Vec2(*m.Get("center")) : Eigen::Vector2d(0, 0);
+    const double thickness = m.Positive("thickness", kFloorThickness);
+    Pose pose;
+    pose.xyz = Eigen::Vector3d(center.x(), center.y(), -thickness / 2.0);
+    return StructureBox(NameOr(m, "floor"), {size.x(), size.y(), thickness}, pose, material);
+  }
+
+  // one wall standing on the floor (or from `bottom` up, for a lintel over a door) between
+  // two points
+  Object ParseWall(const Value& v, std::size_t index) {
+    const Map m(v, {"from", "to", "height", "thickness", "bottom", "material", "name"});
+    const Eigen::Vector2d from = Vec2(m.Required("from"));
+    const Value to_value = m.Required("to");
+    const Eigen::Vector2d to = Vec2(to_value);
+    const double length = (to - from).norm();
+    if (length < 1e-6) to_value.Fail("a wall must have length: 'to' equals 'from'");
+    const double height = m.Positive("height", kWallHeight);
+    const double bottom = m.NonNegative("bottom", 0.0);
+    if (bottom >= height) m.Required("bottom").Fail("must be below the wall's height");
+    const double thickness = m.Positive("thickness", kWallThickness);
+    const int material = MaterialRef(m.Required("material"));
+    Pose pose;
+    const Eigen::Vector2d mid = (from + to) / 2.0;
+    pose.xyz = Eigen::Vector3d(mid.x(), mid.y(), (bottom + height) / 2.0);
+    pose.yaw = std::atan2(to.y() - from.y(), to.x() - from.x());
+    return StructureBox(NameOr(m, "wall" + std::to_string(index)),
+                        {length, thickness, height - bottom}, pose, material);
+  }
+
+  // room: {size: [x, y], center: [x, y], height, thickness, material}: four walls whose inner
+  // faces bound the rectangle
+  void ParseRoom(const Value& v, Scene& scene) {
+    const Map m(v, {"size", "center", "height", "thickness", "material", "name"});
+    const Eigen::Vector2d size = PositiveNumbers(m.Required("size"), 2);
+    const Eigen::Vector2d c = m.Has("center") ? Vec2(*m.Get("center")) : Eigen::Vector2d(0, 0);
+    const double height = m.Positive("height", kWallHeight);
+    const double t = m.Positive("thickness", kWallThickness);
+    const int material = MaterialRef(m.Required("material"));
+    const auto name = m.Get("name");
+    const std::string prefix = name ? name->String() : "room";
+    const double hx = size.x() / 2.0 + t / 2.0, hy = size.y() / 2.0 + t / 2.0;
+    struct Side {
+      const char* suffix;
+      Eigen::Vector2d offset;
+      double length, yaw;
+    };
+    // walls along x run past the corners to close them
+    const Side sides[4] = {{"_north", {0.0, hy}, size.x() + 2.0 * t, 0.0},
+                           {"_south", {0.0, -hy}, size.x() + 2.0 * t, 0.0},
+                           {"_east", {hx, 0.0}, size.y(), std::numbers::pi / 2},
+                           {"_west", {-hx, 0.0}, size.y(), std::numbers::pi / 2}};
+    for (const Side& s : sides) {
+      Pose pose;
+      pose.xyz = Eigen::Vector3d(c.x() + s.offset.x(), c.y() + s.offset.y(), height / 2.0);
+      pose.yaw = s.yaw;
+      const std::string wall = ClaimName(name ? *name : v, prefix + s.suffix);
+      AddObject(scene, StructureBox(wall, {s.length, t, height}, pose, material));
+    }
+  }
+
+  Light ParseLight(const Value& v) {
+    const Map m(v, {"type", "direction", "position", "color", "intensity"});
+    Light light;
+    if (auto t = m.Get("type"))
+      light.type = Choice(*t, {"directional", "point"}) == 0 ? Light::Type::kDirectional
+                                                             : Light::Type::kPoint;
+    if (light.type == Light::Type::kDirectional) {
+      m.Forbid("position", "a directional light has a direction; use 'type: point' for a position");
+      if (auto d = m.Get("direction")) {
+        light.direction = Vec3(*d);
+        if (light.direction.norm() < 1e-9) d->Fail("a direction must not be zero");
+      }
+      light.direction.normalize();
+    } else {
+      m.Forbid("direction", "a point light has a position");
+      light.position = Vec3(m.Required("position"));
+    }
+    light.color = m.Color("color", light.color);
+    light.intensity = float(m.NonNegative("intensity", light.intensity));
+    return light;
+  }
+
+  RobotSpec ParseRobot(const Value& v) {
+    const Map m(v, {"start", "camera", "wheel_radius", "track_width", "chassis_size",
+                    "chassis_mass", "wheel_mass", "max_wheel_speed", "max_wheel_torque",
+                    "max_speed"});
+    RobotSpec robot;
+    if (auto s = m.Get("start")) {
+      const Map start(*s, {"x", "y", "yaw"});
+      robot.start.x = start.Number("x", 0.0);
+      robot.start.y = start.Number("y", 0.0);
+      robot.start.yaw = start.Number("yaw", 0.0) * kDegToRad;
+    }
+    if (auto c = m.Get("camera")) robot.camera = ParseCamera(*c);
+    robot.wheel_radius = m.Positive("wheel_radius", robot.wheel_radius);
+    robot.track_width = m.Positive("track_width", robot.track_width);
+    if (auto s = m.Get("chassis_size")) robot.chassis_size = PositiveNumbers(*s, 3);
+    robot.chassis_mass = m.Positive("chassis_mass", robot.chassis_mass);
+    robot.wheel_mass = m.Positive("wheel_mass", robot.wheel_mass);
+    robot.max_wheel_speed = m.Positive("max_wheel_speed", robot.max_wheel_speed);
+    robot.max_wheel_torque = m.Positive("max_wheel_torque", robot.max_wheel_torque);
+    robot.max_speed = m.Positive("max_speed", robot.max_speed);
+    if (robot.max_speed > robot.max_wheel_speed * robot.wheel_radius)
+      m.Required("max_speed")
+          .Fail("exceeds what the wheels can do (max_wheel_speed * wheel_radius = " +
+                std::to_string(robot.max_wheel_speed * robot.wheel_radius) + " m/s)");
+    return robot;
+  }
+
+  CameraSpec ParseCamera(const Value& v) {
+    const Map m(v, {"width", "height", "hfov", "mount_x", "mount_height", "pitch", "rate"});
+    CameraSpec camera;
+    if (auto w = m.Get("width")) camera.width = w->PositiveInt();
+    if (auto h = m.Get("height")) camera.height = h->PositiveInt();
+    if (auto f = m.Get("hfov")) camera.hfov_deg = f->OpenRange(0.0, 180.0);
+    camera.mount_x = m.Number("mount_x", camera.mount_x);
+    camera.mount_height = m.Positive("mount_height", camera.mount_height);
+    if (auto p = m.Get("pitch")) camera.mount_pitch_deg = p->OpenRange(-90.0, 90.0);
+    camera.rate_hz = m.Positive("rate", camera.rate_hz);
+    return camera;
+  }
+
+  Goal ParseGoal(const Value& v) {
+    const Map m(v, {"position", "radius"});
+    Goal goal;
+    goal.position = Vec2(m.Required("position"));
+    goal.radius = m.Positive("radius", goal.radius);
+    return goal;
+  }
+
+  void AddObject(Scene& scene, Object object) { scene.objects.push_back(std::move(object)); }
+
+  // Records `name` as taken, failing at `at` when an earlier object has it: collision reports
+  // and instance ids must be unambiguous.
+  std::string ClaimName(const Value& at, const std::string& name) {
+    if (const auto it = object_lines_.find(name); it != object_lines_.end())
+      at.Fail("duplicate object name '" + name + "' (first used on line " +
+              std::to_string(it->second) + ")");
+    object_lines_[name] = at.mark().line + 1;
+    return name;
+  }
+
+  // the `name` key of a shorthand section, or its default
+  std::string NameOr(const Map& m, const std::string& fallback) {
+    const auto name = m.Get("name");
+    return ClaimName(name ? *name : m.value(), name ? name->String() : fallback);
+  }
+
+  std::string source_;
+  std::string base_dir_;
+  std::map<std::string, int> material_index_;
+  std::map<std::string, int> material_lines_;
+  std::map<std::string, int> object_lines_;
+  std::map<std::pair<std::string, std::array<double, 3>>, std::shared_ptr<const Mesh>> mesh_cache_;
+};
+
+}  // namespace
+}  // namespace internal
+
+Scene ParseScene(const std::string& yaml_text, const std::string& source_name,
+                 const std::string& base_dir) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    std::string message = source_name;
+    if (!e.mark.is_null())
+      message += ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1);
+    throw Error(message + ": malformed YAML: " + e.msg);
+  }
+  Scene scene = internal::SceneParser(source_name, base_dir).Parse(root);
+  scene.name = std::filesystem::path(source_name).stem().string();
+  scene.source_path = source_name;
+  return scene;
+}
+
+Scene LoadScene(const std::string& path) {
+  const std::string text = ReadFile(path);
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  return ParseScene(text, path, parent.empty() ? "." : parent.string());
+}
+
+}  // namespace glassbot::scenes
