@@ -11,9 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Print help for every subcommand");
   glassbot::cli::AddVersionCommand(app);
-#if GLASSBOT_HAVE_RUN
   glassbot::cli::AddRunCommand(app);
-#endif
 
   try {
     app.parse(argc, argv);

@@ -7,9 +7,7 @@
 #include "glassbot/sim/episode.hpp"
 #include "glassbot/sim/world.hpp"
 
-#if GLASSBOT_HAVE_LOADER
 #include "glassbot/scenes/loader.hpp"
-#endif
 
 namespace glassbot::sim {
 namespace {
@@ -35,7 +33,7 @@ void BM_BlindEpisode(benchmark::State& bench) {
 }
 BENCHMARK(BM_BlindEpisode)->Unit(benchmark::kMillisecond);
 
-#if GLASSBOT_HAVE_LOADER && GLASSBOT_SIM_CLOSED_LOOP
+#if GLASSBOT_SIM_CLOSED_LOOP
 // two_panes_gap with crba at 320x240, 10 Hz; arg = detector threads
 void BM_ClosedLoopEpisode(benchmark::State& bench) {
   const scenes::Scene scene = scenes::LoadScene(GLASSBOT_SOURCE_DIR "/scenes/two_panes_gap.yaml");

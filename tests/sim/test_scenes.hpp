@@ -4,25 +4,13 @@
 #include <memory>
 #include <string>
 
+#include "glassbot/scenes/primitives.hpp"
 #include "glassbot/scenes/scene.hpp"
 
 namespace glassbot::sim::testing {
 
-// Axis-aligned box mesh centred at the origin (the primitives' convention).
 inline std::shared_ptr<const scenes::Mesh> BoxMesh(const Eigen::Vector3d& size) {
-  auto mesh = std::make_shared<scenes::Mesh>();
-  const Eigen::Vector3f h = (size / 2).cast<float>();
-  for (int i = 0; i < 8; ++i) {
-    mesh->positions.emplace_back(i & 1 ? h.x() : -h.x(), i & 2 ? h.y() : -h.y(),
-                                 i & 4 ? h.z() : -h.z());
-    mesh->normals.push_back(mesh->positions.back().normalized());
-    mesh->uvs.emplace_back(0.f, 0.f);
-  }
-  const std::uint32_t faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6},
-                                      {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7},
-                                      {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  for (const auto& f : faces) mesh->indices.insert(mesh->indices.end(), f, f + 3);
-  return mesh;
+  return std::make_shared<const scenes::Mesh>(scenes::MakeBox(size));
 }
 
 inline scenes::Scene EmptyScene() {

@@ -1,0 +1,78 @@
+// `glassbot run` as a user meets it: one line with the outcome, the files, exit codes.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "cli_runner.hpp"
+#include "glassbot/file_io.hpp"
+
+namespace glassbot {
+namespace {
+
+using testing::RunGlassbot;
+
+// A crate in the robot's way and a goal behind it.
+constexpr char kCrateScene[] = R"(
+materials:
+  - {name: grey, color: [0.5, 0.5, 0.5]}
+floor: {material: grey, size: [10, 10]}
+objects:
+  - {name: crate, shape: box, size: [0.3, 0.8, 0.6], pose: {xyz: [2, 0, 0.3]}, material: grey}
+goal: {position: [4, 0], radius: 0.3}
+time_limit: 20
+)";
+
+class RunCommandTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("glassbot_run_test_" + std::string(::testing::UnitTest::GetInstance()
+                                                   ->current_test_info()
+                                                   ->name()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+    WriteFileAtomically(dir_ / "crate.yaml", kCrateScene);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+
+  std::filesystem::path dir_;
+};
+
+TEST_F(RunCommandTest, BlindRunPrintsTheOutcomeAndWritesTheFiles) {
+  auto r = RunGlassbot("run " + Path("crate.yaml") + " --controller blind --seed 3 --out " +
+                       Path("out"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("collision: crate blind seed 3", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("hit crate"), std::string::npos) << r.output;
+  const std::string summary = ReadFile(dir_ / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"outcome\": \"collision\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"obstacle\": \"crate\""), std::string::npos) << summary;
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / "trajectory.csv"));
+}
+
+TEST_F(RunCommandTest, SameSeedWritesTheSameTrajectory) {
+  const std::string base = "run " + Path("crate.yaml") + " --controller blind --max-time 3 ";
+  ASSERT_EQ(RunGlassbot(base + "--out " + Path("a")).exit_code, 0);
+  ASSERT_EQ(RunGlassbot(base + "--out " + Path("b")).exit_code, 0);
+  EXPECT_EQ(ReadFile(dir_ / "a" / "trajectory.csv"), ReadFile(dir_ / "b" / "trajectory.csv"));
+}
+
+TEST_F(RunCommandTest, BadInputExitsWithTwoAndWritesNothing) {
+  for (const std::string& args :
+       {"run " + Path("missing.yaml"), "run " + Path("crate.yaml") + " --controller lidar",
+        "run " + Path("crate.yaml") + " --max-time -1",
+        "run " + Path("crate.yaml") + " --threads 0", "run " + Path("crate.yaml") + " --seed x"}) {
+    auto r = RunGlassbot(args + " --out " + Path("bad"));
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "bad")) << args;
+  }
+  auto r = RunGlassbot("run " + Path("missing.yaml") + " --out " + Path("bad"));
+  EXPECT_NE(r.output.find("missing.yaml"), std::string::npos) << r.output;
+  r = RunGlassbot("run " + Path("crate.yaml") + " --controller lidar --out " + Path("bad"));
+  EXPECT_NE(r.output.find("lidar"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace glassbot
