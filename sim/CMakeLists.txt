@@ -16,3 +16,4 @@ glassbot_add_library(sim
   PUBLIC_DEPS ${sim_public}
   PRIVATE_DEPS PkgConfig::BULLET nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 target_compile_definitions(glassbot_sim PUBLIC GLASSBOT_SIM_CLOSED_LOOP=${GLASSBOT_SIM_CLOSED_LOOP})
+set(GLASSBOT_SIM_CLOSED_LOOP ${GLASSBOT_SIM_CLOSED_LOOP} PARENT_SCOPE)

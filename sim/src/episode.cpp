@@ -310,7 +310,7 @@ EpisodeResult RunEpisode(const scenes::Scene& scene, controller::Kind kind, std:
 }
 
 std::string SummaryToJson(const EpisodeSummary& s) {
-  using nlohmann::json;
+  using json = nlohmann::ordered_json;
   json collisions = json::array();
   for (const CollisionEvent& e : s.collisions)
     collisions.push_back({{"t", e.t},

@@ -123,6 +123,7 @@ struct World::Impl {
   double max_wheel_impulse = 0.0;
 
   State state;
+  long steps = 0;
   std::vector<int> touching;  // per object: index into state.collisions of the ongoing contact, or -1
 
   Impl(const scenes::Scene& s, WorldOptions o, std::uint64_t seed)
@@ -376,7 +377,8 @@ struct World::Impl {
 
   void Step() {
     world.stepSimulation(dt, 0);
-    state.t += dt;
+    ++steps;
+    state.t = static_cast<double>(steps) * dt;  // no drift from summing dt
     UpdateOdometry();
     UpdateContacts();
     UpdateState();

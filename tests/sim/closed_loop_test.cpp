@@ -1,0 +1,124 @@
+// The closed loop on the shipped scenes, headless at 320x240: the paper's maneuver avoids the
+// glass that the blind baseline hits, and opaque objects raise no alarm.
+#include <gtest/gtest.h>
+
+#include <opencv2/core.hpp>
+
+#include "glassbot/scenes/loader.hpp"
+#include "glassbot/sim/episode.hpp"
+
+namespace glassbot::sim {
+namespace {
+
+using controller::Kind;
+
+scenes::Scene Load(const std::string& name) {
+  return scenes::LoadScene(std::string(GLASSBOT_SOURCE_DIR) + "/scenes/" + name + ".yaml");
+}
+
+EpisodeOptions Small() {
+  EpisodeOptions options;
+  options.width = 320;
+  options.height = 240;
+  return options;
+}
+
+std::string Describe(const EpisodeSummary& s) {
+  std::string out = s.scene + " " + s.controller + ": " + ToString(s.outcome) + " (" + s.message +
+                    ") at t = " + std::to_string(s.time_s) + " s";
+  for (const CollisionEvent& e : s.collisions) out += "; hit " + e.obstacle;
+  return out;
+}
+
+void ExpectCleanGoal(const EpisodeResult& r) {
+  EXPECT_EQ(r.summary.outcome, Outcome::kGoal) << Describe(r.summary);
+  EXPECT_TRUE(r.summary.collisions.empty()) << Describe(r.summary);
+  EXPECT_EQ(r.summary.anomalies.Total(), 0);
+}
+
+bool SegmentsCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                   const Eigen::Vector2d& d) {
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
+    return (p - o).x() * (q - o).y() - (p - o).y() * (q - o).x();
+  };
+  return (cross(c, d, a) > 0) != (cross(c, d, b) > 0) &&
+         (cross(a, b, c) > 0) != (cross(a, b, d) > 0);
+}
+
+std::vector<int> GlassObstacles(const scenes::Scene& scene) {
+  std::vector<int> glass;
+  for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i)
+    if (scene.objects[i].role == scenes::Role::kObstacle && scene.IsTransparent(scene.objects[i]))
+      glass.push_back(i);
+  return glass;
+}
+
+TEST(ClosedLoopTest, CorridorPaneBlindHitsThePane) {
+  const scenes::Scene scene = Load("corridor_pane");
+  const EpisodeResult r = RunEpisode(scene, Kind::kBlind, 1, Small());
+  ASSERT_EQ(r.summary.outcome, Outcome::kCollision) << Describe(r.summary);
+  const std::string& hit = r.summary.collisions.front().obstacle;
+  bool is_glass = false;
+  for (int i : GlassObstacles(scene)) is_glass |= scene.objects[i].name == hit;
+  EXPECT_TRUE(is_glass) << hit << " is not a glass obstacle of " << scene.name;
+}
+
+TEST(ClosedLoopTest, CorridorPaneOracleReachesTheGoal) {
+  ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Kind::kOracle, 1, Small()));
+}
+
+TEST(ClosedLoopTest, CorridorPaneCrbaReachesTheGoal) {
+  ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Kind::kCrba, 1, Small()));
+}
+
+TEST(ClosedLoopTest, TwoPanesGapCrbaPassesBetweenThePanes) {
+  const scenes::Scene scene = Load("two_panes_gap");
+  const EpisodeResult r = RunEpisode(scene, Kind::kCrba, 1, Small());
+  ExpectCleanGoal(r);
+  const std::vector<int> glass = GlassObstacles(scene);
+  ASSERT_EQ(glass.size(), 2u);
+  const Eigen::Vector2d a = scene.objects[glass[0]].pose.xyz.head<2>();
+  const Eigen::Vector2d b = scene.objects[glass[1]].pose.xyz.head<2>();
+  bool between = false;
+  for (std::size_t k = 1; k < r.trajectory.size(); ++k)
+    between |= SegmentsCross({r.trajectory[k - 1].x, r.trajectory[k - 1].y},
+                             {r.trajectory[k].x, r.trajectory[k].y}, a, b);
+  EXPECT_TRUE(between) << "the path did not cross the gap between the panes";
+}
+
+TEST(ClosedLoopTest, GlassDoorCrbaAvoidsTheDoor) {
+  ExpectCleanGoal(RunEpisode(Load("glass_door"), Kind::kCrba, 1, Small()));
+}
+
+TEST(ClosedLoopTest, WaterSpillCrbaAvoidsTheSpill) {
+  ExpectCleanGoal(RunEpisode(Load("water_spill"), Kind::kCrba, 1, Small()));
+}
+
+TEST(ClosedLoopTest, OpaqueControlCrbaHighlightsNoRegionOnTheOpaqueObjects) {
+  const scenes::Scene scene = Load("opaque_control");
+  int on_opaque = 0, frames = 0;
+  const FrameCallback count = [&](const FrameView& view) {
+    ++frames;
+    if (!view.detection || !view.instance) return;
+    for (const detector::Region& region : view.detection->regions) {
+      if (!region.highlighted) continue;
+      // a region is "on" an opaque obstacle when a quarter of its pixels show one
+      const cv::Mat ids = (*view.instance)(cv::Rect(region.x, region.y, region.w, region.h));
+      int opaque = 0;
+      for (int y = 0; y < ids.rows; ++y)
+        for (int x = 0; x < ids.cols; ++x) {
+          const int id = ids.at<std::uint16_t>(y, x);
+          if (id == 0) continue;
+          const scenes::Object& object = scene.objects[id - 1];
+          opaque += object.role == scenes::Role::kObstacle && !scene.IsTransparent(object);
+        }
+      on_opaque += opaque * 4 >= region.w * region.h;
+    }
+  };
+  const EpisodeResult r = RunEpisode(scene, Kind::kCrba, 1, Small(), count);
+  EXPECT_GT(frames, 10);
+  EXPECT_EQ(on_opaque, 0) << "highlighted regions on opaque objects; " << Describe(r.summary);
+}
+
+}  // namespace
+}  // namespace glassbot::sim
