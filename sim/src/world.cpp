@@ -25,7 +25,6 @@ constexpr int kUserRobot = -2;  // user index of robot bodies; >= 0 is a Scene::
 constexpr int kUserFloor = -3;
 
 // robot proportions the scene file does not give, relative to the wheel radius or chassis
-constexpr double kWheelWidthPerRadius = 0.6;
 constexpr double kChassisClearancePerRadius = 0.6;  // chassis bottom above the floor
 constexpr double kCasterRadiusPerRadius = 0.5;
 constexpr double kChassisBackOffset = 0.15;  // of its length: centre of mass behind the axle
@@ -72,6 +71,8 @@ void WorldOptions::Validate() const {
                              std::pair{caster_friction, "caster_friction"},
                              std::pair{obstacle_friction, "obstacle_friction"}})
     Require(std::isfinite(value) && value >= 0 && value <= 2, name, "in [0, 2]", value);
+  Require(std::isfinite(max_wheel_accel) && max_wheel_accel > 0, "max_wheel_accel", "> 0",
+          max_wheel_accel);
   Require(std::isfinite(odometry_noise) && odometry_noise >= 0 && odometry_noise <= 0.5,
           "odometry_noise", "in [0, 0.5]", odometry_noise);
   Require(std::isfinite(world_radius_m) && world_radius_m > 0, "world_radius_m", "> 0",
@@ -121,6 +122,8 @@ struct World::Impl {
   internal::Polygon robot_footprint_R;                     // robot footprint, robot frame
   double robot_top = 0.0;
   double max_wheel_impulse = 0.0;
+  double target_speed[2] = {0.0, 0.0};  // commanded wheel speeds (rad/s, + = forward)
+  double motor_speed[2] = {0.0, 0.0};   // ramped motor targets
 
   State state;
   long steps = 0;
@@ -179,7 +182,7 @@ struct World::Impl {
     };
     const double r = spec.wheel_radius;
     bad(std::isfinite(r) && r > 0.005 && r < 1.0, "wheel_radius", r);
-    bad(std::isfinite(spec.track_width) && spec.track_width > 2 * kWheelWidthPerRadius * r,
+    bad(std::isfinite(spec.track_width) && spec.track_width > 2.0 * r,
         "track_width", spec.track_width);
     for (int k = 0; k < 3; ++k)
       bad(std::isfinite(spec.chassis_size[k]) && spec.chassis_size[k] > 0.01, "chassis_size",
@@ -206,15 +209,17 @@ struct World::Impl {
                            kUserRobot);
     robot_parts.push_back(chassis);
 
-    // wheels: cylinders about the robot's y axis, driven by hinge motors
-    const double width = kWheelWidthPerRadius * r;
+    // wheels turn about the robot's y axis, driven by hinge motors
+    const double width = 2.0 * r;
     for (int side = 0; side < 2; ++side) {
       const double y = (side == 0 ? 0.5 : -0.5) * spec.track_width;
       Eigen::Isometry3d X_RW = Eigen::Isometry3d::Identity();
       X_RW.translation() = Eigen::Vector3d(0.0, y, r);
-      wheel[side] = AddRigidBody(std::make_unique<btCylinderShape>(btVector3(r, width / 2, r)),
-                                 spec.wheel_mass, ToBt(X_WR * X_RW), options.wheel_friction,
-                                 kGroupRobot, mask, kUserRobot);
+      // a sphere touches the floor in one point right under the axle, so the effective track
+      // is exact; a cylinder's contacts jump between its rim edges and make odometry drift
+      wheel[side] = AddRigidBody(std::make_unique<btSphereShape>(r), spec.wheel_mass,
+                                 ToBt(X_WR * X_RW), options.wheel_friction, kGroupRobot, mask,
+                                 kUserRobot);
       const Eigen::Vector3d pivot_B = X_RB.inverse() * X_RW.translation();
       auto h = std::make_unique<btHingeConstraint>(*chassis, *wheel[side], ToBt(pivot_B),
                                                    btVector3(0, 0, 0), btVector3(0, 1, 0),
@@ -364,9 +369,19 @@ struct World::Impl {
       left *= spec.max_wheel_speed / peak;
       right *= spec.max_wheel_speed / peak;
     }
-    // the hinge motor drives body A relative to B; the wheel is B, so the sign flips
-    hinge[0]->enableAngularMotor(true, -left, max_wheel_impulse);
-    hinge[1]->enableAngularMotor(true, -right, max_wheel_impulse);
+    target_speed[0] = left;
+    target_speed[1] = right;
+  }
+
+  // moves each motor's speed towards its target by at most max_wheel_accel * dt
+  void RampMotors() {
+    const double max_change = options.max_wheel_accel * dt;
+    for (int side = 0; side < 2; ++side) {
+      motor_speed[side] +=
+          std::clamp(target_speed[side] - motor_speed[side], -max_change, max_change);
+      // the hinge motor drives body A relative to B; the wheel is B, so the sign flips
+      hinge[side]->enableAngularMotor(true, -motor_speed[side], max_wheel_impulse);
+    }
   }
 
   // rotation rate of a wheel about its axle relative to the chassis (+ = rolling forward)
@@ -376,6 +391,7 @@ struct World::Impl {
   }
 
   void Step() {
+    RampMotors();
     world.stepSimulation(dt, 0);
     ++steps;
     state.t = static_cast<double>(steps) * dt;  // no drift from summing dt

@@ -57,6 +57,7 @@ TEST(WorldTest, RightTurnIsNegativeAndStartPoseIsHonoured) {
   EXPECT_NEAR(world.state().pose.y, 2.0, 1e-3);
   Drive(world, 0.3, 0.0, 2.0);  // heading +y
   EXPECT_NEAR(world.state().pose.y, 2.6, 0.03);
+  Drive(world, 0.0, 0.0, 0.5);  // stop first: the motors ramp
   Drive(world, 0.0, -0.5, 1.0);
   EXPECT_NEAR(world.state().pose.yaw, std::numbers::pi / 2 - 0.5, 0.05);
 }
@@ -149,6 +150,21 @@ TEST(WorldTest, BadOptionsAndScenesThrowNamingTheProblem) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("heavy"), std::string::npos);
   }
+}
+
+TEST(WorldTest, OdometryFollowsTheTruthAroundASquare) {
+  scenes::Scene scene = EmptyScene();
+  World world(scene);
+  for (int side = 0; side < 4; ++side) {
+    Drive(world, 0.5, 0.0, 2.0);
+    Drive(world, 0.0, 1.0, std::numbers::pi / 2);
+  }
+  Drive(world, 0.0, 0.0, 0.5);
+  const State& s = world.state();
+  // 8 m and four quarter turns: dead reckoning drifts a little (wheel slip), not more
+  EXPECT_NEAR(s.odometry.x, s.pose.x, 0.05);
+  EXPECT_NEAR(s.odometry.y, s.pose.y, 0.05);
+  EXPECT_NEAR(std::remainder(s.odometry.yaw - s.pose.yaw, 2 * std::numbers::pi), 0.0, 0.05);
 }
 
 }  // namespace

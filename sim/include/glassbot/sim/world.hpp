@@ -19,6 +19,7 @@ struct WorldOptions {
   double wheel_friction = 1.0;      // of the wheel tyres, [0, 2]: traction of the drive
   double caster_friction = 0.02;    // of the caster balls, [0, 2]: low so they slide and roll
   double obstacle_friction = 0.5;   // of every obstacle, [0, 2]
+  double max_wheel_accel = 40.0;    // rad/s^2, > 0: motor speed ramp; too high makes the wheels slip
   double odometry_noise = 0.0;      // relative std of each wheel-angle increment, [0, 0.5]
   double world_radius_m = 100.0;    // a body farther than this from the origin has left the world, > 0
   double min_impulse = 0.0;         // N s, >= 0: contacts below this total impulse are no collision
@@ -66,8 +67,9 @@ class World {
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
-  // Sets the wheel motor targets for a body-frame command (v m/s, omega rad/s, + = left); wheel
-  // speeds are scaled down together when one exceeds the robot's max_wheel_speed.
+  // Sets the wheel speed targets for a body-frame command (v m/s, omega rad/s, + = left); wheel
+  // speeds are scaled down together when one exceeds the robot's max_wheel_speed. The motors
+  // ramp towards the targets at max_wheel_accel, as a motor controller would.
   void SetCommand(double v, double omega);
   // Advances one fixed step (1 / step_hz), then updates odometry, contacts and anomalies.
   void Step();
