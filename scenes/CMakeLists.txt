@@ -2,5 +2,8 @@
 glassbot_add_library(scenes
   SOURCES
     src/scene.cpp
-  PUBLIC_DEPS Eigen3::Eigen glassbot::base
-  PRIVATE_DEPS yaml-cpp assimp::assimp ${OpenCV_LIBS})
+    src/image_ops.cpp
+    src/texture.cpp
+    src/synth2d.cpp
+  PUBLIC_DEPS Eigen3::Eigen glassbot::base ${OpenCV_LIBS}
+  PRIVATE_DEPS yaml-cpp assimp::assimp nlohmann_json::nlohmann_json)

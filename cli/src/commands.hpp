@@ -8,5 +8,6 @@ namespace glassbot::cli {
 // Each Add* function adds one subcommand with its flags and the callback that runs it.
 // Callbacks throw glassbot::Error on bad input; main() turns that into exit code 2.
 void AddVersionCommand(CLI::App& app);
+void AddSynth2dCommand(CLI::App& app);
 
 }  // namespace glassbot::cli

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Print help for every subcommand");
   glassbot::cli::AddVersionCommand(app);
+  glassbot::cli::AddSynth2dCommand(app);
 
   try {
     app.parse(argc, argv);
