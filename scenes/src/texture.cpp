@@ -283,6 +283,14 @@ cv::Mat Poster(const Texture& t, int n, std::mt19937_64& rng) {
   return img;
 }
 
+// circular shift by (dx, dy): keeps the tile seamless and moves the wrap line off the pattern's
+// own grid (plank seams, stripe edges)
+cv::Mat Roll(const cv::Mat& img, int dx, int dy) {
+  cv::Mat padded;
+  cv::copyMakeBorder(img, padded, 0, img.rows, 0, img.cols, cv::BORDER_WRAP);
+  return padded(cv::Rect(dx, dy, img.cols, img.rows)).clone();
+}
+
 }  // namespace
 
 cv::Mat MakeTextureTile(const Texture& texture, int size_px) {
@@ -313,6 +321,8 @@ cv::Mat MakeTextureTile(const Texture& texture, int size_px) {
     case TextureKind::kPoster: linear = Poster(texture, n, rng); break;
     case TextureKind::kImage: GLASSBOT_CHECK(false);
   }
+  if (texture.kind != TextureKind::kNone)
+    linear = Roll(linear, UniformInt(rng, 0, n - 1), UniformInt(rng, 0, n - 1));
   return internal::LinearToSrgb8(linear);
 }
 

@@ -1,3 +1,9 @@
 glassbot_add_test(scenes_test
   SOURCES scene_test.cpp
   LIBS glassbot::scenes)
+glassbot_add_test(texture_test
+  SOURCES texture_test.cpp
+  LIBS glassbot::scenes)
+glassbot_add_test(synth2d_test
+  SOURCES synth2d_test.cpp
+  LIBS glassbot::scenes)
