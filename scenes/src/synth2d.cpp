@@ -196,11 +196,15 @@ struct Background {
   std::vector<float> floor_top;  // per column: first floor row (height = no floor in the column)
 };
 
-// renders one repeating texture through the homography H (image -> texture pixel)
+// renders one repeating texture through the homography H (image -> texture pixel), supersampled
+// kSuper x kSuper per output pixel against aliasing of the minified far floor
 cv::Mat WarpSurface(const cv::Mat& tile, const cv::Matx33d& H_tex_img, cv::Size size) {
-  cv::Mat out;
-  cv::warpPerspective(tile, out, H_tex_img, size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                      cv::BORDER_WRAP);
+  const cv::Matx33d S(1.0 / kSuper, 0, 0.5 / kSuper - 0.5, 0, 1.0 / kSuper, 0.5 / kSuper - 0.5, 0,
+                      0, 1);
+  cv::Mat big, out;
+  cv::warpPerspective(tile, big, H_tex_img * S, size * kSuper,
+                      cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_WRAP);
+  cv::resize(big, out, size, 0, 0, cv::INTER_AREA);
   return out;
 }
 
@@ -247,91 +251,93 @@ cv::Matx33d WallMap(cv::Size s, Random& r) {
   return cv::getPerspectiveTransform(img, t);
 }
 
+// a family for a surface: floors prefer floor-like families and walls wall-like ones, when the
+// allowed list has any
+TextureKind PickFamily(const std::vector<TextureKind>& allowed, bool floor, Random& r) {
+  std::vector<TextureKind> preferred;
+  for (TextureKind k : allowed) {
+    const bool floor_like = k == TextureKind::kTiles || k == TextureKind::kWood ||
+                            k == TextureKind::kCarpet || k == TextureKind::kStripes;
+    const bool wall_like = k != TextureKind::kCarpet && k != TextureKind::kWood;
+    if (floor ? floor_like : wall_like) preferred.push_back(k);
+  }
+  const auto& from = (preferred.empty() || r.Chance(0.15)) ? allowed : preferred;
+  return from[r.Int(0, static_cast<int>(from.size()) - 1)];
+}
+
 Background PaintBackground(Canvas& c, const Synth2dOptions& o, Random& r) {
   const int W = o.width, H = o.height;
-  const cv::Size big(W * kSuper, H * kSuper);
-  auto family = [&] { return o.families[r.Int(0, static_cast<int>(o.families.size()) - 1)]; };
+  const cv::Size size(W, H);
+  const cv::Rect full(0, 0, W, H);
+  const float fw = static_cast<float>(W), fh = static_cast<float>(H);
   Background bg;
   const double u = r.Uniform(0, 1);
   bg.layout = u < 0.3 ? "floor" : u < 0.45 ? "wall" : u < 0.85 ? "floor_wall" : "corner";
 
-  // the floor/wall boundary as a polyline across the image (y per x), in big-image pixels
+  // the floor/wall boundary as a polyline across the image
   std::vector<cv::Point2f> boundary;
   if (bg.layout == "floor") {
-    boundary = {{0, -1}, {static_cast<float>(big.width), -1}};
+    boundary = {{0, -1}, {fw, -1}};
   } else if (bg.layout == "wall") {
-    boundary = {{0, static_cast<float>(big.height + 1)},
-                {static_cast<float>(big.width), static_cast<float>(big.height + 1)}};
+    boundary = {{0, fh + 1}, {fw, fh + 1}};
   } else if (bg.layout == "floor_wall") {
-    const double yl = r.Uniform(0.12, 0.55) * big.height;
-    const double yr = yl + r.Uniform(-0.15, 0.15) * big.height;
-    boundary = {{0, static_cast<float>(yl)},
-                {static_cast<float>(big.width), static_cast<float>(yr)}};
+    const float yl = static_cast<float>(r.Uniform(0.12, 0.55)) * fh;
+    boundary = {{0, yl}, {fw, yl + static_cast<float>(r.Uniform(-0.15, 0.15)) * fh}};
   } else {
-    const float xc = static_cast<float>(r.Uniform(0.25, 0.75) * big.width);
-    const float yc = static_cast<float>(r.Uniform(0.15, 0.4) * big.height);
-    boundary = {{0, yc + static_cast<float>(r.Uniform(0.08, 0.3) * big.height)},
+    const float xc = static_cast<float>(r.Uniform(0.25, 0.75)) * fw;
+    const float yc = static_cast<float>(r.Uniform(0.15, 0.4)) * fh;
+    boundary = {{0, yc + static_cast<float>(r.Uniform(0.08, 0.3)) * fh},
                 {xc, yc},
-                {static_cast<float>(big.width),
-                 yc + static_cast<float>(r.Uniform(0.08, 0.3) * big.height)}};
+                {fw, yc + static_cast<float>(r.Uniform(0.08, 0.3)) * fh}};
   }
 
   const bool has_floor = bg.layout != "wall";
   const bool has_wall = bg.layout != "floor";
-  cv::Mat img(big, CV_32FC3, cv::Scalar::all(0));
-  cv::Mat floor_alpha = cv::Mat::zeros(big, CV_32F);
+  cv::Mat img(size, CV_32FC3, cv::Scalar::all(0));
+  cv::Mat floor_alpha = cv::Mat::zeros(size, CV_32F);
   if (has_floor) {
-    const TextureKind fam = family();
+    const TextureKind fam = PickFamily(o.families, true, r);
     bg.surfaces.push_back(fam);
-    Texture t = RandomTexture(fam, r);
-    cv::Mat floor = WarpSurface(TileFloat(t, kTilePx), FloorMap(big, r), big);
-    floor *= r.Uniform(0.75, 1.1);
+    img = WarpSurface(TileFloat(RandomTexture(fam, r), kTilePx), FloorMap(size, r), size) *
+          r.Uniform(0.75, 1.1);
     std::vector<cv::Point2f> poly = boundary;
-    poly.push_back({static_cast<float>(big.width), static_cast<float>(big.height + 2)});
-    poly.push_back({0, static_cast<float>(big.height + 2)});
-    floor_alpha = Coverage(poly, cv::Rect(0, 0, big.width, big.height));
-    floor.copyTo(img);
+    poly.push_back({fw, fh + 2});
+    poly.push_back({0, fh + 2});
+    floor_alpha = Coverage(poly, full);
   }
   if (has_wall) {
-    const TextureKind fam = family();
+    const TextureKind fam = PickFamily(o.families, false, r);
     bg.surfaces.push_back(fam);
-    Texture t = RandomTexture(fam, r);
-    cv::Mat tile = TileFloat(t, kTilePx);
-    cv::Mat wall = WarpSurface(tile, WallMap(big, r), big);
-    wall *= r.Uniform(0.7, 1.1);
+    cv::Mat tile = TileFloat(RandomTexture(fam, r), kTilePx);
+    cv::Mat wall = WarpSurface(tile, WallMap(size, r), size) * r.Uniform(0.7, 1.1);
     if (bg.layout == "corner") {
       // the second wall: same material, other orientation and light
-      cv::Mat right = WarpSurface(tile, WallMap(big, r), big) * r.Uniform(0.6, 1.1);
+      cv::Mat right = WarpSurface(tile, WallMap(size, r), size) * r.Uniform(0.6, 1.1);
       const float xc = boundary[1].x;
-      cv::Mat left_alpha = Coverage({{-2, -2}, {xc, -2}, {xc, static_cast<float>(big.height)},
-                                     {-2, static_cast<float>(big.height)}},
-                                    cv::Rect(0, 0, big.width, big.height));
-      Blend(right, wall, left_alpha);
+      Blend(right, wall, Coverage({{-2, -2}, {xc, -2}, {xc, fh + 2}, {-2, fh + 2}}, full));
       wall = right;
     }
-    cv::Mat wall_alpha = 1.0 - floor_alpha;
-    Blend(img, wall, wall_alpha);
+    Blend(img, wall, 1.0 - floor_alpha);
     // skirting board along the boundary
     if (has_floor && r.Chance(0.5)) {
-      const float hb = static_cast<float>(c.px * kSuper * r.Uniform(4, 14));
+      const float hb = static_cast<float>(c.px * r.Uniform(4, 14));
       std::vector<cv::Point2f> band = boundary;
       for (auto it = boundary.rbegin(); it != boundary.rend(); ++it)
         band.push_back({it->x, it->y - hb});
       const cv::Vec3f colour = r.Chance(0.5) ? Hsv(0, 0, r.Uniform(0.6, 0.95))
                                              : Hsv(r.Uniform(0, 60), r.Uniform(0, 0.5),
                                                    r.Uniform(0.1, 0.6));
-      cv::Mat alpha = Coverage(band, cv::Rect(0, 0, big.width, big.height));
-      Blend(img, cv::Mat(big, CV_32FC3, cv::Scalar(colour[0], colour[1], colour[2])), alpha);
+      Blend(img, cv::Mat(size, CV_32FC3, cv::Scalar(colour[0], colour[1], colour[2])),
+            Coverage(band, full));
     }
     // ambient occlusion: the floor darkens towards the wall
     if (has_floor) {
       cv::Mat ao;
-      cv::GaussianBlur(1.0 - floor_alpha, ao, cv::Size(), c.px * kSuper * r.Uniform(6, 20));
-      cv::Mat factor = 1.0 - r.Uniform(0.1, 0.35) * ao.mul(floor_alpha);
-      img = img.mul(Replicate3(factor));
+      cv::GaussianBlur(1.0 - floor_alpha, ao, cv::Size(), c.px * r.Uniform(6, 20));
+      img = img.mul(Replicate3(1.0 - r.Uniform(0.1, 0.35) * ao.mul(floor_alpha)));
     }
   }
-  cv::resize(img, c.img, cv::Size(W, H), 0, 0, cv::INTER_AREA);
+  c.img = img;
 
   // uneven light: broad blotches, a gradient, vignetting
   cv::Mat light = 1.0 + r.Uniform(0.04, 0.18) * SmoothNoise(c.img.size(), W / 4.0, r.engine());
@@ -347,16 +353,15 @@ Background PaintBackground(Canvas& c, const Synth2dOptions& o, Random& r) {
   }
   c.img = c.img.mul(Replicate3(light));
 
-  // floor top per column, in output pixels
+  // floor top per column
   bg.floor_top.assign(W, static_cast<float>(H));
   for (int x = 0; x < W; ++x) {
-    const float bx = (x + 0.5f) * kSuper;
+    const float bx = x + 0.5f;
     for (std::size_t k = 0; k + 1 < boundary.size(); ++k) {
       const auto& p = boundary[k];
       const auto& q = boundary[k + 1];
       if (bx >= p.x && bx <= q.x) {
-        bg.floor_top[x] = std::clamp((p.y + (q.y - p.y) * (bx - p.x) / (q.x - p.x)) / kSuper,
-                                     0.0f, static_cast<float>(H));
+        bg.floor_top[x] = std::clamp(p.y + (q.y - p.y) * (bx - p.x) / (q.x - p.x), 0.0f, fh);
       }
     }
   }
@@ -578,13 +583,13 @@ int DrawHighlights(const Item& it, const cv::Rect& roi, double px, Random& r, cv
     cv::line(h, ToFixed({a - o})[0], ToFixed({b - o})[0], value, t, cv::LINE_AA, kPolyShift);
   };
   for (int k = 0; k < strokes; ++k) {
-    const double value = r.Uniform(1.2, 2.5);
+    const double value = r.Uniform(0.6, 1.8);
     if (it.kind == "pane" || it.kind == "textured") {
       const auto& [a, b] = it.edges[r.Int(0, static_cast<int>(it.edges.size()) - 1)];
       const cv::Point2f inward = it.centre - Lerp(a, b, 0.5f);
       const float in_f = static_cast<float>(r.Uniform(0.02, 0.25));
       const float t0 = static_cast<float>(r.Uniform(0.0, 0.6));
-      const float t1 = std::min(1.0f, t0 + static_cast<float>(r.Uniform(0.15, 0.7)));
+      const float t1 = std::min(1.0f, t0 + static_cast<float>(r.Uniform(0.08, 0.45)));
       if (r.Chance(0.6)) {  // a streak along an edge
         line(Lerp(a, b, t0) + inward * in_f, Lerp(a, b, t1) + inward * in_f, value, thick());
       } else {  // the diagonal glare of a window: parallel slanted bars
@@ -596,7 +601,8 @@ int DrawHighlights(const Item& it, const cv::Rect& roi, double px, Random& r, cv
       }
     } else if (it.kind == "bottle" || it.kind == "cylinder" || it.kind == "box") {
       const float side = static_cast<float>(r.Sign() * r.Uniform(0.25, 0.7)) * it.half_width;
-      const float z0 = static_cast<float>(r.Uniform(0.05, 0.4)), z1 = z0 + static_cast<float>(r.Uniform(0.15, 0.5));
+      const float z0 = static_cast<float>(r.Uniform(0.05, 0.4));
+      const float z1 = z0 + static_cast<float>(r.Uniform(0.1, 0.45));
       const cv::Point2f base = it.centre + cv::Point2f(side, 0);
       line(base - cv::Point2f(0, z0 * it.height), base - cv::Point2f(0, z1 * it.height), value,
            thick());
@@ -623,7 +629,10 @@ int DrawHighlights(const Item& it, const cv::Rect& roi, double px, Random& r, cv
 
 // screen-blends near-white highlights `h` (ROI, unbounded) into `dst` where `alpha` allows
 void ApplyHighlights(cv::Mat dst, cv::Mat h, const cv::Mat& alpha, double px, Random& r) {
-  cv::GaussianBlur(h, h, cv::Size(), px * r.Uniform(0.5, 1.3));
+  // strokes fade in and out along their length rather than being uniform bars
+  cv::Mat fade = cv::max(0.75 + 0.6 * SmoothNoise(h.size(), px * r.Uniform(6, 16), r.engine()), 0.0);
+  h = h.mul(fade);
+  cv::GaussianBlur(h, h, cv::Size(), px * r.Uniform(0.6, 1.6));
   cv::Mat glow;
   cv::GaussianBlur(h, glow, cv::Size(), px * r.Uniform(3.0, 7.0));
   h = cv::min(h + 0.35 * glow, 1.0);
@@ -803,11 +812,12 @@ void PaintOpaque(Canvas& c, const Item& it, int id, const Synth2dOptions& o, Ran
   const cv::Rect roi = BoundsOf(it.outline, 2, c.img.size());
   if (roi.empty()) return;
   cv::Mat alpha = Coverage(it.outline, roi);
-  const cv::Vec3f base = Hsv(r.Uniform(0, 360), r.Chance(0.5) ? r.Uniform(0.0, 0.25)
-                                                              : r.Uniform(0.3, 0.9),
-                             r.Uniform(0.15, 0.95));
+  const cv::Vec3f base = Hsv(r.Uniform(0, 360), r.Chance(0.7) ? r.Uniform(0.0, 0.3)
+                                                              : r.Uniform(0.3, 0.75),
+                             r.Uniform(0.15, 0.9));
   cv::Mat colour(roi.size(), CV_32FC3, cv::Scalar(base[0], base[1], base[2]));
-  const bool textured = it.kind == "textured" || (it.kind == "box" && r.Chance(0.3));
+  const bool textured = it.kind == "textured" || (it.kind == "box" && r.Chance(0.3)) ||
+                        (it.kind == "blob" && r.Chance(0.5));
   if (textured) {
     Texture t = RandomTexture(o.families[r.Int(0, static_cast<int>(o.families.size()) - 1)], r);
     cv::Mat tile = TileFloat(t, 128);
@@ -949,18 +959,22 @@ void Synth2dOptions::Validate() const {
 }
 
 std::vector<TextureKind> ParseTextureFamilies(const std::string& list) {
+  constexpr TextureKind kFamilies[] = {TextureKind::kTiles, TextureKind::kWood,
+                                       TextureKind::kCarpet, TextureKind::kBrick,
+                                       TextureKind::kStripes, TextureKind::kPoster};
   std::vector<TextureKind> out;
   std::stringstream in(list);
   std::string name;
   while (std::getline(in, name, ',')) {
-    if (name.empty()) throw Error("texture family list '" + list + "' has an empty entry");
-    TextureKind k = TextureKindFromString(name);
-    if (k == TextureKind::kNone || k == TextureKind::kImage)
-      throw Error("texture family '" + name +
-                  "' is not procedural (use tiles, wood, carpet, brick, stripes, poster)");
-    if (std::find(out.begin(), out.end(), k) == out.end()) out.push_back(k);
+    auto it = std::find_if(std::begin(kFamilies), std::end(kFamilies),
+                           [&](TextureKind k) { return ToString(k) == name; });
+    if (it == std::end(kFamilies))
+      throw Error("texture family '" + name + "' in '" + list +
+                  "' is not one of tiles, wood, carpet, brick, stripes, poster");
+    if (std::find(out.begin(), out.end(), *it) == out.end()) out.push_back(*it);
   }
-  if (out.empty()) throw Error("texture family list is empty");
+  if (out.empty() || list.back() == ',')
+    throw Error("texture family list '" + list + "' is empty or ends with a comma");
   return out;
 }
 

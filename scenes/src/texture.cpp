@@ -142,17 +142,17 @@ cv::Mat Wood(const Texture& t, int n, std::mt19937_64& rng) {
   return img;
 }
 
-// carpet: two colours mixed by large blotches, strong per-fibre grain and a mid-scale pile
+// carpet: two colours mixed by soft blotches, strong per-fibre grain and a loop-scale pile
 cv::Mat Carpet(const Texture& t, int n, std::mt19937_64& rng) {
-  cv::Mat blotch = FractalNoise(n, UniformInt(rng, 2, 5), 3, 0.5, rng);
-  cv::Mat pile = FractalNoise(n, std::max(4, n / 16), 2, 0.6, rng);
-  cv::Mat fibre = BlurPeriodic(PeriodicNoise(n, n, n, n, rng), 0.45 * n / 256.0);
+  cv::Mat blotch = FractalNoise(n, UniformInt(rng, 2, 6), 3, 0.5, rng);
+  cv::Mat pile = FractalNoise(n, std::max(4, n / 10), 2, 0.5, rng);
+  cv::Mat fibre = BlurPeriodic(PeriodicNoise(n, n, n, n, rng), 0.4 * n / 256.0);
   cv::Mat mix;
-  cv::Mat arg = -(blotch * Uniform(rng, 0.8, 2.0) + 0.5 * pile);
+  cv::Mat arg = -(blotch * Uniform(rng, 0.4, 1.5) + 0.8 * pile);
   cv::exp(arg, mix);
   mix = 1.0 / (1.0 + mix);  // logistic: soft regions of each colour
   cv::Mat img = Mix(Bgr(t.color_a), Bgr(t.color_b), mix);
-  Modulate(img, 1.0 + 0.14 * fibre + 0.06 * pile);
+  Modulate(img, 1.0 + 0.2 * fibre + 0.1 * pile);
   return img;
 }
 

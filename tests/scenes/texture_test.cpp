@@ -88,7 +88,7 @@ TEST(TextureTest, ProceduralTilesRepeatWithoutSeams) {
 
 TEST(TextureTest, SeamCheckCatchesCroppedTiles) {
   // a crop of a larger repeat is not seamless: the same statistic must see the seam
-  for (TextureKind kind : {TextureKind::kTiles, TextureKind::kCarpet}) {
+  for (TextureKind kind : {TextureKind::kTiles, TextureKind::kPoster}) {
     double wrap = 0, typical = 0;
     for (const cv::Mat& tile : Tiles(kind, 160, 100)) {
       const SeamStats s = Seam(tile, true);
