@@ -6,5 +6,8 @@ glassbot_add_library(scenes
     src/mesh_io.cpp
     src/yaml_reader.cpp
     src/loader.cpp
-  PUBLIC_DEPS Eigen3::Eigen glassbot::base
-  PRIVATE_DEPS yaml-cpp assimp::assimp ${OpenCV_LIBS})
+    src/image_ops.cpp
+    src/texture.cpp
+    src/synth2d.cpp
+  PUBLIC_DEPS Eigen3::Eigen glassbot::base ${OpenCV_LIBS}
+  PRIVATE_DEPS yaml-cpp assimp::assimp nlohmann_json::nlohmann_json)

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
 #if GLASSBOT_HAVE_RUN
   glassbot::cli::AddRunCommand(app);
 #endif
+  glassbot::cli::AddSynth2dCommand(app);
 
   try {
     app.parse(argc, argv);
