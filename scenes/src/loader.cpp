@@ -85,7 +85,9 @@ class SceneParser {
     if (auto v = map.Get("lights")) {
       for (const Value& item : v->Items()) scene.lights.push_back(ParseLight(item));
     } else {
-      scene.lights.push_back(Light{});  // without a lights section the scene is not left dark
+      Light light;  // without a lights section the scene is not left dark
+      light.direction.normalize();
+      scene.lights.push_back(light);
     }
     if (auto v = map.Get("robot")) scene.robot = ParseRobot(*v);
     if (auto v = map.Get("goal")) scene.goal = ParseGoal(*v);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "glassbot/error.hpp"
@@ -60,6 +61,17 @@ void AppendMesh(const aiMesh& in, const Eigen::Vector3f& scale, Mesh& out) {
   }
 }
 
+// assimp 5.2's PLY reader loops forever on a header without `end_header` (a truncated
+// file), so such headers are refused before assimp sees them
+void RejectTruncatedPlyHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(64 * 1024, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  if (head.rfind("ply", 0) == 0 && head.find("end_header") == std::string::npos)
+    throw Error(path + ": cannot read mesh: PLY header has no end_header line (truncated file?)");
+}
+
 }  // namespace
 }  // namespace internal
 
@@ -76,6 +88,7 @@ Mesh LoadMesh(const std::string& path, const Eigen::Vector3d& scale) {
   if (!std::filesystem::is_regular_file(path, ec))
     throw Error(path + ": mesh file not found");
 
+  internal::RejectTruncatedPlyHeader(path);
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 80.0f);

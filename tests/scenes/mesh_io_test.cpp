@@ -133,6 +133,13 @@ TEST(LoadMeshTest, UnparsableFileIsAnErrorWithAssimpsReason) {
   EXPECT_GT(message.size(), (path + ": cannot read mesh: ").size() + 5);  // assimp said why
 }
 
+TEST(LoadMeshTest, TruncatedPlyHeaderIsAnErrorNotAHang) {
+  TempDir dir;
+  const std::string path = dir.File("truncated.ply");
+  WriteText(path, "ply\nformat ascii 1.0\nelement vertex 8\n");
+  EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
+}
+
 TEST(LoadMeshTest, UnknownFormatIsAnError) {
   TempDir dir;
   const std::string path = dir.File("box.xyz123");

@@ -1,0 +1,304 @@
+// The scene format: a complete small scene parses into the model; every kind of bad input is
+// one Error that names the file, line, key path and value.
+#include "glassbot/scenes/loader.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <numbers>
+
+#include "glassbot/error.hpp"
+#include "glassbot/scenes/mesh_io.hpp"
+#include "glassbot/scenes/primitives.hpp"
+#include "temp_dir.hpp"
+
+namespace glassbot::scenes {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using testing::TempDir;
+
+constexpr double kPi = std::numbers::pi;
+
+// A small but complete scene; the bad-input tests edit one line of it.
+constexpr const char* kScene = R"(description: a pane in a room
+materials:
+  - {name: tiles, texture: {kind: tiles, scale: 0.5, seed: 7}, specular: 0.3}
+  - name: glass
+    type: glass
+    tint: [0.9, 0.95, 1.0]
+    opacity: 0.2
+    ior: 1.5
+floor: {material: tiles, size: [8, 4]}
+walls:
+  - {from: [-1, 2], to: [7, 2], material: tiles, height: 2.4}
+objects:
+  - name: pane
+    shape: pane
+    width: 1.0
+    height: 1.2
+    pose: {xyz: [3, 0, 0.6], yaw: 90}
+    material: glass
+  - {name: ball, shape: sphere, radius: 0.2, pose: {xyz: [2, 1, 0.2]}, material: glass, physics: dynamic, mass: 1.5}
+lights:
+  - {type: point, position: [0, 0, 2.5], intensity: 0.8}
+robot:
+  start: {x: 0, y: 0, yaw: 0}
+  camera: {width: 320, height: 240, hfov: 60, pitch: 15}
+goal: {position: [6, 0], radius: 0.4}
+time_limit: 40
+)";
+
+// kScene with the first occurrence of `from` replaced by `to`
+std::string Edit(const std::string& from, const std::string& to) {
+  std::string text = kScene;
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+std::string ErrorOf(const std::string& text, const std::string& base_dir = ".") {
+  try {
+    ParseScene(text, "test.yaml", base_dir);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), Error::Kind::kBadInput);
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ParseSceneTest, CompleteSceneFillsTheModel) {
+  const Scene scene = ParseScene(kScene, "dir/small.yaml");
+  EXPECT_EQ(scene.name, "small");
+  EXPECT_EQ(scene.description, "a pane in a room");
+  ASSERT_EQ(scene.materials.size(), 2u);
+  EXPECT_FALSE(scene.materials[0].transparent);
+  EXPECT_EQ(scene.materials[0].opaque.texture.kind, TextureKind::kTiles);
+  EXPECT_EQ(scene.materials[0].opaque.texture.seed, 7u);
+  EXPECT_TRUE(scene.materials[1].transparent);
+  EXPECT_FLOAT_EQ(scene.materials[1].glass.opacity, 0.2f);
+
+  // floor and wall expand into structure objects, then the listed objects in order
+  ASSERT_EQ(scene.objects.size(), 4u);
+  const Object& floor = scene.objects[0];
+  EXPECT_EQ(floor.name, "floor");
+  EXPECT_EQ(floor.role, Role::kStructure);
+  const Eigen::AlignedBox3f floor_box = Bounds(*floor.mesh);
+  EXPECT_NEAR(floor.pose.xyz.z() + floor_box.max().z(), 0.0, 1e-6);  // top face at z = 0
+  const Object& wall = scene.objects[1];
+  EXPECT_EQ(wall.name, "wall0");
+  EXPECT_NEAR(wall.size.x(), 8.0, 1e-12);
+  EXPECT_NEAR(wall.pose.xyz.x(), 3.0, 1e-12);
+  EXPECT_NEAR(wall.pose.xyz.z(), 1.2, 1e-12);
+
+  const Object& pane = scene.objects[2];
+  EXPECT_EQ(pane.shape, Shape::kPane);
+  EXPECT_EQ(pane.role, Role::kObstacle);
+  EXPECT_TRUE(scene.IsTransparent(pane));
+  EXPECT_NEAR(pane.pose.yaw, kPi / 2, 1e-12);  // degrees in the file, radians in the model
+  EXPECT_TRUE(pane.size.isApprox(Eigen::Vector3d(0.012, 1.0, 1.2)));
+  EXPECT_TRUE(Bounds(*pane.mesh).sizes().isApprox(Eigen::Vector3f(0.012f, 1.0f, 1.2f)));
+
+  const Object& ball = scene.objects[3];
+  EXPECT_EQ(ball.physics, Physics::kDynamic);
+  EXPECT_DOUBLE_EQ(ball.mass_kg, 1.5);
+  for (const Object& o : scene.objects) ASSERT_TRUE(o.mesh) << o.name;
+
+  ASSERT_EQ(scene.lights.size(), 1u);
+  EXPECT_EQ(scene.lights[0].type, Light::Type::kPoint);
+  EXPECT_FLOAT_EQ(scene.lights[0].intensity, 0.8f);
+  EXPECT_DOUBLE_EQ(scene.goal.radius, 0.4);
+  EXPECT_DOUBLE_EQ(scene.time_limit_s, 40.0);
+  EXPECT_DOUBLE_EQ(scene.robot.camera.mount_pitch_deg, 15.0);
+}
+
+TEST(ParseSceneTest, DefaultsApplyWhenSectionsAreLeftOut) {
+  const Scene scene = ParseScene("materials: [{name: m}]\n", "tiny.yaml");
+  EXPECT_TRUE(scene.objects.empty());
+  ASSERT_EQ(scene.lights.size(), 1u);  // one default directional light
+  EXPECT_NEAR(scene.lights[0].direction.norm(), 1.0, 1e-12);
+  EXPECT_EQ(scene.robot.camera.width, 320);
+  EXPECT_DOUBLE_EQ(scene.robot.camera.rate_hz, 10.0);
+}
+
+TEST(ParseSceneTest, RoomShorthandBoundsTheRectangle) {
+  const Scene scene = ParseScene(
+      "materials: [{name: paint}]\nroom: {size: [6, 3], center: [2, 0], material: paint}\n",
+      "room.yaml");
+  ASSERT_EQ(scene.objects.size(), 4u);
+  for (const Object& wall : scene.objects) {
+    EXPECT_EQ(wall.role, Role::kStructure);
+    // every wall's inner face lies on the rectangle x in [-1, 5], y in [-1.5, 1.5]
+    const Eigen::Vector3d c = wall.pose.xyz;
+    const bool along_x = std::abs(std::sin(wall.pose.yaw)) < 0.5;
+    const double inner = along_x ? std::abs(c.y()) - wall.size.y() / 2
+                                 : std::abs(c.x() - 2.0) - wall.size.y() / 2;
+    EXPECT_NEAR(inner, along_x ? 1.5 : 3.0, 1e-9) << wall.name;
+  }
+}
+
+TEST(ParseSceneTest, MeshObjectsLoadOnceAndScale) {
+  TempDir dir;
+  WriteObj(dir.File("cube.obj"), MakeBox({1.0, 1.0, 1.0}));
+  const std::string text =
+      "materials: [{name: m}]\nobjects:\n"
+      "  - {name: a, mesh: cube.obj, scale: [1, 2, 3], material: m}\n"
+      "  - {name: b, mesh: cube.obj, scale: [1, 2, 3], material: m}\n"
+      "  - {name: c, mesh: cube.obj, scale: 0.5, material: m}\n";
+  const Scene scene = ParseScene(text, "meshes.yaml", dir.path().string());
+  ASSERT_EQ(scene.objects.size(), 3u);
+  EXPECT_EQ(scene.objects[0].shape, Shape::kMesh);
+  EXPECT_TRUE(scene.objects[0].size.isApprox(Eigen::Vector3d(1, 2, 3), 1e-6));
+  EXPECT_EQ(scene.objects[0].mesh, scene.objects[1].mesh);  // shared, loaded once
+  EXPECT_TRUE(scene.objects[2].size.isApprox(Eigen::Vector3d::Constant(0.5), 1e-6));
+}
+
+TEST(LoadSceneTest, ResolvesMeshesAgainstTheSceneFolder) {
+  TempDir dir;
+  std::filesystem::create_directories(dir.path() / "meshes");
+  WriteObj(dir.File("meshes/cube.obj"), MakeBox({1.0, 1.0, 1.0}));
+  std::ofstream(dir.File("s.yaml"))
+      << "materials: [{name: m}]\nobjects: [{name: a, mesh: meshes/cube.obj, material: m}]\n";
+  const Scene scene = LoadScene(dir.File("s.yaml"));
+  EXPECT_EQ(scene.name, "s");
+  EXPECT_EQ(scene.objects.at(0).mesh_file, dir.File("meshes/cube.obj"));
+}
+
+TEST(LoadSceneTest, MissingFileNamesIt) {
+  EXPECT_THAT(
+      [] {
+        try {
+          LoadScene("no/such/scene.yaml");
+        } catch (const Error& e) {
+          return std::string(e.what());
+        }
+        return std::string();
+      }(),
+      HasSubstr("no/such/scene.yaml"));
+}
+
+// --- bad input: each case names the file, the 1-based line, the key path and the value ---
+
+TEST(SceneErrorsTest, UnknownKeySuggestsTheClosest) {
+  EXPECT_THAT(ErrorOf(Edit("pose: {xyz: [3, 0, 0.6], yaw: 90}", "pose: {xyz: [3, 0, 0.6], yaww: 90}")),
+              AllOf(HasSubstr("test.yaml:17:"), HasSubstr("objects[0].pose.yaww"),
+                    HasSubstr("unknown key 'yaww'"), HasSubstr("did you mean 'yaw'?")));
+  EXPECT_THAT(ErrorOf(Edit("time_limit: 40", "time_limt: 40")),
+              AllOf(HasSubstr("test.yaml:26:1: time_limt"), HasSubstr("'time_limit'")));
+}
+
+TEST(SceneErrorsTest, WrongTypeNamesKeyAndValue) {
+  EXPECT_THAT(ErrorOf(Edit("width: 1.0", "width: wide")),
+              HasSubstr("test.yaml:15:12: objects[0].width: expected a number, got 'wide'"));
+  EXPECT_THAT(ErrorOf(Edit("size: [8, 4]", "size: 8")),
+              HasSubstr("test.yaml:9:"));
+  EXPECT_THAT(ErrorOf(Edit("size: [8, 4]", "size: 8")),
+              HasSubstr("floor.size: expected a list of 2 numbers, got '8'"));
+  EXPECT_THAT(ErrorOf(Edit("camera: {width: 320", "camera: {width: 320.5")),
+              HasSubstr("robot.camera.width: expected a whole number, got '320.5'"));
+}
+
+TEST(SceneErrorsTest, NonFiniteNumbersAreRejected) {
+  EXPECT_THAT(ErrorOf(Edit("yaw: 90", "yaw: .nan")),
+              AllOf(HasSubstr("test.yaml:17:"), HasSubstr("objects[0].pose.yaw"),
+                    HasSubstr("finite"), HasSubstr("'.nan'")));
+  EXPECT_THAT(ErrorOf(Edit("[3, 0, 0.6]", "[3, inf, 0.6]")),
+              AllOf(HasSubstr("objects[0].pose.xyz[1]"), HasSubstr("'inf'")));
+}
+
+TEST(SceneErrorsTest, NonPositiveSizesAreRejected) {
+  EXPECT_THAT(ErrorOf(Edit("height: 1.2", "height: -1.2")),
+              AllOf(HasSubstr("test.yaml:16:13:"), HasSubstr("objects[0].height: must be > 0"),
+                    HasSubstr("'-1.2'")));
+  EXPECT_THAT(ErrorOf(Edit("radius: 0.2", "radius: 0")),
+              AllOf(HasSubstr("test.yaml:19:"), HasSubstr("objects[1].radius: must be > 0")));
+  EXPECT_THAT(ErrorOf(Edit("size: [8, 4]", "size: [8, 0]")),
+              HasSubstr("floor.size[1]: must be > 0, got '0'"));
+}
+
+TEST(SceneErrorsTest, OutOfRangeValuesNameTheBound) {
+  EXPECT_THAT(ErrorOf(Edit("opacity: 0.2", "opacity: 1.2")),
+              AllOf(HasSubstr("test.yaml:7:"), HasSubstr("materials[1].opacity: must be in [0, 1]"),
+                    HasSubstr("'1.2'")));
+  EXPECT_THAT(ErrorOf(Edit("hfov: 60", "hfov: 180")),
+              HasSubstr("robot.camera.hfov: must be in (0, 180), got '180'"));
+  EXPECT_THAT(ErrorOf(Edit("ior: 1.5", "ior: 0.9")), HasSubstr("materials[1].ior"));
+}
+
+TEST(SceneErrorsTest, UnknownMaterialSuggestsOne) {
+  EXPECT_THAT(ErrorOf(Edit("material: glass", "material: glas")),
+              AllOf(HasSubstr("test.yaml:18:15: objects[0].material: unknown material"),
+                    HasSubstr("did you mean 'glass'?"), HasSubstr("'glas'")));
+}
+
+TEST(SceneErrorsTest, DuplicateNamesPointAtTheSecond) {
+  EXPECT_THAT(ErrorOf(Edit("{name: ball,", "{name: pane,")),
+              AllOf(HasSubstr("test.yaml:19:12: objects[1].name: duplicate object name 'pane'"),
+                    HasSubstr("first used on line 13")));
+  EXPECT_THAT(ErrorOf(Edit("- name: glass", "- name: tiles")),
+              AllOf(HasSubstr("materials[1].name: duplicate material name"), HasSubstr("'tiles'")));
+  // a shorthand wall's generated name counts too
+  EXPECT_THAT(ErrorOf(Edit("- name: pane", "- name: wall0")),
+              HasSubstr("duplicate object name 'wall0'"));
+}
+
+TEST(SceneErrorsTest, KeysOfAnotherShapeOrMaterialTypeAreRefused) {
+  EXPECT_THAT(ErrorOf(Edit("radius: 0.2,", "size: [1, 1, 1],")),
+              AllOf(HasSubstr("objects[1].size"), HasSubstr("shape sphere takes radius")));
+  EXPECT_THAT(ErrorOf(Edit("specular: 0.3", "opacity: 0.3")),
+              AllOf(HasSubstr("materials[0].opacity"), HasSubstr("type: glass")));
+  EXPECT_THAT(ErrorOf(Edit("physics: dynamic, mass: 1.5", "mass: 1.5")),
+              HasSubstr("objects[1].mass: 'mass' does not apply here"));
+  EXPECT_THAT(ErrorOf(Edit("physics: dynamic, mass: 1.5", "physics: dynamic")),
+              AllOf(HasSubstr("test.yaml:19:"), HasSubstr("objects[1]: missing required key 'mass'")));
+  EXPECT_THAT(ErrorOf(Edit("shape: pane", "shape: panes")),
+              AllOf(HasSubstr("objects[0].shape: expected one of"), HasSubstr("'pane'?"),
+                    HasSubstr("got 'panes'")));
+}
+
+TEST(SceneErrorsTest, MissingOrBrokenMeshNamesFileAndKey) {
+  TempDir dir;
+  std::ofstream(dir.File("broken.ply")) << "ply\nformat ascii 1.0\nelement vertex x\n";
+  const std::string missing = ErrorOf(
+      "materials: [{name: m}]\nobjects:\n  - name: a\n    mesh: meshes/nope.obj\n    material: m\n",
+      dir.path().string());
+  EXPECT_THAT(missing, AllOf(HasSubstr("test.yaml:4:11: objects[0].mesh"),
+                             HasSubstr("meshes/nope.obj: mesh file not found")));
+  const std::string broken =
+      ErrorOf("materials: [{name: m}]\nobjects:\n  - {name: a, mesh: broken.ply, material: m}\n",
+              dir.path().string());
+  EXPECT_THAT(broken, AllOf(HasSubstr("test.yaml:3:"), HasSubstr("objects[0].mesh"),
+                            HasSubstr("broken.ply: cannot read mesh")));
+}
+
+TEST(SceneErrorsTest, MalformedYamlGivesLineAndReason) {
+  EXPECT_THAT(ErrorOf(Edit("  - {name: ball,", "  - {name: ball,]")),
+              AllOf(HasSubstr("test.yaml:19:"), HasSubstr("malformed YAML")));
+  EXPECT_THAT(ErrorOf("materials:\n  - name: a\n   bad indent: 1\n"),
+              AllOf(HasSubstr("test.yaml:3:"), HasSubstr("malformed YAML")));
+  EXPECT_THAT(ErrorOf(""), HasSubstr("test.yaml:1:1: the scene file is empty"));
+  EXPECT_THAT(ErrorOf("- just\n- a list\n"), HasSubstr("expected a mapping"));
+}
+
+TEST(SceneErrorsTest, RepeatedKeyIsAnError) {
+  EXPECT_THAT(ErrorOf(Edit("time_limit: 40", "time_limit: 40\ntime_limit: 50")),
+              AllOf(HasSubstr("test.yaml:27:1: time_limit"), HasSubstr("given twice")));
+}
+
+TEST(SceneErrorsTest, ShorthandMistakes) {
+  EXPECT_THAT(ErrorOf(Edit("to: [7, 2]", "to: [-1, 2]")),
+              AllOf(HasSubstr("walls[0].to: a wall must have length"), HasSubstr("test.yaml:11:")));
+  EXPECT_THAT(ErrorOf(Edit("height: 2.4", "height: 2.4, bottom: 3")),
+              HasSubstr("walls[0].bottom: must be below the wall's height"));
+}
+
+TEST(SceneErrorsTest, ImageTextureNeedsAnExistingFile) {
+  EXPECT_THAT(ErrorOf(Edit("kind: tiles", "kind: image, image: posters/missing.png")),
+              AllOf(HasSubstr("materials[0].texture.image: image file not found"),
+                    HasSubstr("posters/missing.png")));
+}
+
+}  // namespace
+}  // namespace glassbot::scenes
