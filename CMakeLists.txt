@@ -18,6 +18,7 @@ include(cmake/GlassbotTargets.cmake)
 
 add_subdirectory(detector)
 add_subdirectory(scenes)
+add_subdirectory(render)
 add_subdirectory(cli)
 
 if(GLASSBOT_BUILD_TESTS)

@@ -1,0 +1,94 @@
+// The off-screen glass renderer: OSMesa (OpenGL 4.5 core, llvmpipe) draws a scene from a camera
+// pose into colour, instance and depth targets and reads them back with per-pixel ground truth.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <span>
+
+#include "glassbot/render/camera.hpp"
+#include "glassbot/scenes/scene.hpp"
+
+namespace glassbot::render {
+
+// Ground-truth class of a pixel.
+enum Label : std::uint8_t {
+  kLabelBackground = 0,   // nothing, or structure (floor, walls, ceiling)
+  kLabelOpaque = 1,       // an opaque obstacle
+  kLabelTransparent = 2,  // a glass surface lies in front of the opaque depth
+};
+
+// Wall-clock cost of one Render call (ms). With Options::sync_passes off, llvmpipe executes the
+// passes lazily, so most of their cost shows up in readback_ms; total_ms is exact either way.
+struct FrameTiming {
+  double opaque_ms = 0, glass_ms = 0, readback_ms = 0, total_ms = 0;
+};
+
+struct Frame {
+  cv::Mat bgr;           // CV_8UC3, sRGB-encoded
+  cv::Mat labels;        // CV_8UC1, Label: transparent wherever a glass surface is in front of the opaque depth
+  cv::Mat instance;      // CV_16UC1: 0 = none, else 1 + index into Scene::objects (front-most glass for
+                         // transparent pixels, the opaque object otherwise; structure gets its index too)
+  cv::Mat depth;         // CV_32FC1 metres, z along the optical axis, first surface (glass included); 0 = nothing
+  cv::Mat depth_opaque;  // CV_32FC1 metres, first opaque surface (behind any glass); 0 = nothing
+  FrameTiming timing;
+};
+
+// How the renderer draws glass and which sensor effects it adds. The sensor model is off by
+// default (clean pixels that match the ground truth exactly); Webcam() turns on a mild one.
+struct Options {
+  double near_m = 0.02;               // near clip plane (m), > 0: smaller sees closer, coarser depth buffer
+  double far_m = 100.0;               // far clip plane (m), > near_m
+  float refraction_alpha = 0.85f;     // blend weight of the refracted glass composite over the straight-through
+                                      // image, [0, 1]: 1 = pure refraction, lower leaves a faint double image
+  float highlight_gain = 6.0f;        // multiplier of glass specular highlights, [0, 100]: high saturates to white
+  float ripple = 0.2f;                // waviness of the refraction offset, share of refraction_px, [0, 1]
+  int texture_size_px = 256;          // pixels per texture repeat, [8, 2048]: more = sharper, more memory
+  bool sync_passes = false;           // glFinish after each pass so FrameTiming splits exactly (slower)
+  // sensor model, applied to bgr after readback (the ground truth is untouched)
+  double noise_sigma = 0.0;           // std dev of additive gaussian noise in 8-bit levels, [0, 50]
+  double blur_sigma_px = 0.0;         // gaussian optics blur (pixels of the output), [0, 10]
+  double vignetting = 0.0;            // brightness lost in the image corners, [0, 0.9]
+  int jpeg_quality = 0;               // JPEG round trip at this quality [1, 100]; 0 = off
+
+  // A mild webcam: noise 2 levels, blur 0.5 px, 25 % vignetting, no JPEG.
+  static Options Webcam();
+  // Throws Error naming the field and its bound.
+  void Validate() const;
+};
+
+// Point lights fall off as intensity / (1 + (d / kPointLightRange_m)^2).
+inline constexpr double kPointLightRange_m = 3.0;
+// At most this many of the scene's lights are used (the first ones).
+inline constexpr int kMaxLights = 8;
+
+class Renderer {
+ public:
+  // Uploads the scene's meshes and textures. The scene must outlive the renderer. One OSMesa
+  // context per renderer; a renderer is used from one thread at a time, several renderers may run
+  // in different threads. Throws Error(kInternal) if no GL context can be made, Error (bad
+  // input) if an object has no mesh or a material index is out of range.
+  explicit Renderer(const scenes::Scene& scene, Options options = {});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Renders the scene from camera pose X_WC (OpenCV camera frame). `X_WO` optionally overrides the pose of
+  // every scene object (one per Scene::objects, e.g. dynamic bodies moved by physics); empty = as loaded.
+  // `seed` drives the sensor noise only. The returned frame's buffers are reused: valid until
+  // the next Render call (clone to keep). Throws Error on a bad camera or X_WO size, Error(kInternal)
+  // on a GL error.
+  const Frame& Render(const CameraModel& camera, const Eigen::Isometry3d& X_WC,
+                      std::span<const Eigen::Isometry3d> X_WO = {}, std::uint64_t seed = 0);
+
+  // The GL version string of the context (e.g. "4.5 (Core Profile) Mesa 22.3.6").
+  std::string GlVersion() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace glassbot::render

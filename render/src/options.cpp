@@ -1,0 +1,47 @@
+// Renderer options: the mild webcam preset and the bounds every field is checked against.
+#include <cmath>
+#include <sstream>
+
+#include "glassbot/error.hpp"
+#include "glassbot/render/renderer.hpp"
+
+namespace glassbot::render {
+namespace {
+
+void CheckRange(const char* field, double value, double lo, double hi) {
+  if (!(value >= lo && value <= hi)) {
+    std::ostringstream out;
+    out << "render options: " << field << " = " << value << " must be in [" << lo << ", " << hi
+        << "]";
+    throw Error(out.str());
+  }
+}
+
+}  // namespace
+
+Options Options::Webcam() {
+  Options options;
+  options.noise_sigma = 2.0;
+  options.blur_sigma_px = 0.5;
+  options.vignetting = 0.25;
+  return options;
+}
+
+void Options::Validate() const {
+  if (!(near_m > 0.0) || !std::isfinite(near_m)) CheckRange("near_m", near_m, 1e-6, 1e6);
+  if (!(far_m > near_m) || !std::isfinite(far_m)) {
+    std::ostringstream out;
+    out << "render options: far_m = " << far_m << " must be finite and > near_m = " << near_m;
+    throw Error(out.str());
+  }
+  CheckRange("refraction_alpha", refraction_alpha, 0.0, 1.0);
+  CheckRange("highlight_gain", highlight_gain, 0.0, 100.0);
+  CheckRange("ripple", ripple, 0.0, 1.0);
+  CheckRange("texture_size_px", texture_size_px, 8, 2048);
+  CheckRange("noise_sigma", noise_sigma, 0.0, 50.0);
+  CheckRange("blur_sigma_px", blur_sigma_px, 0.0, 10.0);
+  CheckRange("vignetting", vignetting, 0.0, 0.9);
+  if (jpeg_quality != 0) CheckRange("jpeg_quality", jpeg_quality, 1, 100);
+}
+
+}  // namespace glassbot::render

@@ -1,0 +1,480 @@
+// The renderer: scene upload (one vertex/index buffer, one texture per material), the opaque
+// and glass passes into reusable framebuffers, and readback into reusable cv::Mat buffers.
+#include "glassbot/render/renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <opencv2/imgproc.hpp>
+#include <string>
+#include <vector>
+
+#include "gl.hpp"
+#include "glassbot/error.hpp"
+#include "sensor.hpp"
+#include "shaders.hpp"
+#include "texture_tiles.hpp"
+
+namespace glassbot::render {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+using namespace internal;  // uniform locations
+
+double Ms(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+// Projection of the OpenCV pinhole camera into GL clip space. Window row v is image row v, so
+// glReadPixels (which starts at window row 0) returns the image top row first: no flip needed.
+Eigen::Matrix4d Projection(const CameraModel& c, double near_m, double far_m) {
+  Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
+  // pixel centre (u, v) is window coordinate (u + 0.5, v + 0.5)
+  P(0, 0) = 2.0 * c.fx / c.width;
+  P(0, 2) = 2.0 * (c.cx + 0.5) / c.width - 1.0;
+  P(1, 1) = 2.0 * c.fy / c.height;
+  P(1, 2) = 2.0 * (c.cy + 0.5) / c.height - 1.0;
+  P(2, 2) = (far_m + near_m) / (far_m - near_m);
+  P(2, 3) = -2.0 * far_m * near_m / (far_m - near_m);
+  P(3, 2) = 1.0;
+  return P;
+}
+
+struct DrawRange {
+  GLint base_vertex = 0;
+  GLsizei first_index = 0, index_count = 0;
+  Eigen::Vector3d centre_O = Eigen::Vector3d::Zero();  // bounding-box centre, for sorting glass
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  const scenes::Scene& scene;
+  Options options;
+  internal::GlContext context;
+  internal::SensorModel sensor;
+
+  GLuint plain_program = 0, textured_program = 0, glass_program = 0;
+  GLuint vao = 0, vbo = 0, ibo = 0;
+  std::vector<DrawRange> ranges;        // per object
+  std::vector<GLuint> material_textures;  // 0 for untextured materials
+  std::vector<std::uint8_t> label_of_instance;  // instance value -> Label
+  std::vector<int> opaque_objects, glass_objects;
+
+  // size-dependent targets, rebuilt only when the camera size changes
+  int width = 0, height = 0;
+  GLuint color_tex = 0, background_tex = 0, instance_tex = 0, depth_tex = 0,
+         depth_opaque_tex = 0, depth_rb = 0, opaque_fbo = 0, glass_fbo = 0, readback_fbo = 0;
+
+  Frame frame;
+  cv::Mat rgba;                     // readback scratch
+  std::vector<bool> closed;         // per object: a closed primitive whose back faces can be culled
+  std::vector<int> opaque_order, glass_order;  // per-frame draw orders
+  std::vector<double> distance;                // per-frame sort keys, per object
+  std::vector<Eigen::Isometry3d> poses;  // per-frame X_WO
+
+  Impl(const scenes::Scene& s, const Options& o) : scene(s), options(o), sensor(o) {}
+  ~Impl();
+  void Upload();
+  void Resize(int w, int h);
+  void SetCameraUniforms(GLuint program, const Eigen::Matrix4d& P_CW,
+                         const Eigen::Isometry3d& X_CW, const Eigen::Vector3d& eye_W);
+  GLuint ProgramOf(int object) const;
+  // `order` = `objects` sorted by distance of their box centres from the eye; obstacles before
+  // structure when front to back
+  void SortByDistance(const std::vector<int>& objects, std::vector<int>& order,
+                      const Eigen::Vector3d& eye_W, bool front_to_back);
+  void Draw(int object);
+};
+
+Renderer::Impl::~Impl() {
+  context.MakeCurrent();
+  glDeleteFramebuffers(1, &opaque_fbo);
+  glDeleteFramebuffers(1, &glass_fbo);
+  glDeleteFramebuffers(1, &readback_fbo);
+  const GLuint textures[] = {color_tex, background_tex, instance_tex, depth_tex, depth_opaque_tex};
+  glDeleteTextures(5, textures);
+  glDeleteRenderbuffers(1, &depth_rb);
+  glDeleteTextures(static_cast<GLsizei>(material_textures.size()), material_textures.data());
+  glDeleteBuffers(1, &vbo);
+  glDeleteBuffers(1, &ibo);
+  glDeleteVertexArrays(1, &vao);
+  for (GLuint program : {plain_program, textured_program, glass_program}) glDeleteProgram(program);
+}
+
+void Renderer::Impl::Upload() {
+  const std::string vertex = VertexShader();
+  plain_program = BuildProgram(
+      "opaque", vertex.c_str(),
+      OpaqueFragmentShader(scene, false, kPointLightRange_m, kMaxLights).c_str());
+  textured_program = BuildProgram(
+      "textured", vertex.c_str(),
+      OpaqueFragmentShader(scene, true, kPointLightRange_m, kMaxLights).c_str());
+  glass_program = BuildProgram("glass", vertex.c_str(),
+                               GlassFragmentShader(scene, kPointLightRange_m, kMaxLights).c_str());
+
+  // meshes: one interleaved buffer (position, normal, uv), shared meshes uploaded once
+  std::vector<float> vertices;
+  std::vector<std::uint32_t> indices;
+  std::map<const scenes::Mesh*, DrawRange> uploaded;
+  label_of_instance.assign(scene.objects.size() + 1, kLabelBackground);
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const scenes::Object& object = scene.objects[i];
+    if (object.material < 0 || object.material >= static_cast<int>(scene.materials.size()))
+      throw Error("render: object '" + object.name + "' has material index " +
+                  std::to_string(object.material) + " but the scene has " +
+                  std::to_string(scene.materials.size()) + " materials");
+    if (!object.mesh) throw Error("render: object '" + object.name + "' has no mesh");
+    const scenes::Mesh& mesh = *object.mesh;
+    if (mesh.normals.size() != mesh.positions.size() || mesh.uvs.size() != mesh.positions.size() ||
+        mesh.indices.size() % 3 != 0)
+      throw Error("render: mesh of object '" + object.name +
+                  "' needs one normal and uv per position and three indices per triangle");
+    for (std::uint32_t index : mesh.indices)
+      if (index >= mesh.positions.size())
+        throw Error("render: mesh of object '" + object.name + "' has index " +
+                    std::to_string(index) + " past its " + std::to_string(mesh.positions.size()) +
+                    " positions");
+    auto [it, inserted] = uploaded.try_emplace(&mesh);
+    if (inserted) {
+      DrawRange& range = it->second;
+      range.base_vertex = static_cast<GLint>(vertices.size() / 8);
+      range.first_index = static_cast<GLsizei>(indices.size());
+      range.index_count = static_cast<GLsizei>(mesh.indices.size());
+      Eigen::AlignedBox3f box;
+      for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+        const auto& p = mesh.positions[v];
+        const auto& n = mesh.normals[v];
+        const auto& uv = mesh.uvs[v];
+        vertices.insert(vertices.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), uv.x(), uv.y()});
+        box.extend(p);
+      }
+      if (!box.isEmpty()) range.centre_O = box.center().cast<double>();
+      indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
+    }
+    ranges.push_back(it->second);
+    // mesh files may wind inconsistently and a plane has one side: draw both faces of those
+    closed.push_back(object.shape != scenes::Shape::kMesh && object.shape != scenes::Shape::kPlane);
+    const bool glass = scene.IsTransparent(object);
+    (glass ? glass_objects : opaque_objects).push_back(static_cast<int>(i));
+    label_of_instance[i + 1] = glass                                    ? kLabelTransparent
+                               : object.role == scenes::Role::kObstacle ? kLabelOpaque
+                                                                        : kLabelBackground;
+  }
+  // classic bind-to-edit calls: libOSMesa exports GL <= 4.3 entry points, not the 4.5 DSA ones
+  glGenVertexArrays(1, &vao);
+  glGenBuffers(1, &vbo);
+  glGenBuffers(1, &ibo);
+  glBindVertexArray(vao);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(float), vertices.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * sizeof(std::uint32_t), indices.data(),
+               GL_STATIC_DRAW);
+  const GLint sizes[] = {3, 3, 2};
+  for (GLuint a = 0, offset = 0; a < 3; offset += sizes[a], ++a) {
+    glEnableVertexAttribArray(a);
+    glVertexAttribPointer(a, sizes[a], GL_FLOAT, GL_FALSE, 8 * sizeof(float),
+                          reinterpret_cast<const void*>(offset * sizeof(float)));
+  }
+  glBindVertexArray(0);
+
+  // one mipmapped, repeating texture per textured material (gamma-2 decoded in the shader)
+  material_textures.assign(scene.materials.size(), 0);
+  for (std::size_t m = 0; m < scene.materials.size(); ++m) {
+    if (scene.materials[m].transparent ||
+        scene.materials[m].opaque.texture.kind == scenes::TextureKind::kNone)
+      continue;
+    const cv::Mat tile = TextureTile(scene.materials[m], options.texture_size_px);
+    GLuint& tex = material_textures[m];
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    const int levels = 1 + static_cast<int>(std::log2(std::max(tile.cols, tile.rows)));
+    glTexStorage2D(GL_TEXTURE_2D, levels, GL_RGB8, tile.cols, tile.rows);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, static_cast<GLint>(tile.step / tile.elemSize()));
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, tile.cols, tile.rows, GL_BGR, GL_UNSIGNED_BYTE,
+                    tile.data);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  }
+  CheckGl("scene upload");
+}
+
+void Renderer::Impl::Resize(int w, int h) {
+  if (w == width && h == height) return;
+  glDeleteFramebuffers(1, &opaque_fbo);
+  glDeleteFramebuffers(1, &glass_fbo);
+  glDeleteFramebuffers(1, &readback_fbo);
+  const GLuint old[] = {color_tex, background_tex, instance_tex, depth_tex, depth_opaque_tex};
+  glDeleteTextures(5, old);
+  glDeleteRenderbuffers(1, &depth_rb);
+  width = w;
+  height = h;
+
+  const auto make_target = [&](GLenum format, GLint filter) {
+    GLuint tex = 0;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glTexStorage2D(GL_TEXTURE_2D, 1, format, w, h);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return tex;
+  };
+  color_tex = make_target(GL_RGBA8, GL_LINEAR);
+  background_tex = make_target(GL_RGBA8, GL_LINEAR);
+  instance_tex = make_target(GL_R16UI, GL_NEAREST);
+  depth_tex = make_target(GL_R32F, GL_NEAREST);
+  depth_opaque_tex = make_target(GL_R32F, GL_NEAREST);
+  glGenRenderbuffers(1, &depth_rb);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_rb);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+
+  // both passes write colour, instance and first-surface depth; depth_opaque is copied from
+  // depth between the passes (cheaper than a fourth output on every opaque fragment)
+  const GLuint targets[] = {color_tex, instance_tex, depth_tex, depth_opaque_tex};
+  const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
+                            GL_COLOR_ATTACHMENT3};
+  const auto make_fbo = [&](int attachments) {
+    GLuint fbo = 0;
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    for (int i = 0; i < attachments; ++i)
+      glFramebufferTexture2D(GL_FRAMEBUFFER, buffers[i], GL_TEXTURE_2D, targets[i], 0);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb);
+    glDrawBuffers(attachments, buffers);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw Error("render: framebuffer incomplete at " + std::to_string(w) + "x" +
+                      std::to_string(h),
+                  Error::Kind::kInternal);
+    return fbo;
+  };
+  opaque_fbo = make_fbo(3);
+  glass_fbo = make_fbo(3);
+  glGenFramebuffers(1, &readback_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, readback_fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, depth_opaque_tex, 0);
+
+  frame.bgr.create(h, w, CV_8UC3);
+  frame.labels.create(h, w, CV_8UC1);
+  frame.instance.create(h, w, CV_16UC1);
+  frame.depth.create(h, w, CV_32FC1);
+  frame.depth_opaque.create(h, w, CV_32FC1);
+  rgba.create(h, w, CV_8UC4);
+  CheckGl("framebuffer setup");
+}
+
+void Renderer::Impl::SetCameraUniforms(GLuint program, const Eigen::Matrix4d& P_CW,
+                                       const Eigen::Isometry3d& X_CW,
+                                       const Eigen::Vector3d& eye_W) {
+  const Eigen::Matrix4f P = P_CW.cast<float>();
+  const Eigen::Vector4f z_row = X_CW.matrix().row(2).transpose().cast<float>();
+  const Eigen::Vector3f eye = eye_W.cast<float>();
+  glProgramUniformMatrix4fv(program, kLocPCW, 1, GL_FALSE, P.data());
+  glProgramUniform4fv(program, kLocZRow, 1, z_row.data());
+  glProgramUniform3fv(program, kLocEye, 1, eye.data());
+}
+
+void Renderer::Impl::SortByDistance(const std::vector<int>& objects, std::vector<int>& order,
+                                    const Eigen::Vector3d& eye_W, bool front_to_back) {
+  order = objects;
+  distance.resize(scene.objects.size());
+  for (int object : order) {
+    distance[object] = (poses[object] * ranges[object].centre_O - eye_W).norm();
+    if (front_to_back && scene.objects[object].role == scenes::Role::kStructure)
+      distance[object] += 1e6;
+  }
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    if (distance[a] != distance[b])
+      return front_to_back ? distance[a] < distance[b] : distance[a] > distance[b];
+    return a < b;
+  });
+}
+
+GLuint Renderer::Impl::ProgramOf(int object) const {
+  const scenes::Object& o = scene.objects[object];
+  if (scene.IsTransparent(o)) return glass_program;
+  return material_textures[o.material] != 0 ? textured_program : plain_program;
+}
+
+void Renderer::Impl::Draw(int object) {
+  const Eigen::Matrix4f X_WO = poses[object].matrix().cast<float>();
+  const DrawRange& range = ranges[object];
+  const GLuint program = ProgramOf(object);
+  glProgramUniformMatrix4fv(program, kLocXWO, 1, GL_FALSE, X_WO.data());
+  glProgramUniform1ui(program, kLocInstance, static_cast<GLuint>(object + 1));
+  glDrawElementsBaseVertex(GL_TRIANGLES, range.index_count, GL_UNSIGNED_INT,
+                           reinterpret_cast<const void*>(range.first_index * sizeof(std::uint32_t)),
+                           range.base_vertex);
+}
+
+Renderer::Renderer(const scenes::Scene& scene, Options options) {
+  options.Validate();
+  if (scene.objects.size() >= 65535)
+    throw Error("render: scene has " + std::to_string(scene.objects.size()) +
+                " objects; instance ids allow at most 65534");
+  impl_ = std::make_unique<Impl>(scene, options);
+  impl_->Upload();
+}
+
+Renderer::~Renderer() = default;
+
+std::string Renderer::GlVersion() const { return impl_->context.version(); }
+
+const Frame& Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d& X_WC,
+                              std::span<const Eigen::Isometry3d> X_WO, std::uint64_t seed) {
+  Impl& r = *impl_;
+  const scenes::Scene& scene = r.scene;
+  camera.Validate();
+  if (!X_WO.empty() && X_WO.size() != scene.objects.size())
+    throw Error("render: X_WO has " + std::to_string(X_WO.size()) + " poses but the scene has " +
+                std::to_string(scene.objects.size()) + " objects");
+  if (!X_WC.matrix().allFinite()) throw Error("render: camera pose X_WC is not finite");
+  const Clock::time_point t0 = Clock::now();
+  r.context.MakeCurrent();
+  r.Resize(camera.width, camera.height);
+
+  r.poses.resize(scene.objects.size());
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    r.poses[i] = X_WO.empty() ? scene.objects[i].pose.ToIsometry() : X_WO[i];
+  const Eigen::Isometry3d X_CW = X_WC.inverse();
+  const Eigen::Matrix4d P_CW =
+      Projection(camera, r.options.near_m, r.options.far_m) * X_CW.matrix();
+  const Eigen::Vector3d eye_W = X_WC.translation();
+
+  // opaque pass
+  glViewport(0, 0, camera.width, camera.height);
+  glBindVertexArray(r.vao);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  glBindFramebuffer(GL_FRAMEBUFFER, r.opaque_fbo);
+  const Eigen::Vector4f sky(std::sqrt(scene.sky.x()), std::sqrt(scene.sky.y()),
+                            std::sqrt(scene.sky.z()), 1.0f);  // gamma-2 encoded
+  const GLuint no_instance[4] = {0, 0, 0, 0};
+  const GLfloat no_depth[4] = {0, 0, 0, 0};
+  glClearBufferfv(GL_COLOR, 0, sky.data());
+  glClearBufferuiv(GL_COLOR, 1, no_instance);
+  glClearBufferfv(GL_COLOR, 2, no_depth);
+  glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
+  for (GLuint program : {r.plain_program, r.textured_program}) {
+    r.SetCameraUniforms(program, P_CW, X_CW, eye_W);
+    glProgramUniform1i(program, kLocTexture, 0);
+  }
+  glActiveTexture(GL_TEXTURE0);
+  // obstacles before structure and near before far, so the depth test rejects hidden pixels
+  // before they are shaded; closed primitives drop their back faces
+  r.SortByDistance(r.opaque_objects, r.opaque_order, eye_W, /*front_to_back=*/true);
+  glFrontFace(GL_CW);  // the image-down projection mirrors the winding
+  glCullFace(GL_BACK);
+  GLuint bound_program = 0;
+  int bound_material = -1;
+  bool culling = false;
+  for (int object : r.opaque_order) {
+    const GLuint program = r.ProgramOf(object);
+    if (program != bound_program) {
+      glUseProgram(program);
+      bound_program = program;
+      bound_material = -1;
+    }
+    const int m = scene.objects[object].material;
+    if (m != bound_material) {
+      const scenes::OpaqueMaterial& mat = scene.materials[m].opaque;
+      glBindTexture(GL_TEXTURE_2D, r.material_textures[m]);
+      glProgramUniform3fv(program, kLocAlbedo, 1, mat.color.data());
+      glProgramUniform1f(program, kLocUvScale,
+                         static_cast<float>(1.0 / std::max(1e-6, mat.texture.scale_m)));
+      glProgramUniform2f(program, kLocSpecular, mat.specular, mat.shininess);
+      bound_material = m;
+    }
+    if (r.closed[object] != culling) {
+      culling = r.closed[object];
+      culling ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
+    }
+    r.Draw(object);
+  }
+  if (r.options.sync_passes) glFinish();
+  const Clock::time_point t1 = Clock::now();
+
+  // glass pass, back to front, over a copy of the opaque image that it refracts
+  if (!r.glass_objects.empty()) {
+    glCopyImageSubData(r.color_tex, GL_TEXTURE_2D, 0, 0, 0, 0, r.background_tex, GL_TEXTURE_2D, 0,
+                       0, 0, 0, camera.width, camera.height, 1);
+    glCopyImageSubData(r.depth_tex, GL_TEXTURE_2D, 0, 0, 0, 0, r.depth_opaque_tex, GL_TEXTURE_2D,
+                       0, 0, 0, 0, camera.width, camera.height, 1);
+    r.SortByDistance(r.glass_objects, r.glass_order, eye_W, /*front_to_back=*/false);
+    glBindFramebuffer(GL_FRAMEBUFFER, r.glass_fbo);
+    glEnablei(GL_BLEND, 0);
+    glBlendFunci(0, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    // glass writes depth so the instance and first-surface depth hold the nearest glass; back
+    // faces are dropped so a closed glass body blends its front surface once
+    glEnable(GL_CULL_FACE);
+    glUseProgram(r.glass_program);
+    const GLuint p = r.glass_program;
+    r.SetCameraUniforms(p, P_CW, X_CW, eye_W);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, r.depth_opaque_tex);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, r.background_tex);
+    glProgramUniform1i(p, kLocBackground, 0);
+    glProgramUniform1i(p, kLocDepthOpaque, 1);
+    const Eigen::Matrix3f R_CW = X_CW.linear().cast<float>();
+    glProgramUniformMatrix3fv(p, kLocRCW, 1, GL_FALSE, R_CW.data());
+    glProgramUniform2f(p, kLocInvSize, 1.0f / camera.width, 1.0f / camera.height);
+    glProgramUniform2f(p, kLocBlend, r.options.refraction_alpha, r.options.ripple);
+    const float px_scale = camera.width / 640.0f;  // material pixel sizes are given at 640 px
+    for (int object : r.glass_order) {
+      const scenes::GlassMaterial& g = scene.MaterialOf(scene.objects[object]).glass;
+      const float f0 = ((g.ior - 1.0f) / (g.ior + 1.0f)) * ((g.ior - 1.0f) / (g.ior + 1.0f));
+      glProgramUniform3fv(p, kLocTint, 1, g.tint.data());
+      glProgramUniform4f(p, kLocGlass, g.opacity, f0, g.refraction_px * px_scale,
+                         g.blur_px * px_scale);
+      glProgramUniform2f(p, kLocHighlight, g.specular * r.options.highlight_gain, g.shininess);
+      r.Draw(object);
+    }
+    glDisablei(GL_BLEND, 0);
+    glDisable(GL_CULL_FACE);
+    if (r.options.sync_passes) glFinish();
+  }
+  const Clock::time_point t2 = Clock::now();
+
+  // readback: straight into the frame's buffers (image row 0 is window row 0)
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, r.opaque_fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, camera.width, camera.height, GL_RGBA, GL_UNSIGNED_BYTE, r.rgba.data);
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glReadPixels(0, 0, camera.width, camera.height, GL_RED_INTEGER, GL_UNSIGNED_SHORT,
+               r.frame.instance.data);
+  glReadBuffer(GL_COLOR_ATTACHMENT2);
+  glReadPixels(0, 0, camera.width, camera.height, GL_RED, GL_FLOAT, r.frame.depth.data);
+  if (r.glass_objects.empty()) {
+    r.frame.depth.copyTo(r.frame.depth_opaque);
+  } else {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, r.readback_fbo);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, camera.width, camera.height, GL_RED, GL_FLOAT, r.frame.depth_opaque.data);
+  }
+  CheckGl("render");
+  cv::cvtColor(r.rgba, r.frame.bgr, cv::COLOR_RGBA2BGR);
+  const std::uint16_t* instance = r.frame.instance.ptr<std::uint16_t>();
+  std::uint8_t* labels = r.frame.labels.ptr<std::uint8_t>();
+  for (std::size_t i = 0, n = r.frame.labels.total(); i < n; ++i)
+    labels[i] = r.label_of_instance[instance[i]];
+  r.sensor.Apply(r.frame.bgr, seed);
+  const Clock::time_point t3 = Clock::now();
+  r.frame.timing = {Ms(t0, t1), Ms(t1, t2), Ms(t2, t3), Ms(t0, t3)};
+  return r.frame;
+}
+
+}  // namespace glassbot::render
