@@ -1,7 +1,10 @@
 # The `glassbot` executable and its subcommands (one file each).
 add_executable(glassbot
   src/main.cpp
-  src/cmd_version.cpp)
+  src/cmd_version.cpp
+  src/cmd_detect.cpp
+  src/cmd_train.cpp
+  src/cmd_eval.cpp)
 target_compile_options(glassbot PRIVATE ${GLASSBOT_WARNINGS})
 target_compile_definitions(glassbot PRIVATE GLASSBOT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(glassbot PRIVATE

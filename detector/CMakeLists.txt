@@ -7,6 +7,25 @@ target_include_directories(glassbot_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/i
 # glassbot::detector: the collective-reward based detector of semi-transparent objects.
 glassbot_add_library(detector
   SOURCES
+    src/analysis.cpp
+    src/clustering.cpp
+    src/collective.cpp
+    src/dataset.cpp
     src/detection.cpp
+    src/detector.cpp
+    src/ensemble.cpp
+    src/evaluation.cpp
+    src/features.cpp
+    src/fitness.cpp
+    src/nodes.cpp
+    src/options.cpp
+    src/overlay.cpp
+    src/regions.cpp
+    src/reward_model.cpp
+    src/rewards.cpp
+    src/selection.cpp
+    src/training.cpp
   PUBLIC_DEPS glassbot::base ${OpenCV_LIBS} Eigen3::Eigen
-  PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
+target_compile_definitions(glassbot_detector PRIVATE
+  GLASSBOT_DETECTOR_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")

@@ -8,5 +8,8 @@ namespace glassbot::cli {
 // Each Add* function adds one subcommand with its flags and the callback that runs it.
 // Callbacks throw glassbot::Error on bad input; main() turns that into exit code 2.
 void AddVersionCommand(CLI::App& app);
+void AddDetectCommand(CLI::App& app);
+void AddTrainCommand(CLI::App& app);
+void AddEvalCommand(CLI::App& app);
 
 }  // namespace glassbot::cli

@@ -11,6 +11,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Print help for every subcommand");
   glassbot::cli::AddVersionCommand(app);
+  glassbot::cli::AddDetectCommand(app);
+  glassbot::cli::AddTrainCommand(app);
+  glassbot::cli::AddEvalCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,40 @@
+// Offline training of a reward model (paper III-A and III-C): the eq. (1) tables for Cr, Cb and
+// saturation from one part of a labelled data set; the hand-set parameters (small search) and
+// the ensemble (weights and threshold) on the held-out validation part.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "glassbot/detector/options.hpp"
+#include "glassbot/detector/reward_model.hpp"
+
+namespace glassbot::detector {
+
+struct TrainOptions {
+  Options detector;                  // the detector whose connections are collected (fast mode)
+  double validation_fraction = 0.3;  // share of images held out for the search and the ensemble, (0, 1)
+  int table_bins = 32;               // bins per eq. (1) table, [2, 4096]; more = finer but noisier
+  double chroma_range = 48.0;        // |dCr|, |dCb| tabulated over [0, this), 8-bit units, > 0
+  double saturation_range = 96.0;    // S_e - S_i tabulated over [-this, this), > 0
+  double table_pseudo_count = 5.0;   // Laplace smoothing per bin, >= 0; keeps empty bins at 0.5
+  bool search_hand_set = true;       // pick the hand-set parameters by AUC on validation data
+  int max_validation_images = 80;    // cap on images used for the search and the fit, >= 1
+  void Validate() const;             // throws Error naming the field
+};
+
+struct TrainReport {
+  int train_images = 0, validation_images = 0;
+  long train_connections = 0;        // connections histogrammed for eq. (1)
+  long validation_nodes = 0;
+  double validation_node_f1 = 0.0;   // of the fitted ensemble at its threshold
+  std::array<double, kFeatureCount> auc{};  // validation AUC of each collective reward
+};
+
+// Trains on the data set at DIR. Images are split into train and validation parts by a
+// shuffle with `seed`. Throws Error for a bad data set or one without glass.
+RewardModel Train(const std::string& dataset_dir, const TrainOptions& options, std::uint64_t seed,
+                  TrainReport* report = nullptr);
+
+}  // namespace glassbot::detector

@@ -1,0 +1,63 @@
+// Per-frame analysis (features, nodes, clusters) and per-region selection of connections.
+#include "analysis.hpp"
+
+#include <chrono>
+
+#include "fitness.hpp"
+#include "regions.hpp"
+
+namespace glassbot::detector::internal {
+
+namespace {
+
+double MillisecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::uint64_t SplitMix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
+FrameAnalysis AnalyseFrame(const cv::Mat& bgr, const Options& options, std::uint64_t seed) {
+  const auto start = std::chrono::steady_clock::now();
+  FrameAnalysis frame;
+  frame.maps = ComputeFeatureMaps(bgr, options);
+  frame.regions = RegionGrid(bgr.cols, bgr.rows, options.rows, options.cols);
+  frame.nodes = BuildNodes(frame.maps, frame.regions, options);
+  frame.features_ms = MillisecondsSince(start);
+
+  const auto clustering_start = std::chrono::steady_clock::now();
+  frame.clusters = ClusterNodes(frame.nodes, options, seed);
+  frame.fitness = ClusterFitnessTable(frame.clusters, options);
+  frame.clustering_ms = MillisecondsSince(clustering_start);
+  return frame;
+}
+
+std::uint64_t RegionSeed(std::uint64_t seed, int region) {
+  return SplitMix64(SplitMix64(seed) ^ (static_cast<std::uint64_t>(region) + 1));
+}
+
+void SelectRegion(const FrameAnalysis& frame, int region, const Options& options,
+                  std::uint64_t seed, Selector& selector, RegionConnections& out) {
+  const int begin = frame.nodes.interior_begin[region];
+  const int end = frame.nodes.interior_begin[region + 1];
+  out.k = options.k;
+  out.begin = begin;
+  out.connections.resize(static_cast<size_t>(end - begin) * options.k);
+  out.counts.assign(end - begin, 0);
+  std::mt19937_64 rng(RegionSeed(seed, region));
+  const cv::Rect& rect = frame.regions[region];
+  for (int node = begin; node < end; ++node) {
+    Connection* slots = out.connections.data() + static_cast<size_t>(node - begin) * options.k;
+    out.counts[node - begin] = options.mode == Mode::kFast
+                                   ? selector.SelectFast(node, rect, rng, slots)
+                                   : selector.SelectNative(node, rect, slots);
+  }
+}
+
+}  // namespace glassbot::detector::internal

@@ -1,0 +1,45 @@
+// The per-frame part of the pipeline shared by detection and training: feature maps, point
+// nodes, clustering and cluster fitness once per frame; then connection selection per region.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "clustering.hpp"
+#include "features.hpp"
+#include "glassbot/detector/options.hpp"
+#include "nodes.hpp"
+#include "selection.hpp"
+
+namespace glassbot::detector::internal {
+
+struct FrameAnalysis {
+  FeatureMaps maps;
+  std::vector<cv::Rect> regions;  // RegionGrid, row-major
+  NodeSet nodes;
+  Clusters clusters;
+  std::vector<double> fitness;    // ClusterFitnessTable
+  double features_ms = 0.0, clustering_ms = 0.0;
+};
+
+// Throws Error on an empty image or one that is not CV_8UC3.
+FrameAnalysis AnalyseFrame(const cv::Mat& bgr, const Options& options, std::uint64_t seed);
+
+// Seed of region r's selection engine: depends on (seed, r) only, so that how regions are
+// spread over threads never changes a draw.
+std::uint64_t RegionSeed(std::uint64_t seed, int region);
+
+// The k suitably-fit connections of every interior node of one region.
+struct RegionConnections {
+  int k = 0;
+  int begin = 0;                         // node index of the region's first interior node
+  std::vector<Connection> connections;   // (node - begin) * k + j
+  std::vector<int> counts;               // connections per interior node
+};
+
+void SelectRegion(const FrameAnalysis& frame, int region, const Options& options,
+                  std::uint64_t seed, Selector& selector, RegionConnections& out);
+
+}  // namespace glassbot::detector::internal

@@ -1,0 +1,142 @@
+// Detector::Detect: the collective-reward pipeline of Algorithm 1 over the region grid, regions
+// spread over threads; and DetectFromMask, the same grid and nodes scored by a ground-truth mask.
+#include "glassbot/detector/detector.hpp"
+
+#include <chrono>
+#include <thread>
+
+#include "analysis.hpp"
+#include "collective.hpp"
+#include "glassbot/error.hpp"
+#include "nodes.hpp"
+#include "regions.hpp"
+#include "rewards.hpp"
+
+namespace glassbot::detector {
+
+using internal::Connection;
+
+Detector::Detector(RewardModel model, Options options)
+    : model_(std::move(model)), options_(std::move(options)) {
+  options_.Validate();
+}
+
+namespace {
+
+// Collective rewards, the strong classifier and the detection ratio of one region.
+void ScoreRegion(const internal::FrameAnalysis& frame, int region, const Options& options,
+                 const RewardModel& model, std::uint64_t seed, Detection& detection) {
+  internal::Selector selector(frame.nodes, frame.clusters, frame.fitness, options, frame.maps.scale);
+  internal::RegionConnections connections;
+  internal::SelectRegion(frame, region, options, seed, selector, connections);
+  const int interior_count = static_cast<int>(connections.counts.size());
+  Region& out = detection.regions[region];
+  for (int n = 0; n < interior_count; ++n) {
+    const int node = connections.begin + n;
+    internal::CollectiveRewardAccumulator collective;  // eq. (4), all six features
+    for (int j = 0; j < connections.counts[n]; ++j) {
+      const Connection& c = connections.connections[static_cast<size_t>(n) * connections.k + j];
+      const internal::Distortion d = internal::ComputeDistortion(frame.nodes, node, c.exterior);
+      collective.Add(c.weight, internal::FeatureRewards(d, model));
+    }
+    Node& result = detection.nodes[node - frame.nodes.grid_count];
+    result.score = model.ensemble.Score(collective.Result());
+    result.transparent = result.score > model.ensemble.threshold;
+    out.transparent_nodes += result.transparent ? 1 : 0;
+  }
+  out.interior_nodes = interior_count;
+  out.ratio = internal::DetectionRatio(out.transparent_nodes, out.interior_nodes);
+  out.highlighted = out.ratio > options.detection_ratio_threshold;
+}
+
+// The grid and interior nodes of a frame, before any classification.
+Detection EmptyDetection(int width, int height, const std::vector<cv::Rect>& rects,
+                         const internal::NodeSet* nodes, const Options& options) {
+  Detection detection;
+  detection.width = width;
+  detection.height = height;
+  detection.rows = options.rows;
+  detection.cols = options.cols;
+  for (size_t r = 0; r < rects.size(); ++r) {
+    Region region;
+    region.row = static_cast<int>(r) / options.cols;
+    region.col = static_cast<int>(r) % options.cols;
+    region.x = rects[r].x;
+    region.y = rects[r].y;
+    region.w = rects[r].width;
+    region.h = rects[r].height;
+    detection.regions.push_back(region);
+    if (nodes == nullptr) continue;
+    for (int n = nodes->interior_begin[r]; n < nodes->interior_begin[r + 1]; ++n) {
+      Node node;
+      node.x = static_cast<int>(nodes->nodes[n].x);
+      node.y = static_cast<int>(nodes->nodes[n].y);
+      node.region = static_cast<int>(r);
+      detection.nodes.push_back(node);
+    }
+  }
+  return detection;
+}
+
+}  // namespace
+
+Detection Detector::Detect(const cv::Mat& bgr, std::uint64_t seed) const {
+  const auto start = std::chrono::steady_clock::now();
+  const internal::FrameAnalysis frame = internal::AnalyseFrame(bgr, options_, seed);
+  Detection detection = EmptyDetection(bgr.cols, bgr.rows, frame.regions, &frame.nodes, options_);
+
+  const auto rewards_start = std::chrono::steady_clock::now();
+  const int region_count = static_cast<int>(frame.regions.size());
+  const int threads = std::min(options_.threads, region_count);
+  // regions are independent and each writes only its own region and nodes
+  const auto work = [&](int first) {
+    for (int r = first; r < region_count; r += threads) {
+      ScoreRegion(frame, r, options_, model_, seed, detection);
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int t = 1; t < threads; ++t) workers.emplace_back(work, t);
+  work(0);
+  for (std::thread& worker : workers) worker.join();
+
+  const auto now = std::chrono::steady_clock::now();
+  detection.timing.features_ms = frame.features_ms;
+  detection.timing.clustering_ms = frame.clustering_ms;
+  detection.timing.rewards_ms = std::chrono::duration<double, std::milli>(now - rewards_start).count();
+  detection.timing.total_ms = std::chrono::duration<double, std::milli>(now - start).count();
+  return detection;
+}
+
+Detection DetectFromMask(const cv::Mat& mask, const Options& options) {
+  options.Validate();
+  if (mask.empty()) throw Error("mask: empty (0 x 0 pixels)");
+  if (mask.type() != CV_8UC1) {
+    throw Error("mask: type " + std::to_string(mask.type()) + " is not 8-bit single-channel");
+  }
+  const std::vector<cv::Rect> rects =
+      internal::RegionGrid(mask.cols, mask.rows, options.rows, options.cols);
+  Detection detection = EmptyDetection(mask.cols, mask.rows, rects, nullptr, options);
+  const double scale = mask.cols / options.reference_width_px;
+  const int interior_stride =
+      std::max(internal::ScaledLength(options.exterior_stride_px, scale),
+               internal::ScaledLength(options.interior_stride_px, scale));
+  for (size_t r = 0; r < rects.size(); ++r) {
+    Region& region = detection.regions[r];
+    for (const cv::Point& p : internal::InteriorNodePositions(rects[r], interior_stride)) {
+      Node node;
+      node.x = p.x;
+      node.y = p.y;
+      node.region = static_cast<int>(r);
+      node.transparent = mask.at<std::uint8_t>(p) != 0;
+      node.score = node.transparent ? 1.0 : 0.0;
+      detection.nodes.push_back(node);
+      ++region.interior_nodes;
+      region.transparent_nodes += node.transparent ? 1 : 0;
+    }
+    region.ratio = internal::DetectionRatio(region.transparent_nodes, region.interior_nodes);
+    region.highlighted = region.ratio > options.detection_ratio_threshold;
+  }
+  return detection;
+}
+
+}  // namespace glassbot::detector

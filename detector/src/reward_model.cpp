@@ -1,0 +1,209 @@
+// Reward-model file: versioned JSON, loaded with a check of every key, size and range.
+#include "glassbot/detector/reward_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "glassbot/error.hpp"
+#include "glassbot/file_io.hpp"
+
+namespace glassbot::detector {
+
+namespace {
+
+constexpr const char* kFormat = "glassbot-reward-model";
+constexpr int kMaxBins = 4096;
+
+using Json = nlohmann::json;
+
+// Reads typed values from one JSON object, naming file and key path in every error.
+class Reader {
+ public:
+  Reader(const Json& json, std::string source, std::string path)
+      : json_(json), source_(std::move(source)), path_(std::move(path)) {
+    if (!json_.is_object()) Fail(path_.empty() ? "(top level)" : path_, "is not an object");
+  }
+
+  Reader Child(const std::string& key) const { return Reader(At(key), source_, Key(key)); }
+
+  double Number(const std::string& key, double lo, double hi) const {
+    const Json& value = At(key);
+    if (!value.is_number()) Fail(Key(key), "value " + value.dump() + " is not a number");
+    const double x = value.get<double>();
+    if (!std::isfinite(x) || x < lo || x > hi) {
+      Fail(Key(key), "value " + value.dump() + " is outside [" + Format(lo) + ", " + Format(hi) + "]");
+    }
+    return x;
+  }
+
+  std::string String(const std::string& key) const {
+    const Json& value = At(key);
+    if (!value.is_string()) Fail(Key(key), "value " + value.dump() + " is not a string");
+    return value.get<std::string>();
+  }
+
+  std::vector<double> Numbers(const std::string& key, size_t min_size, size_t max_size, double lo,
+                              double hi) const {
+    const Json& value = At(key);
+    if (!value.is_array()) Fail(Key(key), "is not an array");
+    if (value.size() < min_size || value.size() > max_size) {
+      Fail(Key(key), "has " + std::to_string(value.size()) + " entries, expected " +
+                         (min_size == max_size ? std::to_string(min_size)
+                                               : std::to_string(min_size) + " to " + std::to_string(max_size)));
+    }
+    std::vector<double> numbers;
+    for (size_t i = 0; i < value.size(); ++i) {
+      const std::string name = Key(key) + "[" + std::to_string(i) + "]";
+      if (!value[i].is_number()) Fail(name, "value " + value[i].dump() + " is not a number");
+      const double x = value[i].get<double>();
+      if (!std::isfinite(x) || x < lo || x > hi) {
+        Fail(name, "value " + value[i].dump() + " is outside [" + Format(lo) + ", " + Format(hi) + "]");
+      }
+      numbers.push_back(x);
+    }
+    return numbers;
+  }
+
+  [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
+    throw Error(source_ + ": key '" + key + "' " + what);
+  }
+  std::string Key(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+ private:
+  const Json& At(const std::string& key) const {
+    if (!json_.contains(key)) Fail(Key(key), "is missing");
+    return json_.at(key);
+  }
+  static std::string Format(double x) {
+    std::ostringstream out;
+    out << x;
+    return out.str();
+  }
+
+  const Json& json_;
+  std::string source_, path_;
+};
+
+RewardTable ReadTable(const Reader& parent, const std::string& key) {
+  const Reader reader = parent.Child(key);
+  RewardTable table;
+  table.lo = reader.Number("lo", -1e6, 1e6);
+  table.hi = reader.Number("hi", -1e6, 1e6);
+  if (table.hi <= table.lo) reader.Fail(reader.Key("hi"), "must exceed lo");
+  table.values = reader.Numbers("values", 1, kMaxBins, 0.0, 1.0);
+  return table;
+}
+
+Json WriteTable(const RewardTable& table) {
+  return Json{{"lo", table.lo}, {"hi", table.hi}, {"values", table.values}};
+}
+
+}  // namespace
+
+std::string ToString(Feature feature) {
+  switch (feature) {
+    case Feature::kHighlight:
+      return "highlight";
+    case Feature::kCr:
+      return "cr";
+    case Feature::kCb:
+      return "cb";
+    case Feature::kSaturation:
+      return "saturation";
+    case Feature::kIntensity:
+      return "intensity";
+    case Feature::kCrossCorrelation:
+      return "ncc";
+  }
+  GLASSBOT_CHECK(false);
+}
+
+double RewardTable::operator()(double d) const {
+  GLASSBOT_CHECK(!values.empty());
+  const int bins = static_cast<int>(values.size());
+  const int bin = static_cast<int>(std::floor((d - lo) / (hi - lo) * bins));
+  return values[std::clamp(bin, 0, bins - 1)];
+}
+
+RewardModel::RewardModel() {
+  cr = RewardTable{0.0, 64.0, std::vector<double>(32, 0.5)};
+  cb = RewardTable{0.0, 64.0, std::vector<double>(32, 0.5)};
+  saturation = RewardTable{-96.0, 96.0, std::vector<double>(32, 0.5)};
+}
+
+RewardModel RewardModel::Load(const std::string& path) { return Parse(ReadFile(path), path); }
+
+RewardModel RewardModel::Parse(const std::string& json_text, const std::string& source_name) {
+  Json json;
+  try {
+    json = Json::parse(json_text);
+  } catch (const Json::parse_error& e) {
+    throw Error(source_name + ": not valid JSON (" + e.what() + ")");
+  }
+  const Reader root(json, source_name, "");
+  if (root.String("format") != kFormat) {
+    root.Fail("format", "value '" + root.String("format") + "' is not '" + kFormat + "'");
+  }
+  const double version = root.Number("version", 0, 1e9);
+  if (version != kVersion) {
+    root.Fail("version", "value " + std::to_string(static_cast<long>(version)) +
+                             " is not the supported version " + std::to_string(kVersion));
+  }
+  RewardModel model;
+  const Reader tables = root.Child("tables");
+  model.cr = ReadTable(tables, "cr");
+  model.cb = ReadTable(tables, "cb");
+  model.saturation = ReadTable(tables, "saturation");
+
+  const Reader hand = root.Child("hand_set");
+  model.hand_set.highlight_sigma_px = hand.Number("highlight_sigma_px", 1e-3, 1e4);
+  model.hand_set.michelson_lowering = hand.Number("michelson_lowering", 0.0, 1.0);
+  model.hand_set.michelson_min_exterior = hand.Number("michelson_min_exterior", 0.0, 1.0);
+  model.hand_set.ncc_low = hand.Number("ncc_low", -1.0, 1.0);
+  model.hand_set.ncc_high = hand.Number("ncc_high", -1.0, 1.0);
+  if (model.hand_set.ncc_high < model.hand_set.ncc_low) {
+    hand.Fail(hand.Key("ncc_high"), "must be at least ncc_low");
+  }
+
+  const Reader ensemble = root.Child("ensemble");
+  const Reader weights = ensemble.Child("weights");
+  for (int f = 0; f < kFeatureCount; ++f) {
+    model.ensemble.weights[f] = weights.Number(ToString(static_cast<Feature>(f)), -1e4, 1e4);
+  }
+  model.ensemble.bias = ensemble.Number("bias", -1e4, 1e4);
+  model.ensemble.threshold = ensemble.Number("threshold", 0.0, 1.0);
+
+  const Reader provenance = root.Child("provenance");
+  model.provenance.dataset = provenance.String("dataset");
+  model.provenance.seed = provenance.String("seed");
+  model.provenance.command = provenance.String("command");
+  return model;
+}
+
+std::string RewardModel::ToJson() const {
+  Json weights = Json::object();
+  for (int f = 0; f < kFeatureCount; ++f) weights[ToString(static_cast<Feature>(f))] = ensemble.weights[f];
+  const Json json = {
+      {"format", kFormat},
+      {"version", kVersion},
+      {"provenance",
+       {{"dataset", provenance.dataset}, {"seed", provenance.seed}, {"command", provenance.command}}},
+      {"tables", {{"cr", WriteTable(cr)}, {"cb", WriteTable(cb)}, {"saturation", WriteTable(saturation)}}},
+      {"hand_set",
+       {{"highlight_sigma_px", hand_set.highlight_sigma_px},
+        {"michelson_lowering", hand_set.michelson_lowering},
+        {"michelson_min_exterior", hand_set.michelson_min_exterior},
+        {"ncc_low", hand_set.ncc_low},
+        {"ncc_high", hand_set.ncc_high}}},
+      {"ensemble", {{"weights", weights}, {"bias", ensemble.bias}, {"threshold", ensemble.threshold}}},
+  };
+  return json.dump(2) + "\n";
+}
+
+void RewardModel::Save(const std::string& path) const { WriteFileAtomically(path, ToJson()); }
+
+std::string DefaultModelPath() { return std::string(GLASSBOT_DETECTOR_MODEL_DIR) + "/default.json"; }
+
+}  // namespace glassbot::detector

@@ -1,0 +1,35 @@
+// Feature-reward functions (paper III-A): the feature distortion of a connection (p_i, p_e)
+// and the reward each of the six feature cues gives it, eq. (3).
+#pragma once
+
+#include <array>
+
+#include "glassbot/detector/reward_model.hpp"
+#include "nodes.hpp"
+
+namespace glassbot::detector::internal {
+
+// What differs between an interior point and its exterior counterpart.
+struct Distortion {
+  double cr = 0, cb = 0;          // |Cr_i - Cr_e|, |Cb_i - Cb_e|
+  double saturation = 0;          // S_e - S_i: positive when the interior is less vivid
+  double highlight_distance = 0;  // distance of p_i to the nearest highlight, reference px
+  double michelson_interior = 0, michelson_exterior = 0;
+  double ncc = 0;                 // NCC of the two patches
+  bool ncc_valid = false;         // both patches textured
+};
+
+Distortion ComputeDistortion(const NodeSet& nodes, int interior, int exterior);
+
+// Hand-set models: Gaussian of the distance to the closest highlight point ...
+double HighlightReward(double distance_px, double sigma_px);
+// ... a threshold on the lowering of Michelson contrast inside relative to outside ...
+double IntensityReward(double michelson_interior, double michelson_exterior,
+                       const HandSetParameters& parameters);
+// ... and a band on the normalized cross-correlation.
+double CrossCorrelationReward(double ncc, bool valid, const HandSetParameters& parameters);
+
+// I_{i,j}^f = Rw(d) for every feature f, in Feature order.
+std::array<double, kFeatureCount> FeatureRewards(const Distortion& d, const RewardModel& model);
+
+}  // namespace glassbot::detector::internal
