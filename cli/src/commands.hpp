@@ -10,5 +10,8 @@ namespace glassbot::cli {
 void AddVersionCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddSynth2dCommand(CLI::App& app);
+void AddDetectCommand(CLI::App& app);
+void AddTrainCommand(CLI::App& app);
+void AddEvalCommand(CLI::App& app);
 
 }  // namespace glassbot::cli

@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
   glassbot::cli::AddRunCommand(app);
 #endif
   glassbot::cli::AddSynth2dCommand(app);
+  glassbot::cli::AddDetectCommand(app);
+  glassbot::cli::AddTrainCommand(app);
+  glassbot::cli::AddEvalCommand(app);
 
   try {
     app.parse(argc, argv);
