@@ -2,3 +2,6 @@
 glassbot_add_benchmark(sim_bench
   SOURCES sim_bench.cpp
   LIBS glassbot::sim glassbot::scenes)
+glassbot_add_benchmark(synth2d_bench
+  SOURCES synth2d_bench.cpp
+  LIBS glassbot::scenes)
