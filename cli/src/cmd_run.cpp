@@ -11,9 +11,7 @@
 #include "glassbot/error.hpp"
 #include "glassbot/scenes/loader.hpp"
 #include "glassbot/sim/episode.hpp"
-#if GLASSBOT_SIM_CLOSED_LOOP
 #include "glassbot/sim/video.hpp"
-#endif
 
 namespace glassbot::cli {
 namespace {
@@ -42,11 +40,6 @@ void Run(const RunArgs& args) {
   options.latency_s = args.latency;
   options.model_path = args.model;
   options.Validate();
-  if ((args.video || args.frames || kind != controller::Kind::kBlind) &&
-      !sim::ClosedLoopAvailable())
-    throw Error("--controller " + args.controller +
-                    ", --video and --frames need the renderer and detector, not in this build",
-                Error::Kind::kInternal);
 
   const std::filesystem::path out(args.out);
   std::error_code ec;
@@ -54,7 +47,6 @@ void Run(const RunArgs& args) {
   if (ec) throw Error(args.out + ": cannot create the output directory: " + ec.message());
 
   sim::FrameCallback on_frame;
-#if GLASSBOT_SIM_CLOSED_LOOP
   // the video is written under a temporary name and renamed once the episode has finished
   const std::filesystem::path video_path = out / "video.mp4";
   const std::filesystem::path partial = out / "video.partial.mp4";
@@ -69,15 +61,12 @@ void Run(const RunArgs& args) {
       if (args.frames) sim::WriteFrameImages((out / "frames").string(), view);
     };
   }
-#endif
   const sim::EpisodeResult result = sim::RunEpisode(scene, kind, args.seed, options, on_frame);
   sim::WriteEpisode(out.string(), result);
-#if GLASSBOT_SIM_CLOSED_LOOP
   if (video) {
     video->Close();
     std::filesystem::rename(partial, video_path);
   }
-#endif
 
   const sim::EpisodeSummary& s = result.summary;
   std::printf("%s: %s %s seed %llu, %s after %.1f s, %zu collision(s), path %.2f m, %d frames, "

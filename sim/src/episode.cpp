@@ -15,15 +15,13 @@
 #include <sstream>
 #include <utility>
 
-#include "glassbot/error.hpp"
-#include "glassbot/file_io.hpp"
-
-#if GLASSBOT_SIM_CLOSED_LOOP
 #include <opencv2/core.hpp>
 
+#include "glassbot/detector/detector.hpp"
 #include "glassbot/detector/reward_model.hpp"
+#include "glassbot/error.hpp"
+#include "glassbot/file_io.hpp"
 #include "glassbot/render/camera.hpp"
-#endif
 
 namespace glassbot::sim {
 namespace {
@@ -55,7 +53,6 @@ class Perception {
   Perception(const scenes::Scene& scene, controller::Kind kind, const EpisodeOptions& options,
              bool render_always)
       : kind_(kind) {
-#if GLASSBOT_SIM_CLOSED_LOOP
     const scenes::CameraSpec& spec = scene.robot.camera;
     camera_ = render::CameraModel::FromFov(options.width > 0 ? options.width : spec.width,
                                            options.height > 0 ? options.height : spec.height,
@@ -70,28 +67,12 @@ class Perception {
           options.model_path.empty() ? detector::DefaultModelPath() : options.model_path;
       detector_.emplace(detector::RewardModel::Load(path), detector_options_);
     }
-#else
-    if (kind != controller::Kind::kBlind || render_always)
-      throw Error("controller '" + controller::ToString(kind) +
-                      "' and frame output need the renderer and the detector, which this build "
-                      "does not have",
-                  Error::Kind::kInternal);
-#endif
-  }
-
-  bool renders() const {
-#if GLASSBOT_SIM_CLOSED_LOOP
-    return renderer_ != nullptr;
-#else
-    return false;
-#endif
   }
 
   // Renders the frame at X_WR (when this perception renders) and detects in it; null for blind.
   const detector::Detection* See(const Eigen::Isometry3d& X_WR, const scenes::CameraSpec& spec,
                                  const State& state, std::uint64_t frame_seed, FrameView& view,
                                  double& render_ms, double& detect_ms) {
-#if GLASSBOT_SIM_CLOSED_LOOP
     if (!renderer_) return nullptr;
     auto start = Clock::now();
     const Eigen::Isometry3d X_WC = X_WR * spec.X_RC();
@@ -112,20 +93,15 @@ class Perception {
     }
     detect_ms += MsSince(start);
     return result;
-#else
-    return nullptr;
-#endif
   }
 
  private:
   controller::Kind kind_;
-#if GLASSBOT_SIM_CLOSED_LOOP
   render::CameraModel camera_;
   detector::Options detector_options_;
   std::unique_ptr<render::Renderer> renderer_;
   std::optional<detector::Detector> detector_;
   detector::Detection detection_;
-#endif
 };
 
 std::string Fixed(double value, int digits) {
@@ -154,8 +130,6 @@ Outcome OutcomeFromString(const std::string& text) {
   throw Error("outcome: '" + text + "' is not one of goal, collision, timeout");
 }
 
-bool ClosedLoopAvailable() { return GLASSBOT_SIM_CLOSED_LOOP != 0; }
-
 void EpisodeOptions::Validate() const {
   Require(std::isfinite(max_time_s) && max_time_s >= 0, "max_time_s", ">= 0", max_time_s);
   Require(std::isfinite(camera_rate_hz) && camera_rate_hz >= 0, "camera_rate_hz", ">= 0",
@@ -167,9 +141,7 @@ void EpisodeOptions::Validate() const {
   Require(threads >= 1 && threads <= 64, "threads", "in [1, 64]", threads);
   world.Validate();
   controller.Validate();
-#if GLASSBOT_SIM_CLOSED_LOOP
   render.Validate();
-#endif
 }
 
 EpisodeResult RunEpisode(const scenes::Scene& scene, controller::Kind kind, std::uint64_t seed,

@@ -33,7 +33,6 @@ void BM_BlindEpisode(benchmark::State& bench) {
 }
 BENCHMARK(BM_BlindEpisode)->Unit(benchmark::kMillisecond);
 
-#if GLASSBOT_SIM_CLOSED_LOOP
 // two_panes_gap with crba at 320x240, 10 Hz; arg = detector threads
 void BM_ClosedLoopEpisode(benchmark::State& bench) {
   const scenes::Scene scene = scenes::LoadScene(GLASSBOT_SOURCE_DIR "/scenes/two_panes_gap.yaml");
@@ -52,7 +51,6 @@ void BM_ClosedLoopEpisode(benchmark::State& bench) {
   bench.counters["control_ms"] = s.timing_ms.control;
 }
 BENCHMARK(BM_ClosedLoopEpisode)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
-#endif
 
 }  // namespace
 }  // namespace glassbot::sim

@@ -8,19 +8,14 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core.hpp>
+
 #include "glassbot/controller/controller.hpp"
 #include "glassbot/detector/detection.hpp"
+#include "glassbot/detector/options.hpp"
+#include "glassbot/render/renderer.hpp"
 #include "glassbot/scenes/scene.hpp"
 #include "glassbot/sim/world.hpp"
-
-#if GLASSBOT_SIM_CLOSED_LOOP
-#include "glassbot/detector/detector.hpp"
-#include "glassbot/render/renderer.hpp"
-#endif
-
-namespace cv {
-class Mat;
-}
 
 namespace glassbot::sim {
 
@@ -43,10 +38,8 @@ struct EpisodeOptions {
   std::string model_path;         // reward model for crba; empty = detector::DefaultModelPath()
   WorldOptions world;             // physics
   controller::Options controller; // the turn maneuver
-#if GLASSBOT_SIM_CLOSED_LOOP
   detector::Options detector;     // region grid and detector; `threads` above overrides its threads
   render::Options render;         // sensor model of the camera
-#endif
 
   void Validate() const;  // throws Error naming the field and the bound it breaks
 };
@@ -107,9 +100,6 @@ struct FrameView {
   controller::Command command;
 };
 using FrameCallback = std::function<void(const FrameView&)>;
-
-// Whether this build has the renderer and detector (crba and oracle need them).
-bool ClosedLoopAvailable();
 
 // Runs one episode. A pure function of (scene, kind, seed, options): the trajectory and every
 // summary field except the timings are the same on every call. With `on_frame`, every frame is
