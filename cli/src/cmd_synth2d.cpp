@@ -63,7 +63,8 @@ void AddSynth2dCommand(CLI::App& app) {
   cmd->add_option("--out", args->out, "Output directory (images/, masks/, meta.jsonl)")
       ->required();
   cmd->add_option("--count", args->count, "Number of images (>= 1)")->required();
-  cmd->add_option("--seed", args->seed, "Seed; image i is a pure function of (seed, i)")
+  cmd->add_option("--seed", args->seed, "Seed (>= 0); image i is a pure function of (seed, i)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--families", args->families,

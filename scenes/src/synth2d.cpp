@@ -584,7 +584,7 @@ int DrawHighlights(const Item& it, const cv::Rect& roi, double px, Random& r, cv
   };
   for (int k = 0; k < strokes; ++k) {
     const double value = r.Uniform(0.6, 1.8);
-    if (it.kind == "pane" || it.kind == "textured") {
+    if (it.kind == "pane") {
       const auto& [a, b] = it.edges[r.Int(0, static_cast<int>(it.edges.size()) - 1)];
       const cv::Point2f inward = it.centre - Lerp(a, b, 0.5f);
       const float in_f = static_cast<float>(r.Uniform(0.02, 0.25));
@@ -785,7 +785,8 @@ void PaintGlass(Canvas& c, const Item& it, int id, const Synth2dOptions& o, Rand
 // ---------------------------------------------------------------------------------------------
 // opaque objects and shadows
 
-// darkens under the outline (soft), on both images; not part of any label
+// darkens (strength > 0) or brightens (< 0, a caustic) under the outline, softly, on both
+// images; not part of any label
 void PaintShadow(Canvas& c, const std::vector<cv::Point2f>& outline, double strength, double soft) {
   const int margin = static_cast<int>(std::ceil(3 * soft)) + 2;
   const cv::Rect roi = BoundsOf(outline, margin, c.img.size());
@@ -817,7 +818,7 @@ void PaintOpaque(Canvas& c, const Item& it, int id, const Synth2dOptions& o, Ran
                              r.Uniform(0.15, 0.9));
   cv::Mat colour(roi.size(), CV_32FC3, cv::Scalar(base[0], base[1], base[2]));
   const bool textured = it.kind == "textured" || (it.kind == "box" && r.Chance(0.3)) ||
-                        (it.kind == "blob" && r.Chance(0.5));
+                        (it.kind == "blob" && r.Chance(0.75));
   if (textured) {
     Texture t = RandomTexture(o.families[r.Int(0, static_cast<int>(o.families.size()) - 1)], r);
     cv::Mat tile = TileFloat(t, 128);
@@ -1044,6 +1045,14 @@ Synth2dSample GenerateSynth2d(const Synth2dOptions& options, std::uint64_t seed,
     if (it.shadow) {
       PaintShadow(c, it.outline, r.Uniform(0.12, 0.45), c.px * r.Uniform(6, 30));
     } else if (it.glass) {
+      if (it.kind == "bottle" && r.Chance(0.6)) {
+        // a faint shadow with a caustic: light focused by the bottle onto the floor
+        const float w = it.half_width * 1.3f;
+        PaintShadow(c, BlobOutline(it.centre, w, 0.25f, 0.05, r), r.Uniform(0.04, 0.2), c.px * 4);
+        const cv::Point2f at = it.centre + cv::Point2f(static_cast<float>(r.Uniform(-0.5, 0.5)) * w,
+                                                       0.1f * w);
+        PaintShadow(c, BlobOutline(at, 0.35f * w, 0.3f, 0.1, r), -r.Uniform(0.05, 0.3), c.px * 2);
+      }
       PaintGlass(c, it, id, options, r, patch);
     } else {
       PaintOpaque(c, it, id, options, r, patch);

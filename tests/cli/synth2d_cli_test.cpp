@@ -37,6 +37,7 @@ TEST(Synth2dCliTest, BadFlagsExitWithTwoAndWriteNothing) {
       {"--count 2 --strength-min 0.9 --strength-max 0.2", "strength_max"},
       {"--count 2 --p-no-glass 1.5", "p_no_glass"},
       {"--count abc", "--count"},
+      {"--count 2 --seed -5", "--seed"},
   };
   for (const auto& [flags, expected] : cases) {
     auto r = RunGlassbot("synth2d --out " + dir + " " + flags);
