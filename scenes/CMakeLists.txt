@@ -2,6 +2,10 @@
 glassbot_add_library(scenes
   SOURCES
     src/scene.cpp
+    src/primitives.cpp
+    src/mesh_io.cpp
+    src/yaml_reader.cpp
+    src/loader.cpp
     src/image_ops.cpp
     src/texture.cpp
     src/synth2d.cpp
