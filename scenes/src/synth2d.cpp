@@ -839,6 +839,15 @@ void PaintOpaque(Canvas& c, const Item& it, int id, const Synth2dOptions& o, Ran
     const float top = it.centre.y - it.height - roi.y;
     if (top > 0) shade.rowRange(0, std::min(roi.height, static_cast<int>(top))).setTo(r.Uniform(1.1, 1.35));
   }
+  // light from above (objects darken toward the floor), dark silhouette edges (occlusion)
+  {
+    const double fall = r.Uniform(0.0, 0.3);
+    for (int y = 0; y < roi.height; ++y) shade.row(y) *= 1.0 + fall * (0.5 - static_cast<double>(y) / roi.height);
+    cv::Mat dist, edge;
+    cv::distanceTransform(alpha >= 0.5f, dist, cv::DIST_L2, 3);
+    cv::exp(-dist / (px * r.Uniform(1.5, 5.0)), edge);
+    shade = shade.mul(1.0 - r.Uniform(0.0, 0.3) * edge);
+  }
   shade = shade.mul(1.0 + 0.08 * SmoothNoise(roi.size(), px * 20, r.engine()));
   colour = colour.mul(Replicate3(shade));
   cv::GaussianBlur(colour, colour, cv::Size(), 0.5 * px);

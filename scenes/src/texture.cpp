@@ -160,7 +160,8 @@ cv::Mat Carpet(const Texture& t, int n, std::mt19937_64& rng) {
 // color_b, each brick its own shade and speckle
 cv::Mat Brick(const Texture& t, int n, std::mt19937_64& rng) {
   const int courses = 2 * UniformInt(rng, 2, 5);
-  const int per_course = UniformInt(rng, 2, 4);
+  // bricks about 2 to 3 times as long as high
+  const int per_course = std::max(1, static_cast<int>(std::lround(courses / Uniform(rng, 2.0, 3.0))));
   const double bh = static_cast<double>(n) / courses;
   const double bw = static_cast<double>(n) / per_course;
   const double mortar = std::max(0.8, n * Uniform(rng, 0.006, 0.014));

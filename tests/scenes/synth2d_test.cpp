@@ -72,6 +72,7 @@ cv::Mat CrCb(const cv::Mat& bgr) {
 TEST(Synth2dTest, GlassLowersSaturationAndContrastAndShiftsChroma) {
   Synth2dOptions o;
   o.p_no_glass = 0;
+  o.p_highlight = 0;  // highlights raise local contrast on purpose; measured separately
   o.keep_glass_free = true;
   double sat_glass = 0, sat_free = 0, mc_glass = 0, mc_free = 0, chroma_shift = 0;
   double pixels = 0;
@@ -107,6 +108,28 @@ TEST(Synth2dTest, GlassLowersSaturationAndContrastAndShiftsChroma) {
   EXPECT_GT(chroma_shift, 1.0);  // mean |dCr| + |dCb| in 8-bit levels
   // ...but it stays subtle: glass is not a flat cartoon fill
   EXPECT_GT(mc_glass, 0.3 * mc_free);
+}
+
+TEST(Synth2dTest, HighlightsAreNearWhiteAndOnGlass) {
+  Synth2dOptions o;
+  o.p_no_glass = 0;
+  o.p_highlight = 1;
+  o.max_opaque = 0;
+  o.keep_glass_free = true;
+  o.p_jpeg = 0;
+  int brightened = 0, total = 0;
+  for (int i = 0; i < 8; ++i) {
+    Synth2dSample s = GenerateSynth2d(o, 21, i);
+    // pixels that became much brighter and nearly white: highlight pixels
+    cv::Mat gray, gray_free, sat;
+    cv::cvtColor(s.bgr, gray, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(s.bgr_glass_free, gray_free, cv::COLOR_BGR2GRAY);
+    cv::Mat lit = (gray > 215) & (gray_free < 200) & (Saturation(s.bgr) < 60);
+    total += cv::countNonZero(lit);
+    brightened += cv::countNonZero(lit & s.mask);
+  }
+  ASSERT_GT(total, 0);
+  EXPECT_GT(brightened, 0.9 * total);  // highlights sit on the glass
 }
 
 TEST(Synth2dTest, GlassChangesOnlyPixelsOfItsPatches) {

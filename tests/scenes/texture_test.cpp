@@ -79,9 +79,9 @@ std::vector<cv::Mat> Tiles(TextureKind kind, int size, int crop = 0) {
 
 TEST(TextureTest, ProceduralTilesRepeatWithoutSeams) {
   for (TextureKind kind : kProcedural) {
-    std::vector<cv::Mat> tiles = Tiles(kind, 96);
+    std::vector<cv::Mat> tiles = Tiles(kind, 128);
     ASSERT_EQ(tiles[0].type(), CV_8UC3);
-    ASSERT_EQ(tiles[0].size(), cv::Size(96, 96));
+    ASSERT_EQ(tiles[0].size(), cv::Size(128, 128));
     ExpectSeamless(tiles, ToString(kind));
   }
 }
