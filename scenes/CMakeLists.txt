@@ -8,3 +8,8 @@ glassbot_add_library(scenes
     src/loader.cpp
   PUBLIC_DEPS Eigen3::Eigen glassbot::base
   PRIVATE_DEPS yaml-cpp assimp::assimp ${OpenCV_LIBS})
+
+# Regenerates the lathed meshes in scenes/meshes/ (see scenes/README.md).
+add_executable(glassbot_make_meshes tools/make_meshes.cpp)
+target_compile_options(glassbot_make_meshes PRIVATE ${GLASSBOT_WARNINGS})
+target_link_libraries(glassbot_make_meshes PRIVATE glassbot::scenes)
