@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "glassbot/error.hpp"
+#include "glassbot/file_io.hpp"
 #include "glassbot/scenes/mesh_io.hpp"
 #include "glassbot/scenes/primitives.hpp"
 #include "temp_dir.hpp"
@@ -298,6 +299,27 @@ TEST(SceneErrorsTest, ImageTextureNeedsAnExistingFile) {
   EXPECT_THAT(ErrorOf(Edit("kind: tiles", "kind: image, image: posters/missing.png")),
               AllOf(HasSubstr("materials[0].texture.image: image file not found"),
                     HasSubstr("posters/missing.png")));
+}
+
+}  // namespace
+}  // namespace glassbot::scenes
+
+namespace glassbot::scenes {
+namespace {
+
+// the example in scenes/README.md is a scene that loads, so the documentation cannot rot
+TEST(ReadmeTest, CompleteExampleParses) {
+  const std::string readme = ReadFile("scenes/README.md");
+  const auto section = readme.find("## A complete example");
+  ASSERT_NE(section, std::string::npos);
+  const auto begin = readme.find("```yaml\n", section);
+  ASSERT_NE(begin, std::string::npos);
+  const auto end = readme.find("```", begin + 8);
+  const std::string example = readme.substr(begin + 8, end - begin - 8);
+  const Scene scene = ParseScene(example, "scenes/README.md", "scenes");
+  EXPECT_EQ(scene.objects.size(), 1u + 4u + 3u);  // floor, room walls, objects
+  EXPECT_EQ(scene.objects.back().shape, Shape::kMesh);
+  EXPECT_EQ(scene.lights.size(), 3u);
 }
 
 }  // namespace
