@@ -19,7 +19,7 @@ materials:
     refraction: 8
     blur: 0.8
     specular: 1.0
-    shininess: 300
+    shininess: 450
   - name: vase_green
     type: glass
     tint: [0.78, 0.94, 0.84]
@@ -28,7 +28,7 @@ materials:
     refraction: 16
     blur: 1.0
     specular: 1.0
-    shininess: 250
+    shininess: 400
   - name: vase_blue
     type: glass
     tint: [0.82, 0.88, 0.98]
@@ -37,7 +37,7 @@ materials:
     refraction: 14
     blur: 1.0
     specular: 1.0
-    shininess: 250
+    shininess: 400
 
 floor: {material: wood_floor, size: [10, 3.2], center: [3.5, 0]}
 
@@ -65,7 +65,7 @@ objects:
 lights:
   - {type: point, position: [1.0, 0.0, 2.4], intensity: 0.5}
   - {type: point, position: [5.0, 0.0, 2.4], intensity: 0.6}
-  - {type: point, position: [-1.0, 0.4, 0.6], intensity: 0.7}   # low lamp behind the robot: highlights on the curved glass
+  - {type: point, position: [-1.0, 0.4, 0.6], intensity: 0.5}   # low lamp behind the robot: highlights on the curved glass
   - {type: directional, direction: [0.9, -0.3, -0.3], color: [1.0, 0.96, 0.9], intensity: 0.4}
 
 ambient: [0.28, 0.28, 0.28]

@@ -6,7 +6,7 @@ description: >-
   pane has texture behind it; a lamp behind the robot puts a highlight on the pane from the start.
 
 materials:
-  - {name: floor_tiles, texture: {kind: tiles, scale: 0.6, color_a: [0.72, 0.71, 0.67], color_b: [0.40, 0.39, 0.37], seed: 1}, specular: 0.35, shininess: 40}
+  - {name: floor_tiles, texture: {kind: tiles, scale: 0.6, color_a: [0.52, 0.51, 0.48], color_b: [0.28, 0.27, 0.26], seed: 1}, specular: 0.35, shininess: 40}
   - {name: wall_brick, texture: {kind: brick, scale: 0.5, color_a: [0.52, 0.24, 0.17], color_b: [0.74, 0.71, 0.66], seed: 2}, specular: 0.05}
   - {name: wall_paint, texture: {kind: stripes, scale: 0.4, color_a: [0.86, 0.84, 0.79], color_b: [0.50, 0.58, 0.68], seed: 3}, specular: 0.1}
   - {name: poster_travel, texture: {kind: poster, scale: 1.0, seed: 11}, specular: 0.3, shininess: 30}
@@ -19,7 +19,7 @@ materials:
     refraction: 10
     blur: 1.5
     specular: 1.0
-    shininess: 250
+    shininess: 400
 
 floor: {material: floor_tiles, size: [12, 2.7], center: [4.25, 0]}
 
@@ -46,8 +46,8 @@ lights:
   - {type: point, position: [1.0, 0.0, 2.4], intensity: 0.5}   # ceiling lamps
   - {type: point, position: [4.5, 0.0, 2.4], intensity: 0.5}
   - {type: point, position: [8.0, 0.0, 2.4], intensity: 0.5}
-  - {type: point, position: [-1.2, -0.5, 1.0], intensity: 0.7} # lamp behind the robot: mirror highlight on the pane
-  - {type: directional, direction: [1.0, 0.05, -0.2], color: [1.0, 0.96, 0.9], intensity: 0.4}  # low sun from behind
+  - {type: point, position: [-1.2, -0.5, 1.0], intensity: 0.4} # lamp behind the robot: mirror highlight on the pane
+  - {type: directional, direction: [0.3, -0.4, -1.0], color: [1.0, 0.97, 0.92], intensity: 0.35}  # overhead fill
 
 ambient: [0.28, 0.28, 0.28]
 sky: [0.80, 0.82, 0.85]

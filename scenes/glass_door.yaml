@@ -7,7 +7,7 @@ description: >-
   beyond the door so the glass has texture behind it.
 
 materials:
-  - {name: floor_tiles, texture: {kind: tiles, scale: 0.5, color_a: [0.78, 0.76, 0.72], color_b: [0.46, 0.45, 0.43], seed: 12}, specular: 0.35, shininess: 40}
+  - {name: floor_tiles, texture: {kind: tiles, scale: 0.5, color_a: [0.58, 0.56, 0.53], color_b: [0.30, 0.29, 0.28], seed: 12}, specular: 0.35, shininess: 40}
   - {name: wall_paint, texture: {kind: stripes, scale: 0.6, color_a: [0.84, 0.85, 0.80], color_b: [0.45, 0.55, 0.50], seed: 13}, specular: 0.1}
   - {name: partition_paint, color: [0.80, 0.78, 0.72], specular: 0.15, shininess: 20}
   - {name: aluminium, color: [0.62, 0.63, 0.65], specular: 0.6, shininess: 60}
@@ -21,7 +21,7 @@ materials:
     refraction: 10
     blur: 1.5
     specular: 1.0
-    shininess: 250
+    shininess: 400
 
 floor: {material: floor_tiles, size: [12, 3.2], center: [4.25, 0]}
 
@@ -59,8 +59,8 @@ objects:
 lights:
   - {type: point, position: [1.0, 0.0, 2.4], intensity: 0.5}
   - {type: point, position: [7.0, 0.0, 2.4], intensity: 0.6}   # beyond the door: lights what is seen through it
-  - {type: point, position: [-1.2, -0.3, 1.0], intensity: 0.7}  # behind the robot: mirror highlight on the door
-  - {type: directional, direction: [1.0, 0.05, -0.2], color: [1.0, 0.96, 0.9], intensity: 0.4}
+  - {type: point, position: [-1.2, -0.3, 1.0], intensity: 0.4}  # behind the robot: mirror highlight on the door
+  - {type: directional, direction: [0.3, -0.4, -1.0], color: [1.0, 0.97, 0.92], intensity: 0.35}  # overhead fill
 
 ambient: [0.28, 0.28, 0.28]
 sky: [0.80, 0.82, 0.85]

@@ -20,7 +20,7 @@ materials:
     refraction: 14
     blur: 3.0
     specular: 1.0
-    shininess: 180
+    shininess: 450
   - name: acrylic_green
     type: glass
     tint: [0.85, 0.97, 0.88]
@@ -29,7 +29,7 @@ materials:
     refraction: 14
     blur: 3.0
     specular: 1.0
-    shininess: 180
+    shininess: 450
 
 floor: {material: carpet, size: [12, 3.7], center: [4.25, 0.5]}
 
@@ -63,8 +63,8 @@ lights:
   - {type: point, position: [1.0, 0.5, 2.4], intensity: 0.5}
   - {type: point, position: [4.5, 0.5, 2.4], intensity: 0.5}
   - {type: point, position: [8.0, 0.5, 2.4], intensity: 0.5}
-  - {type: point, position: [-1.2, 0.3, 1.0], intensity: 0.7}   # behind the robot: highlights on both panels
-  - {type: directional, direction: [1.0, 0.1, -0.2], color: [1.0, 0.96, 0.9], intensity: 0.4}
+  - {type: point, position: [-1.2, 0.3, 1.0], intensity: 0.4}   # behind the robot: highlights on both panels
+  - {type: directional, direction: [0.3, -0.4, -1.0], color: [1.0, 0.97, 0.92], intensity: 0.35}  # overhead fill
 
 ambient: [0.28, 0.28, 0.28]
 sky: [0.80, 0.82, 0.85]

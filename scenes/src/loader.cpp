@@ -129,7 +129,8 @@ class SceneParser {
       for (const char* key : {"tint", "opacity", "ior", "refraction", "blur"})
         m.Forbid(key, "it is a glass property; add 'type: glass' or remove it");
       OpaqueMaterial& o = material.opaque;
-      o.color = m.Color("color", o.color);
+      // a texture carries its own colours; `color` then only tints it
+      o.color = m.Color("color", m.Has("texture") ? Eigen::Vector3f::Ones() : o.color);
       if (auto t = m.Get("texture")) o.texture = ParseTexture(*t);
       o.specular = float(m.InRange("specular", 0.0, 1.0, o.specular));
       o.shininess = float(m.Positive("shininess", o.shininess));
