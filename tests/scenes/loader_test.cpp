@@ -78,6 +78,7 @@ TEST(ParseSceneTest, CompleteSceneFillsTheModel) {
   EXPECT_FALSE(scene.materials[0].transparent);
   EXPECT_EQ(scene.materials[0].opaque.texture.kind, TextureKind::kTiles);
   EXPECT_EQ(scene.materials[0].opaque.texture.seed, 7u);
+  EXPECT_EQ(scene.materials[0].opaque.color, Eigen::Vector3f::Ones());  // a texture brings its colours
   EXPECT_TRUE(scene.materials[1].transparent);
   EXPECT_FLOAT_EQ(scene.materials[1].glass.opacity, 0.2f);
 
