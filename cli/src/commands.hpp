@@ -9,5 +9,6 @@ namespace glassbot::cli {
 // Callbacks throw glassbot::Error on bad input; main() turns that into exit code 2.
 void AddVersionCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
+void AddRenderCommand(CLI::App& app);
 
 }  // namespace glassbot::cli

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   glassbot::cli::AddVersionCommand(app);
 #if GLASSBOT_HAVE_RUN
   glassbot::cli::AddRunCommand(app);
+  glassbot::cli::AddRenderCommand(app);
 #endif
 
   try {

@@ -2,3 +2,8 @@ glassbot_add_test(cli_test
   SOURCES cli_test.cpp
   LIBS glassbot::base)
 add_dependencies(cli_test glassbot)
+
+glassbot_add_test(cmd_render_test
+  SOURCES cmd_render_test.cpp
+  LIBS glassbot::base nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+add_dependencies(cmd_render_test glassbot)

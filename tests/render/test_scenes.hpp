@@ -6,39 +6,10 @@
 #include <memory>
 #include <string>
 
+#include "glassbot/scenes/primitives.hpp"
 #include "glassbot/scenes/scene.hpp"
 
 namespace glassbot::render::testing {
-
-// An axis-aligned box centred at the origin with outward counter-clockwise faces, uv in metres.
-inline std::shared_ptr<const scenes::Mesh> BoxMesh(const Eigen::Vector3d& size) {
-  auto mesh = std::make_shared<scenes::Mesh>();
-  const Eigen::Vector3f h = (0.5 * size).cast<float>();
-  for (int axis = 0; axis < 3; ++axis)
-    for (int sign : {-1, 1}) {
-      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-      Eigen::Vector3f n = Eigen::Vector3f::Zero();
-      n[axis] = static_cast<float>(sign);
-      const auto base = static_cast<std::uint32_t>(mesh->positions.size());
-      for (int corner = 0; corner < 4; ++corner) {
-        const float su = (corner == 1 || corner == 2) ? 1.0f : -1.0f;
-        const float sv = (corner >= 2) ? 1.0f : -1.0f;
-        Eigen::Vector3f p;
-        p[axis] = sign * h[axis];
-        p[u] = su * h[u];
-        p[v] = sv * h[v];
-        mesh->positions.push_back(p);
-        mesh->normals.push_back(n);
-        mesh->uvs.emplace_back(p[u], p[v]);
-      }
-      // (u, v) is counter-clockwise seen from +axis; flip for the -axis face
-      if (sign > 0)
-        mesh->indices.insert(mesh->indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
-      else
-        mesh->indices.insert(mesh->indices.end(), {base, base + 2, base + 1, base, base + 3, base + 2});
-    }
-  return mesh;
-}
 
 inline int AddMaterial(scenes::Scene& scene, const Eigen::Vector3f& colour) {
   scenes::Material m;
@@ -68,7 +39,7 @@ inline int AddBox(scenes::Scene& scene, const std::string& name, const Eigen::Ve
   o.pose.xyz = xyz;
   o.pose.yaw = yaw;
   o.material = material;
-  o.mesh = BoxMesh(size);
+  o.mesh = std::make_shared<const scenes::Mesh>(scenes::MakeBox(size));
   scene.objects.push_back(o);
   return static_cast<int>(scene.objects.size()) - 1;
 }
