@@ -11,10 +11,12 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Print help for every subcommand");
   glassbot::cli::AddVersionCommand(app);
-#if GLASSBOT_HAVE_RUN
   glassbot::cli::AddRunCommand(app);
   glassbot::cli::AddRenderCommand(app);
-#endif
+  glassbot::cli::AddSynth2dCommand(app);
+  glassbot::cli::AddDetectCommand(app);
+  glassbot::cli::AddTrainCommand(app);
+  glassbot::cli::AddEvalCommand(app);
 
   try {
     app.parse(argc, argv);

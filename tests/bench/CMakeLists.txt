@@ -2,6 +2,6 @@
 glassbot_add_benchmark(sim_bench
   SOURCES sim_bench.cpp
   LIBS glassbot::sim glassbot::scenes)
-if(EXISTS ${PROJECT_SOURCE_DIR}/scenes/include/glassbot/scenes/loader.hpp)
-  target_compile_definitions(sim_bench PRIVATE GLASSBOT_HAVE_LOADER=1)
-endif()
+glassbot_add_benchmark(synth2d_bench
+  SOURCES synth2d_bench.cpp
+  LIBS glassbot::scenes)
