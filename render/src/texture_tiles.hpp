@@ -7,7 +7,7 @@
 
 namespace glassbot::render::internal {
 
-// A 1x1 white tile for untextured materials (the albedo alone colours them).
+// CV_8UC3, size_px x size_px. Throws Error (from the generator) for an unreadable image file.
 cv::Mat TextureTile(const scenes::Material& material, int size_px);
 
 }  // namespace glassbot::render::internal

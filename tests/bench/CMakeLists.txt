@@ -5,3 +5,6 @@ glassbot_add_benchmark(sim_bench
 glassbot_add_benchmark(synth2d_bench
   SOURCES synth2d_bench.cpp
   LIBS glassbot::scenes)
+glassbot_add_benchmark(render_bench
+  SOURCES render_bench.cpp
+  LIBS glassbot::render glassbot::scenes)

@@ -1,7 +1,7 @@
 # A small room with one glass pane ahead of the robot and an opaque box beside it (render CLI tests).
 materials:
-  - {name: floor, color: [0.55, 0.5, 0.45]}
-  - {name: wall, color: [0.8, 0.78, 0.7]}
+  - {name: floor, color: [1, 1, 1], texture: {kind: carpet, scale: 0.5}}
+  - {name: wall, color: [1, 1, 1], texture: {kind: brick, scale: 0.6}}
   - {name: box, color: [0.6, 0.35, 0.2]}
   - {name: glass, type: glass}
 floor: {material: floor, size: [8, 6], center: [2, 0]}
