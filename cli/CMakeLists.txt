@@ -6,9 +6,10 @@ add_executable(glassbot
   src/cmd_detect.cpp
   src/cmd_train.cpp
   src/cmd_eval.cpp
-  src/cmd_run.cpp)
+  src/cmd_run.cpp
+  src/cmd_render.cpp)
 target_compile_options(glassbot PRIVATE ${GLASSBOT_WARNINGS})
 target_compile_definitions(glassbot PRIVATE GLASSBOT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(glassbot PRIVATE
   CLI11::CLI11 nlohmann_json::nlohmann_json
-  glassbot::detector glassbot::scenes glassbot::sim)
+  glassbot::detector glassbot::scenes glassbot::render glassbot::sim)

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.set_help_all_flag("--help-all", "Print help for every subcommand");
   glassbot::cli::AddVersionCommand(app);
   glassbot::cli::AddRunCommand(app);
+  glassbot::cli::AddRenderCommand(app);
   glassbot::cli::AddSynth2dCommand(app);
   glassbot::cli::AddDetectCommand(app);
   glassbot::cli::AddTrainCommand(app);
