@@ -1,5 +1,5 @@
-// Feature maps, once per frame: colour conversions, box filters, morphological max/min for the
-// Michelson contrast, and a distance transform to the nearest specular highlight.
+// Feature maps, once per frame (colour conversion, integral image, highlight map, a coarse
+// distance transform), and the per-point features read from them.
 #include "features.hpp"
 
 #include <algorithm>
@@ -20,107 +20,142 @@ double MichelsonContrast(double i_max, double i_min) {
   return sum > 0.0 ? (i_max - i_min) / sum : 0.0;
 }
 
+int Saturation(const cv::Vec3b& bgr) {
+  const int hi = std::max({bgr[0], bgr[1], bgr[2]});
+  const int lo = std::min({bgr[0], bgr[1], bgr[2]});
+  return hi == 0 ? 0 : (255 * (hi - lo) + hi / 2) / hi;
+}
+
 FeatureMaps ComputeFeatureMaps(const cv::Mat& bgr, const Options& options) {
   if (bgr.empty()) throw Error("image: empty (0 x 0 pixels)");
   if (bgr.type() != CV_8UC3) {
     throw Error("image: type " + std::to_string(bgr.type()) + " is not 8-bit 3-channel BGR");
   }
   FeatureMaps maps;
+  maps.bgr = bgr;
   maps.scale = bgr.cols / options.reference_width_px;
-  const int smooth = ScaledLength(options.smoothing_px, maps.scale);
-  const int patch = 2 * ScaledLength(options.patch_radius_px, maps.scale) + 1;
+  maps.smooth_radius = ScaledLength(options.smoothing_px, maps.scale) / 2;
+  maps.patch_radius = ScaledLength(options.patch_radius_px, maps.scale);
+  cv::cvtColor(bgr, maps.ycrcb, cv::COLOR_BGR2YCrCb);
 
-  // chroma and luma from one conversion; node values are local means so pixel noise cancels
-  cv::Mat ycrcb;
-  cv::cvtColor(bgr, ycrcb, cv::COLOR_BGR2YCrCb);
-  cv::Mat channels[3];
-  cv::split(ycrcb, channels);
-  channels[0].convertTo(maps.intensity, CV_32F);
-  channels[1].convertTo(maps.cr, CV_32F);
-  channels[2].convertTo(maps.cb, CV_32F);
-  cv::blur(maps.cr, maps.cr, cv::Size(smooth, smooth));
-  cv::blur(maps.cb, maps.cb, cv::Size(smooth, smooth));
-
-  // HSV saturation S = 255 (max - min) / max, without the hue the detector does not use
-  cv::Mat saturation8(bgr.size(), CV_8U);
+  // specular highlights (cf. [9]): bright, unsaturated and well above the local mean intensity,
+  // the mean taken from an integral image; most pixels fail the cheap brightness test first
+  const int half_window = ScaledLength(options.highlight_window_px, maps.scale) / 2;
+  cv::Mat integral;
+  cv::Mat luma;
+  cv::extractChannel(maps.ycrcb, luma, 0);
+  cv::integral(luma, integral, CV_32S);
+  maps.highlight = cv::Mat::zeros(bgr.size(), CV_8U);
+  bool any = false;
   for (int y = 0; y < bgr.rows; ++y) {
-    const cv::Vec3b* in = bgr.ptr<cv::Vec3b>(y);
-    std::uint8_t* out = saturation8.ptr<std::uint8_t>(y);
+    const std::uint8_t* l = luma.ptr<std::uint8_t>(y);
+    const int y0 = std::max(0, y - half_window), y1 = std::min(bgr.rows, y + half_window + 1);
     for (int x = 0; x < bgr.cols; ++x) {
-      const int hi = std::max({in[x][0], in[x][1], in[x][2]});
-      const int lo = std::min({in[x][0], in[x][1], in[x][2]});
-      out[x] = hi == 0 ? 0 : static_cast<std::uint8_t>((255 * (hi - lo) + hi / 2) / hi);
+      if (l[x] < options.highlight_min_intensity) continue;
+      if (Saturation(bgr.at<cv::Vec3b>(y, x)) > options.highlight_max_saturation) continue;
+      const int x0 = std::max(0, x - half_window), x1 = std::min(bgr.cols, x + half_window + 1);
+      const double sum = integral.at<int>(y1, x1) - integral.at<int>(y0, x1) -
+                         integral.at<int>(y1, x0) + integral.at<int>(y0, x0);
+      const double mean = sum / ((y1 - y0) * (x1 - x0));
+      if (l[x] - mean < options.highlight_min_excess) continue;
+      maps.highlight.at<std::uint8_t>(y, x) = 255;
+      any = true;
     }
   }
-  saturation8.convertTo(maps.saturation, CV_32F);
 
-  // local Michelson contrast from the patch's max and min intensity (separable morphology)
-  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(patch, patch));
-  cv::Mat i_max, i_min;
-  cv::dilate(channels[0], i_max, kernel);
-  cv::erode(channels[0], i_min, kernel);
-  maps.michelson.create(bgr.size(), CV_32F);
-  for (int y = 0; y < bgr.rows; ++y) {
-    const std::uint8_t* hi = i_max.ptr<std::uint8_t>(y);
-    const std::uint8_t* lo = i_min.ptr<std::uint8_t>(y);
-    float* out = maps.michelson.ptr<float>(y);
-    for (int x = 0; x < bgr.cols; ++x) out[x] = static_cast<float>(MichelsonContrast(hi[x], lo[x]));
-  }
-
-  // specular highlights: bright, unsaturated and well above the local mean (cf. [9])
-  const int window = ScaledLength(options.highlight_window_px, maps.scale);
-  cv::Mat local_mean;
-  cv::blur(maps.intensity, local_mean, cv::Size(window, window));
-  maps.highlight.create(bgr.size(), CV_8U);
-  for (int y = 0; y < bgr.rows; ++y) {
-    const float* luma = maps.intensity.ptr<float>(y);
-    const float* mean = local_mean.ptr<float>(y);
-    const std::uint8_t* sat = saturation8.ptr<std::uint8_t>(y);
-    std::uint8_t* out = maps.highlight.ptr<std::uint8_t>(y);
-    for (int x = 0; x < bgr.cols; ++x) {
-      const bool is_highlight = luma[x] >= options.highlight_min_intensity &&
-                                sat[x] <= options.highlight_max_saturation &&
-                                luma[x] - mean[x] >= options.highlight_min_excess;
-      out[x] = is_highlight ? 255 : 0;
-    }
-  }
-  if (cv::countNonZero(maps.highlight) == 0) {
+  // distance to the nearest highlight on a coarse lattice: a cell holds a highlight if any of
+  // its pixels does
+  maps.highlight_step = ScaledLength(4.0, maps.scale);
+  const cv::Size coarse((bgr.cols + maps.highlight_step - 1) / maps.highlight_step,
+                        (bgr.rows + maps.highlight_step - 1) / maps.highlight_step);
+  if (!any) {
     // no highlight at all: every point is "far", a distance no Gaussian reward survives
-    maps.highlight_distance = cv::Mat(bgr.size(), CV_32F, cv::Scalar(1e6));
-  } else {
-    cv::distanceTransform(maps.highlight == 0, maps.highlight_distance, cv::DIST_L2, cv::DIST_MASK_3);
-    maps.highlight_distance *= 1.0 / maps.scale;
+    maps.highlight_distance = cv::Mat(coarse, CV_32F, cv::Scalar(1e6));
+    return maps;
   }
-  cv::blur(maps.saturation, maps.saturation, cv::Size(smooth, smooth));
+  cv::Mat cells = cv::Mat::zeros(coarse, CV_8U);
+  for (int y = 0; y < bgr.rows; ++y) {
+    const std::uint8_t* h = maps.highlight.ptr<std::uint8_t>(y);
+    std::uint8_t* c = cells.ptr<std::uint8_t>(y / maps.highlight_step);
+    for (int x = 0; x < bgr.cols; ++x) c[x / maps.highlight_step] |= h[x];
+  }
+  cv::distanceTransform(cells == 0, maps.highlight_distance, cv::DIST_L2, cv::DIST_MASK_5);
+  maps.highlight_distance *= maps.highlight_step / maps.scale;
   return maps;
 }
 
-bool SampleNormalizedPatch(const cv::Mat& intensity, int x, int y, int radius, int samples,
-                           float* out) {
-  const int n = samples * samples;
-  double sum = 0.0;
-  for (int j = 0; j < samples; ++j) {
-    const int py = std::clamp(y - radius + (2 * radius * j) / (samples - 1), 0, intensity.rows - 1);
-    const float* row = intensity.ptr<float>(py);
-    for (int i = 0; i < samples; ++i) {
-      const int px =
-          std::clamp(x - radius + (2 * radius * i) / (samples - 1), 0, intensity.cols - 1);
-      out[j * samples + i] = row[px];
-      sum += row[px];
+PointFeatures SampleFeatures(const FeatureMaps& maps, int x, int y) {
+  PointFeatures f;
+  // box means of Cr, Cb and saturation: node values that pixel noise does not move
+  const int r = maps.smooth_radius;
+  const int x0 = std::max(0, x - r), x1 = std::min(maps.bgr.cols - 1, x + r);
+  const int y0 = std::max(0, y - r), y1 = std::min(maps.bgr.rows - 1, y + r);
+  int cr = 0, cb = 0, saturation = 0;
+  for (int v = y0; v <= y1; ++v) {
+    const cv::Vec3b* ycc = maps.ycrcb.ptr<cv::Vec3b>(v);
+    const cv::Vec3b* bgr = maps.bgr.ptr<cv::Vec3b>(v);
+    for (int u = x0; u <= x1; ++u) {
+      cr += ycc[u][1];
+      cb += ycc[u][2];
+      saturation += Saturation(bgr[u]);
     }
   }
-  const double mean = sum / n;
-  double norm2 = 0.0;
+  const float n = static_cast<float>((x1 - x0 + 1) * (y1 - y0 + 1));
+  f.cr = cr / n;
+  f.cb = cb / n;
+  f.saturation = saturation / n;
+
+  // local Michelson contrast of the intensity over the patch
+  const int p = maps.patch_radius;
+  const int px0 = std::max(0, x - p), px1 = std::min(maps.bgr.cols - 1, x + p);
+  const int py0 = std::max(0, y - p), py1 = std::min(maps.bgr.rows - 1, y + p);
+  int i_max = 0, i_min = 255;
+  for (int v = py0; v <= py1; ++v) {
+    const cv::Vec3b* ycc = maps.ycrcb.ptr<cv::Vec3b>(v);
+    for (int u = px0; u <= px1; ++u) {
+      i_max = std::max<int>(i_max, ycc[u][0]);
+      i_min = std::min<int>(i_min, ycc[u][0]);
+    }
+  }
+  f.michelson = static_cast<float>(MichelsonContrast(i_max, i_min));
+  f.highlight_distance =
+      maps.highlight_distance.at<float>(y / maps.highlight_step, x / maps.highlight_step);
+  return f;
+}
+
+bool SampleNormalizedPatch(const FeatureMaps& maps, int x, int y, int samples, float* out) {
+  const int n = samples * samples;
+  const int radius = maps.patch_radius;
+  // lattice offsets once; clamping only matters within `radius` of the border
+  int xs[16], ys[16];
+  for (int i = 0; i < samples; ++i) {
+    const int offset = -radius + (2 * radius * i) / (samples - 1);
+    xs[i] = std::clamp(x + offset, 0, maps.ycrcb.cols - 1);
+    ys[i] = std::clamp(y + offset, 0, maps.ycrcb.rows - 1);
+  }
+  const int step = static_cast<int>(maps.ycrcb.step1());
+  const std::uint8_t* data = maps.ycrcb.data;
+  int sum = 0;
+  for (int j = 0; j < samples; ++j) {
+    const std::uint8_t* row = data + static_cast<size_t>(ys[j]) * step;
+    for (int i = 0; i < samples; ++i) {
+      const int value = row[3 * xs[i]];
+      out[j * samples + i] = static_cast<float>(value);
+      sum += value;
+    }
+  }
+  const float mean = static_cast<float>(sum) / n;
+  float norm2 = 0.0f;
   for (int i = 0; i < n; ++i) {
-    out[i] = static_cast<float>(out[i] - mean);
-    norm2 += static_cast<double>(out[i]) * out[i];
+    out[i] -= mean;
+    norm2 += out[i] * out[i];
   }
   // below ~1 grey level of spread the correlation is noise
-  if (norm2 < n * 1.0) {
+  if (norm2 < n * 1.0f) {
     std::fill(out, out + n, 0.0f);
     return false;
   }
-  const float inv = static_cast<float>(1.0 / std::sqrt(norm2));
+  const float inv = 1.0f / std::sqrt(norm2);
   for (int i = 0; i < n; ++i) out[i] *= inv;
   return true;
 }

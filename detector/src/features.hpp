@@ -1,5 +1,6 @@
-// Per-frame feature maps (paper section II), each computed once per image: Cr, Cb, saturation,
-// intensity, specular highlights and their distance transform, local Michelson contrast.
+// Feature maps (paper section II), computed once per frame: YCrCb, a specular-highlight map and
+// its distance transform, an integral image of intensity; and the per-point feature values
+// (box-smoothed Cr, Cb, saturation, local Michelson contrast, NCC patches) read from them.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -9,13 +10,24 @@
 namespace glassbot::detector::internal {
 
 struct FeatureMaps {
-  double scale = 1.0;   // image width / Options::reference_width_px
-  cv::Mat cr, cb;       // CV_32F, YCrCb chroma, box-smoothed, 8-bit units
-  cv::Mat saturation;   // CV_32F, HSV saturation, box-smoothed, [0, 255]
-  cv::Mat intensity;    // CV_32F, luma Y, unsmoothed (the NCC patches sample it)
-  cv::Mat michelson;    // CV_32F, (Imax - Imin) / (Imax + Imin) over the patch, [0, 1]
-  cv::Mat highlight;    // CV_8U, 255 where a specular highlight pixel is
-  cv::Mat highlight_distance;  // CV_32F, distance to the nearest highlight, reference px
+  double scale = 1.0;          // image width / Options::reference_width_px
+  cv::Mat bgr;                 // the input, CV_8UC3 (shared, not copied)
+  cv::Mat ycrcb;               // CV_8UC3: Y (intensity), Cr, Cb
+  cv::Mat highlight;           // CV_8U, 255 where a specular highlight pixel is
+  cv::Mat highlight_distance;  // CV_32F, distance to the nearest highlight, reference px, on a
+                               // lattice of highlight_step px (the cue is coarse: a Gaussian of
+                               // tens of px), which keeps the transform cheap
+  int highlight_step = 1;
+  int smooth_radius = 1;       // half side of the box that smooths Cr, Cb, saturation at a point
+  int patch_radius = 1;        // half side of the Michelson and NCC patches
+};
+
+// The features of one point.
+struct PointFeatures {
+  float cr = 0, cb = 0;          // box means, 8-bit units
+  float saturation = 0;          // box mean of HSV saturation, [0, 255]
+  float michelson = 0;           // (Imax - Imin) / (Imax + Imin) over the patch, [0, 1]
+  float highlight_distance = 0;  // reference px
 };
 
 // A length given at the reference width, in pixels of this image; at least min_px.
@@ -24,15 +36,19 @@ int ScaledLength(double reference_px, double scale, int min_px = 1);
 // (Imax - Imin) / (Imax + Imin); 0 for a black patch.
 double MichelsonContrast(double i_max, double i_min);
 
+// HSV saturation 255 (max - min) / max of one BGR pixel.
+int Saturation(const cv::Vec3b& bgr);
+
 // Throws Error if bgr is empty or not CV_8UC3.
 FeatureMaps ComputeFeatureMaps(const cv::Mat& bgr, const Options& options);
+
+PointFeatures SampleFeatures(const FeatureMaps& maps, int x, int y);
 
 // Samples samples x samples intensities on an evenly spaced lattice spanning the square of
 // half side `radius` around (x, y) (clamped to the image), then makes them zero-mean and of unit
 // norm so that a dot product of two patches is their normalized cross-correlation. Returns false
 // (and zeros) for a flat patch, whose NCC is undefined.
-bool SampleNormalizedPatch(const cv::Mat& intensity, int x, int y, int radius, int samples,
-                           float* out);
+bool SampleNormalizedPatch(const FeatureMaps& maps, int x, int y, int samples, float* out);
 
 // NCC of two patches made by SampleNormalizedPatch: their dot product, in [-1, 1].
 double NormalizedCrossCorrelation(const float* a, const float* b, int size);

@@ -21,23 +21,23 @@ std::vector<cv::Point> InteriorNodePositions(const cv::Rect& region, int stride)
 
 namespace {
 
-void SampleNode(const FeatureMaps& maps, int x, int y, int radius, int samples, PointNode& node,
-                float* patch) {
+void SampleNode(const FeatureMaps& maps, int x, int y, int samples, PointNode& node, float* patch) {
+  const PointFeatures f = SampleFeatures(maps, x, y);
   node.x = static_cast<float>(x);
   node.y = static_cast<float>(y);
-  node.cr = maps.cr.at<float>(y, x);
-  node.cb = maps.cb.at<float>(y, x);
-  node.saturation = maps.saturation.at<float>(y, x);
-  node.michelson = maps.michelson.at<float>(y, x);
-  node.highlight_distance = maps.highlight_distance.at<float>(y, x);
-  node.patch_valid = SampleNormalizedPatch(maps.intensity, x, y, radius, samples, patch);
+  node.cr = f.cr;
+  node.cb = f.cb;
+  node.saturation = f.saturation;
+  node.michelson = f.michelson;
+  node.highlight_distance = f.highlight_distance;
+  node.patch_valid = SampleNormalizedPatch(maps, x, y, samples, patch);
 }
 
 }  // namespace
 
 NodeSet BuildNodes(const FeatureMaps& maps, const std::vector<cv::Rect>& regions,
                    const Options& options) {
-  const int width = maps.intensity.cols, height = maps.intensity.rows;
+  const int width = maps.bgr.cols, height = maps.bgr.rows;
   NodeSet set;
   set.exterior_stride = ScaledLength(options.exterior_stride_px, maps.scale);
   const int interior_stride =
@@ -57,12 +57,11 @@ NodeSet BuildNodes(const FeatureMaps& maps, const std::vector<cv::Rect>& regions
   }
   set.interior_begin.push_back(static_cast<int>(positions.size()));
 
-  const int radius = ScaledLength(options.patch_radius_px, maps.scale);
   set.patch_size = options.ncc_samples * options.ncc_samples;
   set.nodes.resize(positions.size());
   set.patches.resize(positions.size() * set.patch_size);
   for (size_t i = 0; i < positions.size(); ++i) {
-    SampleNode(maps, positions[i].x, positions[i].y, radius, options.ncc_samples, set.nodes[i],
+    SampleNode(maps, positions[i].x, positions[i].y, options.ncc_samples, set.nodes[i],
                set.patches.data() + i * set.patch_size);
   }
   return set;

@@ -1,7 +1,9 @@
 // Feature distortions of a connection and the six feature-reward functions.
 #include "rewards.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "features.hpp"
 
@@ -25,6 +27,8 @@ Distortion ComputeDistortion(const NodeSet& nodes, int interior, int exterior) {
 }
 
 double HighlightReward(double distance_px, double sigma_px) {
+  // most points are far from every highlight; beyond 6 sigma the Gaussian is below 1e-8
+  if (distance_px > 6.0 * sigma_px) return 0.0;
   return std::exp(-distance_px * distance_px / (2.0 * sigma_px * sigma_px));
 }
 
@@ -53,6 +57,35 @@ std::array<double, kFeatureCount> FeatureRewards(const Distortion& d, const Rewa
   rewards[static_cast<int>(Feature::kCrossCorrelation)] =
       CrossCorrelationReward(d.ncc, d.ncc_valid, model.hand_set);
   return rewards;
+}
+
+RewardHistogram::RewardHistogram(double lo, double hi, int bins)
+    : lo_(lo), hi_(hi), transparent_(bins), background_(bins) {}
+
+void RewardHistogram::Add(double d, bool transparent) {
+  const int bins = static_cast<int>(transparent_.size());
+  const int bin = std::clamp(static_cast<int>(std::floor((d - lo_) / (hi_ - lo_) * bins)), 0, bins - 1);
+  (transparent ? transparent_ : background_)[bin] += 1.0;
+}
+
+double RewardHistogram::TransparentTotal() const {
+  return std::accumulate(transparent_.begin(), transparent_.end(), 0.0);
+}
+
+RewardTable RewardHistogram::Table(double pseudo_count) const {
+  // reweight each class to half of the sample set, then eq. (1) on the balanced counts
+  const double total_tr = TransparentTotal();
+  const double total_bg = std::accumulate(background_.begin(), background_.end(), 0.0);
+  const double total = total_tr + total_bg;
+  const double w_tr = total_tr > 0.0 ? total / (2.0 * total_tr) : 0.0;
+  const double w_bg = total_bg > 0.0 ? total / (2.0 * total_bg) : 0.0;
+  RewardTable table{lo_, hi_, {}};
+  for (size_t b = 0; b < transparent_.size(); ++b) {
+    const double tr = w_tr * transparent_[b] + pseudo_count;
+    const double bg = w_bg * background_[b] + pseudo_count;
+    table.values.push_back(tr + bg > 0.0 ? tr / (tr + bg) : 0.5);
+  }
+  return table;
 }
 
 }  // namespace glassbot::detector::internal

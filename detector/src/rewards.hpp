@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include "glassbot/detector/reward_model.hpp"
 #include "nodes.hpp"
@@ -31,5 +32,21 @@ double CrossCorrelationReward(double ncc, bool valid, const HandSetParameters& p
 
 // I_{i,j}^f = Rw(d) for every feature f, in Feature order.
 std::array<double, kFeatureCount> FeatureRewards(const Distortion& d, const RewardModel& model);
+
+// n_d^tr and n_d^bg of eq. (1), over equal bins of [lo, hi) (d outside goes to the end bins).
+class RewardHistogram {
+ public:
+  RewardHistogram(double lo, double hi, int bins);
+  void Add(double d, bool transparent);
+  double TransparentTotal() const;
+  // Rw(d) = n_tr / (n_tr + n_bg), eq. (1), with each class reweighted to half of the sample set
+  // (so the table does not learn how rare glass is) and pseudo_count added to every bin of both
+  // classes (empty bins give 0.5, "no evidence").
+  RewardTable Table(double pseudo_count) const;
+
+ private:
+  double lo_, hi_;
+  std::vector<double> transparent_, background_;
+};
 
 }  // namespace glassbot::detector::internal

@@ -44,6 +44,7 @@ Selector::Selector(const NodeSet& nodes, const Clusters& clusters, const std::ve
       cluster_count_(clusters.count()),
       scale_(scale),
       candidates_(nodes.grid_count),
+      scratch_(nodes.grid_count),
       bucket_begin_(clusters.count()),
       bucket_count_(clusters.count()),
       stack_weight_(clusters.count()),
@@ -63,7 +64,7 @@ float Selector::Weight(const PointNode& interior, int exterior) const {
 }
 
 int Selector::GatherCandidates(const cv::Rect& mask, const cv::Rect& region) {
-  // lattice columns and rows inside the mask
+  // lattice columns [x0, x1) and rows [y0, y1) inside a pixel span
   const auto range = [](const std::vector<int>& axis, int lo, int hi) {
     const auto first = std::lower_bound(axis.begin(), axis.end(), lo);
     const auto last = std::lower_bound(axis.begin(), axis.end(), hi);
@@ -72,32 +73,36 @@ int Selector::GatherCandidates(const cv::Rect& mask, const cv::Rect& region) {
   };
   const auto [x0, x1] = range(nodes_.grid_x, mask.x, mask.x + mask.width);
   const auto [y0, y1] = range(nodes_.grid_y, mask.y, mask.y + mask.height);
+  // the region's own lattice span, skipped: its nodes are interior, not exterior
+  const auto [rx0, rx1] = range(nodes_.grid_x, region.x, region.x + region.width);
+  const auto [ry0, ry1] = range(nodes_.grid_y, region.y, region.y + region.height);
+  // one pass collecting (node, cluster) into scratch, then a counting sort by cluster
   std::fill(bucket_count_.begin(), bucket_count_.end(), 0);
-  const auto outside_region = [&](int ix, int iy) {
-    return !region.contains(cv::Point(nodes_.grid_x[ix], nodes_.grid_y[iy]));
-  };
-  // counting sort by cluster: count, then place
   int total = 0;
+  const auto take = [&](int ix, int iy) {
+    const int index = nodes_.GridIndex(ix, iy);
+    scratch_[total++] = index;
+    ++bucket_count_[nodes_.nodes[index].cluster];
+  };
   for (int iy = y0; iy < y1; ++iy) {
+    const bool in_region_rows = iy >= ry0 && iy < ry1;
     for (int ix = x0; ix < x1; ++ix) {
-      if (!outside_region(ix, iy)) continue;
-      ++bucket_count_[nodes_.nodes[nodes_.GridIndex(ix, iy)].cluster];
-      ++total;
+      if (in_region_rows && ix >= rx0 && ix < rx1) {
+        ix = rx1 - 1;
+        continue;
+      }
+      take(ix, iy);
     }
   }
   int begin = 0;
   for (int b = 0; b < cluster_count_; ++b) {
     bucket_begin_[b] = begin;
+    cursor_[b] = begin;
     begin += bucket_count_[b];
   }
-  std::vector<int>& fill = cursor_;
-  std::copy(bucket_begin_.begin(), bucket_begin_.end(), fill.begin());
-  for (int iy = y0; iy < y1; ++iy) {
-    for (int ix = x0; ix < x1; ++ix) {
-      if (!outside_region(ix, iy)) continue;
-      const int index = nodes_.GridIndex(ix, iy);
-      candidates_[fill[nodes_.nodes[index].cluster]++] = index;
-    }
+  for (int t = 0; t < total; ++t) {
+    const int index = scratch_[t];
+    candidates_[cursor_[nodes_.nodes[index].cluster]++] = index;
   }
   return total;
 }

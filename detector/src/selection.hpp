@@ -55,6 +55,7 @@ class Selector {
   cv::Rect image_;
   cv::Rect last_mask_;
   std::vector<int> candidates_;         // exterior nodes grouped by cluster
+  std::vector<int> scratch_;            // exterior nodes in gathering order
   std::vector<int> bucket_begin_, bucket_count_;
   std::vector<double> stack_weight_;
   std::vector<int> quota_;

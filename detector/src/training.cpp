@@ -34,32 +34,6 @@ namespace {
 using internal::Distortion;
 using internal::RewardVector;
 
-// n_d^tr and n_d^bg of eq. (1) over equal bins of [lo, hi).
-struct Histogram {
-  double lo, hi;
-  std::vector<double> transparent, background;
-  Histogram(double lo_, double hi_, int bins) : lo(lo_), hi(hi_), transparent(bins), background(bins) {}
-  void Add(double d, bool is_transparent) {
-    const int bins = static_cast<int>(transparent.size());
-    const int bin = std::clamp(static_cast<int>(std::floor((d - lo) / (hi - lo) * bins)), 0, bins - 1);
-    (is_transparent ? transparent : background)[bin] += 1.0;
-  }
-  // Rw(d) = n_tr / (n_tr + n_bg), eq. (1), with each class normalised to the same total (a
-  // balanced sample set) so the table does not just learn how rare glass is, and smoothed.
-  RewardTable Table(double pseudo_count) const {
-    const double total_tr = std::accumulate(transparent.begin(), transparent.end(), 0.0);
-    const double total_bg = std::accumulate(background.begin(), background.end(), 0.0);
-    RewardTable table{lo, hi, {}};
-    const double bins = static_cast<double>(transparent.size());
-    for (size_t b = 0; b < transparent.size(); ++b) {
-      const double tr = (transparent[b] + pseudo_count) / (total_tr + pseudo_count * bins);
-      const double bg = (background[b] + pseudo_count) / (total_bg + pseudo_count * bins);
-      table.values.push_back(tr / (tr + bg));
-    }
-    return table;
-  }
-};
-
 bool MaskAt(const cv::Mat& mask, const internal::PointNode& node) {
   return mask.at<std::uint8_t>(static_cast<int>(node.y), static_cast<int>(node.x)) != 0;
 }
@@ -171,9 +145,9 @@ RewardModel Train(const std::string& dataset_dir, const TrainOptions& options, s
 
   // eq. (1): histograms of the feature differences between interior points (glass or not) and
   // exterior counterparts that are background
-  Histogram cr(0.0, options.chroma_range, options.table_bins);
-  Histogram cb(0.0, options.chroma_range, options.table_bins);
-  Histogram saturation(-options.saturation_range, options.saturation_range, options.table_bins);
+  internal::RewardHistogram cr(0.0, options.chroma_range, options.table_bins);
+  internal::RewardHistogram cb(0.0, options.chroma_range, options.table_bins);
+  internal::RewardHistogram saturation(-options.saturation_range, options.saturation_range, options.table_bins);
   for (size_t i = validation_count; i < items.size(); ++i) {
     cv::Mat bgr, mask;
     ReadItem(items[i], bgr, mask);
@@ -187,7 +161,7 @@ RewardModel Train(const std::string& dataset_dir, const TrainOptions& options, s
       ++out.train_connections;
     });
   }
-  if (std::accumulate(cr.transparent.begin(), cr.transparent.end(), 0.0) == 0.0) {
+  if (cr.TransparentTotal() == 0.0) {
     throw Error(dataset_dir + ": no interior node of the training part lies on glass (masks all zero?)");
   }
   RewardModel model;

@@ -1,4 +1,4 @@
 glassbot_add_test(cli_test
-  SOURCES cli_test.cpp
-  LIBS glassbot::base)
+  SOURCES cli_test.cpp detect_cli_test.cpp
+  LIBS glassbot::base nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 add_dependencies(cli_test glassbot)

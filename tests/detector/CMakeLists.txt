@@ -1,3 +1,14 @@
 glassbot_add_test(detector_test
-  SOURCES detection_test.cpp
-  LIBS glassbot::detector)
+  SOURCES
+    detection_test.cpp
+    detector_test.cpp
+    features_test.cpp
+    fitness_test.cpp
+    regions_test.cpp
+    reward_model_test.cpp
+    rewards_test.cpp
+    selection_test.cpp
+    training_test.cpp
+  LIBS glassbot::detector nlohmann_json::nlohmann_json)
+# the element tests check internal modules against the paper's definitions
+target_include_directories(detector_test PRIVATE ${PROJECT_SOURCE_DIR}/detector/src)

@@ -30,7 +30,7 @@ struct Options {
 
   double smoothing_px = 5;     // box filter side for node Cr, Cb, saturation, > 0; suppresses noise
   double patch_radius_px = 6;  // half side of the Michelson and NCC patches, > 0
-  int ncc_samples = 7;         // NCC patch samples per side, [2, 15]; more = slower, finer
+  int ncc_samples = 5;         // NCC patch samples per side, [2, 15]; more = slower, finer
   double highlight_min_intensity = 215;   // highlight pixel: intensity Y at least this, [0, 255]
   double highlight_max_saturation = 70;   // and HSV saturation at most this, [0, 255]
   double highlight_min_excess = 35;       // and Y above its local mean by this, [0, 255]

@@ -1,0 +1,162 @@
+#include "glassbot/detector/detector.hpp"
+
+#include <gtest/gtest.h>
+
+#include "glassbot/error.hpp"
+#include "synthetic_images.hpp"
+
+namespace glassbot::detector {
+namespace {
+
+using testing::Background;
+using testing::MakeScene;
+
+Detector MakeDetector(Mode mode = Mode::kFast, int threads = 1) {
+  Options options;
+  options.mode = mode;
+  options.threads = threads;
+  return Detector(RewardModel::Load(DefaultModelPath()), options);
+}
+
+bool SameResult(const Detection& a, const Detection& b) {
+  if (a.regions.size() != b.regions.size() || a.nodes.size() != b.nodes.size()) return false;
+  for (size_t n = 0; n < a.nodes.size(); ++n) {
+    if (a.nodes[n].score != b.nodes[n].score || a.nodes[n].transparent != b.nodes[n].transparent) return false;
+  }
+  for (size_t r = 0; r < a.regions.size(); ++r) {
+    if (a.regions[r].ratio != b.regions[r].ratio) return false;
+  }
+  return true;
+}
+
+TEST(DetectorTest, SameImageAndSeedGiveTheSameResultForAnyThreadCount) {
+  const cv::Rect glass(200, 150, 200, 180);
+  const auto scene = MakeScene(640, 480, Background::kBricks, 21, &glass, nullptr);
+  const Detection one = MakeDetector(Mode::kFast, 1).Detect(scene.bgr, 5);
+  EXPECT_TRUE(SameResult(one, MakeDetector(Mode::kFast, 1).Detect(scene.bgr, 5)));
+  EXPECT_TRUE(SameResult(one, MakeDetector(Mode::kFast, 2).Detect(scene.bgr, 5)));
+  EXPECT_TRUE(SameResult(one, MakeDetector(Mode::kFast, 5).Detect(scene.bgr, 5)));
+  const Detection native = MakeDetector(Mode::kNative, 1).Detect(scene.bgr, 5);
+  EXPECT_TRUE(SameResult(native, MakeDetector(Mode::kNative, 2).Detect(scene.bgr, 99)));  // no draws
+}
+
+TEST(DetectorTest, ReportsTheGridNodesAndTiming) {
+  const auto scene = MakeScene(320, 240, Background::kTiles, 2, nullptr, nullptr);
+  const Detection detection = MakeDetector().Detect(scene.bgr, 1);
+  EXPECT_EQ(detection.width, 320);
+  EXPECT_EQ(detection.height, 240);
+  ASSERT_EQ(detection.regions.size(), 12u);
+  EXPECT_EQ(detection.nodes.size(), 12u * 64u);
+  for (const Region& r : detection.regions) EXPECT_EQ(r.interior_nodes, 64);
+  EXPECT_EQ(detection.At(2, 3).x, 240);
+  EXPECT_GT(detection.timing.total_ms, 0.0);
+  EXPECT_GE(detection.timing.total_ms, detection.timing.features_ms + detection.timing.rewards_ms);
+}
+
+TEST(DetectorTest, WorksOnOddAndTinySizes) {
+  for (const cv::Size size : {cv::Size(333, 197), cv::Size(17, 9), cv::Size(3, 2), cv::Size(1, 1)}) {
+    const cv::Mat image(size, CV_8UC3, cv::Scalar(30, 120, 200));
+    const Detection detection = MakeDetector().Detect(image, 1);
+    EXPECT_EQ(detection.regions.size(), 12u) << size;
+  }
+}
+
+TEST(DetectorTest, RejectsEmptyOrNonBgrImages) {
+  EXPECT_THROW(MakeDetector().Detect(cv::Mat(), 1), Error);
+  EXPECT_THROW(MakeDetector().Detect(cv::Mat(20, 20, CV_8UC1, cv::Scalar(0)), 1), Error);
+  EXPECT_THROW(MakeDetector().Detect(cv::Mat(20, 20, CV_32FC3, cv::Scalar(0)), 1), Error);
+}
+
+TEST(DetectorTest, InvalidOptionsAreRejectedNamingTheField) {
+  Options options;
+  options.k = 0;
+  try {
+    Detector(RewardModel(), options);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("k = 0"), std::string::npos) << e.what();
+  }
+}
+
+// The shipped model on images the training never saw (this generator is not synth2d).
+class UnseenImagesTest : public ::testing::TestWithParam<Background> {};
+
+TEST_P(UnseenImagesTest, GlassPatchIsHighlightedOpaquePatchIsNot) {
+  const Background family = GetParam();
+  int glass_hits = 0, opaque_hits = 0, trials = 0;
+  for (std::uint64_t seed = 100; seed < 104; ++seed) {
+    // glass fills region (1, 1); an opaque box fills region (1, 3)
+    const cv::Rect glass(160, 160, 160, 160);
+    const cv::Rect opaque(480, 160, 160, 160);
+    const auto scene = MakeScene(640, 480, family, seed, &glass, &opaque);
+    const Detection detection = MakeDetector().Detect(scene.bgr, seed);
+    glass_hits += detection.At(1, 1).highlighted;
+    opaque_hits += detection.At(1, 3).highlighted;
+    ++trials;
+  }
+  EXPECT_GE(glass_hits, trials - 1);
+  EXPECT_LE(opaque_hits, 1);
+}
+
+TEST_P(UnseenImagesTest, GlassFreeImageHighlightsAlmostNothing) {
+  int highlighted = 0;
+  for (std::uint64_t seed = 200; seed < 204; ++seed) {
+    const auto scene = MakeScene(320, 240, GetParam(), seed, nullptr, nullptr);
+    highlighted += MakeDetector().Detect(scene.bgr, seed).HighlightedCount();
+  }
+  EXPECT_LE(highlighted, 4);  // of 48 regions
+}
+
+INSTANTIATE_TEST_SUITE_P(Families, UnseenImagesTest,
+                         ::testing::Values(Background::kTiles, Background::kStripes, Background::kBlobs,
+                                           Background::kBricks));
+
+TEST(DetectorTest, FastAndNativeAgreeOnMostRegions) {
+  int agree = 0, total = 0;
+  for (std::uint64_t seed = 300; seed < 304; ++seed) {
+    const cv::Rect glass(100 + 40 * static_cast<int>(seed % 3), 140, 220, 200);
+    const auto scene = MakeScene(640, 480, static_cast<Background>(seed % 4), seed, &glass, nullptr);
+    const Detection fast = MakeDetector(Mode::kFast).Detect(scene.bgr, seed);
+    const Detection native = MakeDetector(Mode::kNative).Detect(scene.bgr, seed);
+    for (size_t r = 0; r < fast.regions.size(); ++r) {
+      agree += fast.regions[r].highlighted == native.regions[r].highlighted;
+      ++total;
+    }
+  }
+  EXPECT_GE(agree, total * 3 / 4);
+}
+
+TEST(DetectFromMaskTest, UsesTheDetectorsNodesAndThreshold) {
+  cv::Mat mask = cv::Mat::zeros(480, 640, CV_8U);
+  mask(cv::Rect(0, 0, 160, 160)).setTo(255);   // all of region (0, 0)
+  mask(cv::Rect(160, 0, 40, 160)).setTo(255);  // a sliver of (0, 1): 2 of 8 columns
+  const Options options;
+  const Detection truth = DetectFromMask(mask, options);
+  EXPECT_DOUBLE_EQ(truth.At(0, 0).ratio, 1.0);
+  EXPECT_TRUE(truth.At(0, 0).highlighted);
+  EXPECT_DOUBLE_EQ(truth.At(0, 1).ratio, 0.25);
+  EXPECT_FALSE(truth.At(0, 1).highlighted);  // must exceed 0.25
+  EXPECT_EQ(truth.HighlightedCount(), 1);
+  const Detection detected = MakeDetector().Detect(cv::Mat(480, 640, CV_8UC3, cv::Scalar(9, 9, 9)), 1);
+  ASSERT_EQ(truth.nodes.size(), detected.nodes.size());
+  for (size_t n = 0; n < truth.nodes.size(); ++n) {
+    EXPECT_EQ(truth.nodes[n].x, detected.nodes[n].x);
+    EXPECT_EQ(truth.nodes[n].y, detected.nodes[n].y);
+  }
+  EXPECT_THROW(DetectFromMask(cv::Mat(), options), Error);
+  EXPECT_THROW(DetectFromMask(cv::Mat(4, 4, CV_8UC3), options), Error);
+}
+
+TEST(OverlayTest, ShadesHighlightedRegionsOnly) {
+  const cv::Mat image(240, 320, CV_8UC3, cv::Scalar(100, 100, 100));
+  cv::Mat mask = cv::Mat::zeros(240, 320, CV_8U);
+  mask(cv::Rect(0, 0, 80, 80)).setTo(255);
+  const cv::Mat overlay = DrawOverlay(image, DetectFromMask(mask, Options{}));
+  ASSERT_EQ(overlay.size(), image.size());
+  EXPECT_NE(overlay.at<cv::Vec3b>(60, 40), image.at<cv::Vec3b>(60, 40));
+  EXPECT_EQ(overlay.at<cv::Vec3b>(200, 200), image.at<cv::Vec3b>(200, 200));
+  EXPECT_THROW(DrawOverlay(cv::Mat(10, 10, CV_8UC3), DetectFromMask(mask, Options{})), Error);
+}
+
+}  // namespace
+}  // namespace glassbot::detector

@@ -1,0 +1,89 @@
+#include "glassbot/detector/reward_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "glassbot/error.hpp"
+
+namespace glassbot::detector {
+namespace {
+
+std::string ErrorOf(const std::string& json_text) {
+  try {
+    RewardModel::Parse(json_text, "model.json");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+nlohmann::json ValidJson() { return nlohmann::json::parse(RewardModel().ToJson()); }
+
+TEST(RewardModelTest, SavesAndLoadsEveryField) {
+  RewardModel model;
+  model.cr.values[3] = 0.8;
+  model.hand_set.ncc_low = -0.3;
+  model.ensemble.weights[4] = 2.5;
+  model.ensemble.threshold = 0.61;
+  model.provenance.command = "glassbot train x";
+  const std::string path = (std::filesystem::temp_directory_path() / "glassbot_model_test.json").string();
+  model.Save(path);
+  const RewardModel loaded = RewardModel::Load(path);
+  EXPECT_EQ(loaded.ToJson(), model.ToJson());
+  std::filesystem::remove(path);
+}
+
+TEST(RewardModelTest, ShippedDefaultModelLoads) { EXPECT_NO_THROW(RewardModel::Load(DefaultModelPath())); }
+
+TEST(RewardModelTest, ErrorsNameFileKeyAndValue) {
+  EXPECT_NE(ErrorOf("{not json").find("model.json: not valid JSON"), std::string::npos);
+
+  nlohmann::json json = ValidJson();
+  json["version"] = 7;
+  EXPECT_NE(ErrorOf(json.dump()).find("'version' value 7"), std::string::npos) << ErrorOf(json.dump());
+
+  json = ValidJson();
+  json["tables"].erase("cb");
+  EXPECT_NE(ErrorOf(json.dump()).find("'tables.cb' is missing"), std::string::npos);
+
+  json = ValidJson();
+  json["tables"]["cr"]["values"][2] = 1.5;
+  EXPECT_NE(ErrorOf(json.dump()).find("'tables.cr.values[2]' value 1.5 is outside [0, 1]"), std::string::npos)
+      << ErrorOf(json.dump());
+
+  json = ValidJson();
+  json["tables"]["saturation"]["values"] = nlohmann::json::array();
+  EXPECT_NE(ErrorOf(json.dump()).find("'tables.saturation.values' has 0 entries"), std::string::npos);
+
+  json = ValidJson();
+  json["ensemble"]["threshold"] = "high";
+  EXPECT_NE(ErrorOf(json.dump()).find("'ensemble.threshold' value \"high\" is not a number"), std::string::npos);
+
+  json = ValidJson();
+  json["hand_set"]["ncc_low"] = 0.9;
+  json["hand_set"]["ncc_high"] = 0.1;
+  EXPECT_NE(ErrorOf(json.dump()).find("ncc_high"), std::string::npos);
+}
+
+TEST(RewardModelTest, MissingFileNamesThePath) {
+  try {
+    RewardModel::Load("/nonexistent/model.json");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/model.json"), std::string::npos);
+  }
+}
+
+TEST(RewardTableTest, ClampsToTheEndBins) {
+  const RewardTable table{0.0, 4.0, {0.1, 0.2, 0.3, 0.4}};
+  EXPECT_DOUBLE_EQ(table(-1.0), 0.1);
+  EXPECT_DOUBLE_EQ(table(1.5), 0.2);
+  EXPECT_DOUBLE_EQ(table(3.99), 0.4);
+  EXPECT_DOUBLE_EQ(table(100.0), 0.4);
+}
+
+}  // namespace
+}  // namespace glassbot::detector

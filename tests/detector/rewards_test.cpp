@@ -1,0 +1,79 @@
+#include "rewards.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace glassbot::detector::internal {
+namespace {
+
+TEST(RewardHistogramTest, Equation1OnAHandComputedCase) {
+  // d in bin 0: 3 transparent, 1 background; bin 1: 1 transparent, 3 background
+  RewardHistogram histogram(0.0, 2.0, 2);
+  for (int i = 0; i < 3; ++i) histogram.Add(0.5, true);
+  histogram.Add(0.5, false);
+  histogram.Add(1.5, true);
+  for (int i = 0; i < 3; ++i) histogram.Add(1.5, false);
+  const RewardTable table = histogram.Table(0.0);
+  EXPECT_DOUBLE_EQ(table(0.5), 3.0 / (3.0 + 1.0));
+  EXPECT_DOUBLE_EQ(table(1.5), 1.0 / (1.0 + 3.0));
+  // out-of-range d clamps to the end bins
+  EXPECT_DOUBLE_EQ(table(-7.0), 0.75);
+  EXPECT_DOUBLE_EQ(table(99.0), 0.25);
+}
+
+TEST(RewardHistogramTest, BalancesClassTotalsAndSmoothsEmptyBins) {
+  // 10x more background than glass with the same shape: no evidence either way
+  RewardHistogram histogram(0.0, 3.0, 3);
+  histogram.Add(0.5, true);
+  for (int i = 0; i < 10; ++i) histogram.Add(0.5, false);
+  const RewardTable table = histogram.Table(0.0);
+  EXPECT_DOUBLE_EQ(table(0.5), 0.5);
+  EXPECT_DOUBLE_EQ(histogram.Table(1.0)(2.5), 0.5);  // empty bin
+}
+
+TEST(HandSetRewardTest, HighlightIsAGaussianOfTheDistance) {
+  EXPECT_DOUBLE_EQ(HighlightReward(0, 20), 1.0);
+  EXPECT_NEAR(HighlightReward(20, 20), std::exp(-0.5), 1e-12);
+  EXPECT_DOUBLE_EQ(HighlightReward(1e6, 20), 0.0);
+}
+
+TEST(HandSetRewardTest, IntensityRewardsLoweredMichelsonContrastOnTexture) {
+  HandSetParameters p;
+  p.michelson_lowering = 0.3;
+  p.michelson_min_exterior = 0.05;
+  EXPECT_EQ(IntensityReward(0.2, 0.5, p), 1.0);   // lowered by 60 %
+  EXPECT_EQ(IntensityReward(0.45, 0.5, p), 0.0);  // by 10 %
+  EXPECT_EQ(IntensityReward(0.6, 0.5, p), 0.0);   // raised
+  EXPECT_EQ(IntensityReward(0.0, 0.02, p), 0.0);  // untextured exterior says nothing
+}
+
+TEST(HandSetRewardTest, CrossCorrelationRewardIsABand) {
+  HandSetParameters p;
+  p.ncc_low = 0.2;
+  p.ncc_high = 0.9;
+  EXPECT_EQ(CrossCorrelationReward(0.5, true, p), 1.0);
+  EXPECT_EQ(CrossCorrelationReward(0.95, true, p), 0.0);
+  EXPECT_EQ(CrossCorrelationReward(0.1, true, p), 0.0);
+  EXPECT_EQ(CrossCorrelationReward(0.5, false, p), 0.0);
+}
+
+TEST(FeatureRewardsTest, TablesActOnTheirOwnDistortion) {
+  RewardModel model;
+  model.cr = RewardTable{0, 10, {0.9, 0.1}};
+  model.cb = RewardTable{0, 10, {0.2, 0.8}};
+  model.saturation = RewardTable{-10, 10, {0.3, 0.7}};
+  Distortion d;
+  d.cr = 2;
+  d.cb = 7;
+  d.saturation = 4;
+  d.highlight_distance = 1e6;
+  const auto rewards = FeatureRewards(d, model);
+  EXPECT_DOUBLE_EQ(rewards[static_cast<int>(Feature::kCr)], 0.9);
+  EXPECT_DOUBLE_EQ(rewards[static_cast<int>(Feature::kCb)], 0.8);
+  EXPECT_DOUBLE_EQ(rewards[static_cast<int>(Feature::kSaturation)], 0.7);
+  EXPECT_DOUBLE_EQ(rewards[static_cast<int>(Feature::kHighlight)], 0.0);
+}
+
+}  // namespace
+}  // namespace glassbot::detector::internal
