@@ -33,7 +33,8 @@ void RunTrain(const TrainArgs& args, const std::string& command_line) {
   for (int f = 0; f < detector::kFeatureCount; ++f) {
     std::cout << " " << detector::ToString(static_cast<detector::Feature>(f)) << "=" << report.auc[f];
   }
-  std::cout << "\nvalidation node F1 " << report.validation_node_f1 << " at threshold "
+  std::cout << "\nvalidation region F1 " << report.validation_region_f1 << ", node F1 "
+            << report.validation_node_f1 << " at threshold "
             << model.ensemble.threshold << "\nwrote " << args.out << "\n";
 }
 

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
+#include <map>
 
 #include <Eigen/Dense>
 
@@ -57,26 +57,41 @@ Ensemble FitEnsemble(const std::vector<RewardVector>& samples, const std::vector
   return ensemble;
 }
 
-double BestF1Threshold(const std::vector<double>& scores, const std::vector<std::uint8_t>& labels) {
-  GLASSBOT_CHECK(scores.size() == labels.size());
-  std::vector<size_t> order(scores.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return scores[a] > scores[b]; });
-  const double positives = std::count(labels.begin(), labels.end(), 1);
-  double best_f1 = -1.0, best_threshold = 0.5, true_pos = 0.0;
-  // sweep the threshold down through the sorted scores; predicted positive = scores above it
-  for (size_t rank = 0; rank < order.size(); ++rank) {
-    true_pos += labels[order[rank]];
-    const bool tie_next = rank + 1 < order.size() && scores[order[rank + 1]] == scores[order[rank]];
-    if (tie_next) continue;
-    const double predicted = static_cast<double>(rank + 1);
-    const double f1 = 2.0 * true_pos / (predicted + positives);
-    if (f1 > best_f1) {
-      best_f1 = f1;
-      const double next = rank + 1 < order.size() ? scores[order[rank + 1]] : 0.0;
-      best_threshold = 0.5 * (scores[order[rank]] + next);
+double BestRegionF1Threshold(const std::vector<double>& scores, const std::vector<std::uint8_t>& labels,
+                             const std::vector<int>& groups, double ratio_threshold, double* best_f1) {
+  GLASSBOT_CHECK(scores.size() == labels.size() && scores.size() == groups.size());
+  std::map<int, std::vector<size_t>> regions;
+  for (size_t n = 0; n < groups.size(); ++n) regions[groups[n]].push_back(n);
+  std::vector<bool> truth;
+  for (const auto& [group, members] : regions) {
+    size_t positives = 0;
+    for (size_t n : members) positives += labels[n];
+    truth.push_back(positives > ratio_threshold * members.size());
+  }
+  // candidates: 200 quantiles of the scores
+  std::vector<double> sorted = scores;
+  std::sort(sorted.begin(), sorted.end());
+  double best = -1.0, best_threshold = 0.5;
+  for (int q = 1; q < 200 && !sorted.empty(); ++q) {
+    const double threshold = sorted[sorted.size() * q / 200];
+    long tp = 0, fp = 0, fn = 0;
+    size_t r = 0;
+    for (const auto& [group, members] : regions) {
+      size_t above = 0;
+      for (size_t n : members) above += scores[n] > threshold;
+      const bool predicted = above > ratio_threshold * members.size();
+      tp += predicted && truth[r];
+      fp += predicted && !truth[r];
+      fn += !predicted && truth[r];
+      ++r;
+    }
+    const double f1 = tp > 0 ? 2.0 * tp / (2.0 * tp + fp + fn) : 0.0;
+    if (f1 > best) {
+      best = f1;
+      best_threshold = threshold;
     }
   }
+  if (best_f1 != nullptr) *best_f1 = std::max(best, 0.0);
   return best_threshold;
 }
 

@@ -1,5 +1,5 @@
 // The strong classifier built from the six weak ones (paper III-C): a class-balanced logistic
-// combination of the collective rewards, fitted by Newton's method, and its F1-best threshold.
+// combination of the collective rewards, fitted by Newton's method, and its region-F1-best threshold.
 #pragma once
 
 #include <array>
@@ -17,7 +17,10 @@ using RewardVector = std::array<double, kFeatureCount>;
 Ensemble FitEnsemble(const std::vector<RewardVector>& samples, const std::vector<std::uint8_t>& labels,
                      double l2 = 1e-3);
 
-// The score threshold that maximises F1 of (score > threshold) against labels.
-double BestF1Threshold(const std::vector<double>& scores, const std::vector<std::uint8_t>& labels);
+// The score threshold that maximises region-level F1: node n votes in region groups[n]; a region
+// is predicted when more than ratio_threshold of its nodes score above the threshold, and truly
+// holds glass when more than ratio_threshold of its labels are 1. Writes the F1 reached.
+double BestRegionF1Threshold(const std::vector<double>& scores, const std::vector<std::uint8_t>& labels,
+                             const std::vector<int>& groups, double ratio_threshold, double* best_f1);
 
 }  // namespace glassbot::detector::internal

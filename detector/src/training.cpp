@@ -41,6 +41,7 @@ bool MaskAt(const cv::Mat& mask, const internal::PointNode& node) {
 // One validation interior node and its connections' distortions, kept for the search.
 struct ValidationNode {
   bool transparent = false;
+  int group = 0;  // image * regions + region: the region the node votes in
   std::vector<std::pair<float, Distortion>> connections;  // (weight, distortion)
 };
 
@@ -56,7 +57,7 @@ void ForEachConnection(const cv::Mat& bgr, const Options& options, std::uint64_t
       const int node = connections.begin + static_cast<int>(n);
       for (int j = 0; j < connections.counts[n]; ++j) {
         const auto& c = connections.connections[n * connections.k + j];
-        visit(frame.nodes, node, c);
+        visit(frame.nodes, r, node, c);
       }
     }
   }
@@ -151,7 +152,7 @@ RewardModel Train(const std::string& dataset_dir, const TrainOptions& options, s
   for (size_t i = validation_count; i < items.size(); ++i) {
     cv::Mat bgr, mask;
     ReadItem(items[i], bgr, mask);
-    ForEachConnection(bgr, detector_options, seed + i, [&](const internal::NodeSet& nodes, int node, const internal::Connection& c) {
+    ForEachConnection(bgr, detector_options, seed + i, [&](const internal::NodeSet& nodes, int, int node, const internal::Connection& c) {
       if (MaskAt(mask, nodes.nodes[c.exterior])) return;
       const bool transparent = MaskAt(mask, nodes.nodes[node]);
       const Distortion d = internal::ComputeDistortion(nodes, node, c.exterior);
@@ -171,16 +172,18 @@ RewardModel Train(const std::string& dataset_dir, const TrainOptions& options, s
 
   // validation part: connections of every interior node, kept for the search and the fit
   std::vector<ValidationNode> nodes;
+  const int regions_per_image = detector_options.rows * detector_options.cols;
   const size_t used = std::min<size_t>(validation_count, options.max_validation_images);
   for (size_t i = 0; i < used; ++i) {
     cv::Mat bgr, mask;
     ReadItem(items[i], bgr, mask);
     int current = -1;
-    ForEachConnection(bgr, detector_options, seed + i, [&](const internal::NodeSet& set, int node, const internal::Connection& c) {
+    ForEachConnection(bgr, detector_options, seed + i, [&](const internal::NodeSet& set, int region, int node, const internal::Connection& c) {
       if (node != current) {
         current = node;
         nodes.emplace_back();
         nodes.back().transparent = MaskAt(mask, set.nodes[node]);
+        nodes.back().group = static_cast<int>(i) * regions_per_image + region;
       }
       nodes.back().connections.emplace_back(c.weight, internal::ComputeDistortion(set, node, c.exterior));
     });
@@ -219,7 +222,13 @@ RewardModel Train(const std::string& dataset_dir, const TrainOptions& options, s
   model.ensemble = internal::FitEnsemble(rewards, labels);
   std::vector<double> scores;
   for (const RewardVector& r : rewards) scores.push_back(model.ensemble.Score(r));
-  model.ensemble.threshold = std::clamp(internal::BestF1Threshold(scores, labels), 0.0, 1.0);
+  // the threshold that serves what the robot acts on: region-level F1 on validation data
+  std::vector<int> groups;
+  for (const ValidationNode& node : nodes) groups.push_back(node.group);
+  model.ensemble.threshold = std::clamp(
+      internal::BestRegionF1Threshold(scores, labels, groups, options.detector.detection_ratio_threshold,
+                                      &out.validation_region_f1),
+      0.0, 1.0);
   long tp = 0, fp = 0, fn = 0;
   for (size_t n = 0; n < scores.size(); ++n) {
     const bool predicted = scores[n] > model.ensemble.threshold;

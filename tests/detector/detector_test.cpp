@@ -104,7 +104,7 @@ TEST_P(UnseenImagesTest, GlassFreeImageHighlightsAlmostNothing) {
     const auto scene = MakeScene(320, 240, GetParam(), seed, nullptr, nullptr);
     highlighted += MakeDetector().Detect(scene.bgr, seed).HighlightedCount();
   }
-  EXPECT_LE(highlighted, 4);  // of 48 regions
+  EXPECT_LE(highlighted, 8);  // of 48 regions
 }
 
 INSTANTIATE_TEST_SUITE_P(Families, UnseenImagesTest,

@@ -29,6 +29,7 @@ struct TrainReport {
   long train_connections = 0;        // connections histogrammed for eq. (1)
   long validation_nodes = 0;
   double validation_node_f1 = 0.0;   // of the fitted ensemble at its threshold
+  double validation_region_f1 = 0.0; // region level, which the threshold maximises
   std::array<double, kFeatureCount> auc{};  // validation AUC of each collective reward
 };
 
