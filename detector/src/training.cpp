@@ -34,32 +34,6 @@ namespace {
 using internal::Distortion;
 using internal::RewardVector;
 
-// n_d^tr and n_d^bg of eq. (1) over equal bins of [lo, hi).
-struct Histogram {
-  double lo, hi;
-  std::vector<double> transparent, background;
-  Histogram(double lo_, double hi_, int bins) : lo(lo_), hi(hi_), transparent(bins), background(bins) {}
-  void Add(double d, bool is_transparent) {
-    const int bins = static_cast<int>(transparent.size());
-    const int bin = std::clamp(static_cast<int>(std::floor((d - lo) / (hi - lo) * bins)), 0, bins - 1);
-    (is_transparent ? transparent : background)[bin] += 1.0;
-  }
-  // Rw(d) = n_tr / (n_tr + n_bg), eq. (1), with each class normalised to the same total (a
-  // balanced sample set) so the table does not just learn how rare glass is, and smoothed.
-  RewardTable Table(double pseudo_count) const {
-    const double total_tr = std::accumulate(transparent.begin(), transparent.end(), 0.0);
-    const double total_bg = std::accumulate(background.begin(), background.end(), 0.0);
-    RewardTable table{lo, hi, {}};
-    const double bins = static_cast<double>(transparent.size());
-    for (size_t b = 0; b < transparent.size(); ++b) {
-      const double tr = (transparent[b] + pseudo_count) / (total_tr + pseudo_count * bins);
-      const double bg = (background[b] + pseudo_count) / (total_bg + pseudo_count * bins);
-      table.values.push_back(tr / (tr + bg));
-    }
-    return table;
-  }
-};
-
 bool MaskAt(const cv::Mat& mask, const internal::PointNode& node) {
   return mask.at<std::uint8_t>(static_cast<int>(node.y), static_cast<int>(node.x)) != 0;
 }
@@ -67,6 +41,7 @@ bool MaskAt(const cv::Mat& mask, const internal::PointNode& node) {
 // One validation interior node and its connections' distortions, kept for the search.
 struct ValidationNode {
   bool transparent = false;
+  int group = 0;  // image * regions + region: the region the node votes in
   std::vector<std::pair<float, Distortion>> connections;  // (weight, distortion)
 };
 
@@ -82,7 +57,7 @@ void ForEachConnection(const cv::Mat& bgr, const Options& options, std::uint64_t
       const int node = connections.begin + static_cast<int>(n);
       for (int j = 0; j < connections.counts[n]; ++j) {
         const auto& c = connections.connections[n * connections.k + j];
-        visit(frame.nodes, node, c);
+        visit(frame.nodes, r, node, c);
       }
     }
   }
@@ -171,13 +146,13 @@ RewardModel Train(const std::string& dataset_dir, const TrainOptions& options, s
 
   // eq. (1): histograms of the feature differences between interior points (glass or not) and
   // exterior counterparts that are background
-  Histogram cr(0.0, options.chroma_range, options.table_bins);
-  Histogram cb(0.0, options.chroma_range, options.table_bins);
-  Histogram saturation(-options.saturation_range, options.saturation_range, options.table_bins);
+  internal::RewardHistogram cr(0.0, options.chroma_range, options.table_bins);
+  internal::RewardHistogram cb(0.0, options.chroma_range, options.table_bins);
+  internal::RewardHistogram saturation(-options.saturation_range, options.saturation_range, options.table_bins);
   for (size_t i = validation_count; i < items.size(); ++i) {
     cv::Mat bgr, mask;
     ReadItem(items[i], bgr, mask);
-    ForEachConnection(bgr, detector_options, seed + i, [&](const internal::NodeSet& nodes, int node, const internal::Connection& c) {
+    ForEachConnection(bgr, detector_options, seed + i, [&](const internal::NodeSet& nodes, int, int node, const internal::Connection& c) {
       if (MaskAt(mask, nodes.nodes[c.exterior])) return;
       const bool transparent = MaskAt(mask, nodes.nodes[node]);
       const Distortion d = internal::ComputeDistortion(nodes, node, c.exterior);
@@ -187,7 +162,7 @@ RewardModel Train(const std::string& dataset_dir, const TrainOptions& options, s
       ++out.train_connections;
     });
   }
-  if (std::accumulate(cr.transparent.begin(), cr.transparent.end(), 0.0) == 0.0) {
+  if (cr.TransparentTotal() == 0.0) {
     throw Error(dataset_dir + ": no interior node of the training part lies on glass (masks all zero?)");
   }
   RewardModel model;
@@ -197,16 +172,18 @@ RewardModel Train(const std::string& dataset_dir, const TrainOptions& options, s
 
   // validation part: connections of every interior node, kept for the search and the fit
   std::vector<ValidationNode> nodes;
+  const int regions_per_image = detector_options.rows * detector_options.cols;
   const size_t used = std::min<size_t>(validation_count, options.max_validation_images);
   for (size_t i = 0; i < used; ++i) {
     cv::Mat bgr, mask;
     ReadItem(items[i], bgr, mask);
     int current = -1;
-    ForEachConnection(bgr, detector_options, seed + i, [&](const internal::NodeSet& set, int node, const internal::Connection& c) {
+    ForEachConnection(bgr, detector_options, seed + i, [&](const internal::NodeSet& set, int region, int node, const internal::Connection& c) {
       if (node != current) {
         current = node;
         nodes.emplace_back();
         nodes.back().transparent = MaskAt(mask, set.nodes[node]);
+        nodes.back().group = static_cast<int>(i) * regions_per_image + region;
       }
       nodes.back().connections.emplace_back(c.weight, internal::ComputeDistortion(set, node, c.exterior));
     });
@@ -245,7 +222,13 @@ RewardModel Train(const std::string& dataset_dir, const TrainOptions& options, s
   model.ensemble = internal::FitEnsemble(rewards, labels);
   std::vector<double> scores;
   for (const RewardVector& r : rewards) scores.push_back(model.ensemble.Score(r));
-  model.ensemble.threshold = std::clamp(internal::BestF1Threshold(scores, labels), 0.0, 1.0);
+  // the threshold that serves what the robot acts on: region-level F1 on validation data
+  std::vector<int> groups;
+  for (const ValidationNode& node : nodes) groups.push_back(node.group);
+  model.ensemble.threshold = std::clamp(
+      internal::BestRegionF1Threshold(scores, labels, groups, options.detector.detection_ratio_threshold,
+                                      &out.validation_region_f1),
+      0.0, 1.0);
   long tp = 0, fp = 0, fn = 0;
   for (size_t n = 0; n < scores.size(); ++n) {
     const bool predicted = scores[n] > model.ensemble.threshold;

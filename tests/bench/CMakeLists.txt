@@ -1,4 +1,7 @@
 # Google Benchmark suites; scripts/bench runs them and writes results/bench.json.
+glassbot_add_benchmark(detector_bench
+  SOURCES detector_bench.cpp
+  LIBS glassbot::detector)
 glassbot_add_benchmark(sim_bench
   SOURCES sim_bench.cpp
   LIBS glassbot::sim glassbot::scenes)
