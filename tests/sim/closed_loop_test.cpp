@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include "glassbot/detector/reward_model.hpp"
+#include "glassbot/error.hpp"
 #include "glassbot/scenes/loader.hpp"
 #include "glassbot/sim/episode.hpp"
 
@@ -66,6 +67,19 @@ std::vector<int> GlassObstacles(const scenes::Scene& scene) {
   return glass;
 }
 
+// The path crosses the segment between the two glass obstacles' centres: it went through the gap.
+bool PassedBetween(const scenes::Scene& scene, const EpisodeResult& r) {
+  const std::vector<int> glass = GlassObstacles(scene);
+  GLASSBOT_CHECK(glass.size() == 2u);
+  const Eigen::Vector2d a = scene.objects[glass[0]].pose.xyz.head<2>();
+  const Eigen::Vector2d b = scene.objects[glass[1]].pose.xyz.head<2>();
+  for (std::size_t k = 1; k < r.trajectory.size(); ++k)
+    if (SegmentsCross({r.trajectory[k - 1].x, r.trajectory[k - 1].y},
+                      {r.trajectory[k].x, r.trajectory[k].y}, a, b))
+      return true;
+  return false;
+}
+
 TEST(ClosedLoopTest, CorridorPaneBlindHitsThePane) {
   REQUIRE_SCENE("corridor_pane");
   const scenes::Scene scene = Load("corridor_pane");
@@ -101,15 +115,16 @@ TEST(ClosedLoopTest, DISABLED_TwoPanesGapCrbaPassesBetweenThePanes) {
   const scenes::Scene scene = Load("two_panes_gap");
   const EpisodeResult r = RunEpisode(scene, Kind::kCrba, 1, Small());
   ExpectCleanGoal(r);
-  const std::vector<int> glass = GlassObstacles(scene);
-  ASSERT_EQ(glass.size(), 2u);
-  const Eigen::Vector2d a = scene.objects[glass[0]].pose.xyz.head<2>();
-  const Eigen::Vector2d b = scene.objects[glass[1]].pose.xyz.head<2>();
-  bool between = false;
-  for (std::size_t k = 1; k < r.trajectory.size(); ++k)
-    between |= SegmentsCross({r.trajectory[k - 1].x, r.trajectory[k - 1].y},
-                             {r.trajectory[k].x, r.trajectory[k].y}, a, b);
-  EXPECT_TRUE(between) << "the path did not cross the gap between the panes";
+  EXPECT_TRUE(PassedBetween(scene, r)) << "the path did not cross the gap between the panes";
+}
+
+// The maneuver itself, fed with ground-truth ratios, threads the gap (paper Fig. 9).
+TEST(ClosedLoopTest, TwoPanesGapOraclePassesBetweenThePanes) {
+  REQUIRE_SCENE("two_panes_gap");
+  const scenes::Scene scene = Load("two_panes_gap");
+  const EpisodeResult r = RunEpisode(scene, Kind::kOracle, 1, Small());
+  ExpectCleanGoal(r);
+  EXPECT_TRUE(PassedBetween(scene, r)) << "the path did not cross the gap between the panes";
 }
 
 // DISABLED (not yet managed): crba hits glass_door at t = 8.2 s (no bottom-row detection). Even
