@@ -80,6 +80,13 @@ bool PassedBetween(const scenes::Scene& scene, const EpisodeResult& r) {
   return false;
 }
 
+void ExpectThroughTheGap(Kind kind) {
+  const scenes::Scene scene = Load("two_panes_gap");
+  const EpisodeResult r = RunEpisode(scene, kind, 1, Small());
+  ExpectCleanGoal(r);
+  EXPECT_TRUE(PassedBetween(scene, r)) << "the path did not cross the gap between the panes";
+}
+
 TEST(ClosedLoopTest, CorridorPaneBlindHitsThePane) {
   REQUIRE_SCENE("corridor_pane");
   const scenes::Scene scene = Load("corridor_pane");
@@ -112,19 +119,13 @@ TEST(ClosedLoopTest, DISABLED_CorridorPaneCrbaReachesTheGoal) {
 TEST(ClosedLoopTest, DISABLED_TwoPanesGapCrbaPassesBetweenThePanes) {
   REQUIRE_SCENE("two_panes_gap");
   REQUIRE_MODEL();
-  const scenes::Scene scene = Load("two_panes_gap");
-  const EpisodeResult r = RunEpisode(scene, Kind::kCrba, 1, Small());
-  ExpectCleanGoal(r);
-  EXPECT_TRUE(PassedBetween(scene, r)) << "the path did not cross the gap between the panes";
+  ExpectThroughTheGap(Kind::kCrba);
 }
 
 // The maneuver itself, fed with ground-truth ratios, threads the gap (paper Fig. 9).
 TEST(ClosedLoopTest, TwoPanesGapOraclePassesBetweenThePanes) {
   REQUIRE_SCENE("two_panes_gap");
-  const scenes::Scene scene = Load("two_panes_gap");
-  const EpisodeResult r = RunEpisode(scene, Kind::kOracle, 1, Small());
-  ExpectCleanGoal(r);
-  EXPECT_TRUE(PassedBetween(scene, r)) << "the path did not cross the gap between the panes";
+  ExpectThroughTheGap(Kind::kOracle);
 }
 
 // DISABLED (not yet managed): crba hits glass_door at t = 8.2 s (no bottom-row detection). Even
