@@ -60,8 +60,7 @@ void AddSynth2dCommand(CLI::App& app) {
   auto args = std::make_shared<Synth2dArgs>();
   CLI::App* cmd = app.add_subcommand(
       "synth2d", "Write synthetic floor/wall images with glass and opaque patches and their masks");
-  cmd->add_option("--out", args->out, "Output directory (images/, masks/, meta.jsonl)")
-      ->required();
+  cmd->add_option("--out", args->out, "Output directory (images/, masks/, meta.jsonl)")->required();
   cmd->add_option("--count", args->count, "Number of images (>= 1)")->required();
   cmd->add_option("--seed", args->seed, "Seed (>= 0); image i is a pure function of (seed, i)")
       ->check(CLI::NonNegativeNumber)

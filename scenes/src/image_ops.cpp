@@ -79,7 +79,8 @@ cv::Mat SmoothNoise(cv::Size size, double sigma_px, std::mt19937_64& rng) {
 
 cv::Mat BlurPeriodic(const cv::Mat& image, double sigma_px) {
   if (sigma_px <= 0.0) return image.clone();
-  const int pad = std::min({static_cast<int>(std::ceil(3.0 * sigma_px)) + 1, image.cols, image.rows});
+  const int pad =
+      std::min({static_cast<int>(std::ceil(3.0 * sigma_px)) + 1, image.cols, image.rows});
   cv::Mat padded, blurred;
   cv::copyMakeBorder(image, padded, pad, pad, pad, pad, cv::BORDER_WRAP);
   cv::GaussianBlur(padded, blurred, cv::Size(), sigma_px, 0, cv::BORDER_REFLECT);

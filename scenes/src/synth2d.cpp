@@ -24,9 +24,9 @@ namespace internal {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr int kTilePx = 256;      // texture tile resolution for the background surfaces
-constexpr int kSuper = 2;         // supersampling of the background warp (anti-aliasing)
-constexpr int kPolyShift = 4;     // fixed-point bits for anti-aliased polygon filling
+constexpr int kTilePx = 256;   // texture tile resolution for the background surfaces
+constexpr int kSuper = 2;      // supersampling of the background warp (anti-aliasing)
+constexpr int kPolyShift = 4;  // fixed-point bits for anti-aliased polygon filling
 constexpr std::uint8_t kLabelOpaque = 1, kLabelGlass = 2;
 
 class Random {
@@ -49,9 +49,9 @@ class Random {
 struct Canvas {
   cv::Mat img;
   cv::Mat clean;
-  cv::Mat labels;  // CV_8UC1
-  cv::Mat owner;   // CV_16UC1: 1 + patch index, 0 = background
-  double px = 1.0; // pixels per pixel at the 640 px reference width
+  cv::Mat labels;   // CV_8UC1
+  cv::Mat owner;    // CV_16UC1: 1 + patch index, 0 = background
+  double px = 1.0;  // pixels per pixel at the 640 px reference width
 };
 
 // One patch before painting: its outline and what the painter needs to know of its geometry.
@@ -217,7 +217,8 @@ cv::Matx33d FloorMap(cv::Size s, Random& r) {
   const double shift = r.Uniform(-0.3, 0.3) * wt;  // camera not square to the pattern
   const double angle = r.Chance(0.5) ? r.Uniform(-0.15, 0.15) : r.Uniform(0, 2 * kPi);
   const double ox = r.Uniform(0, 1), oy = r.Uniform(0, 1);
-  cv::Point2f img[4] = {{0, 0}, {static_cast<float>(s.width), 0},
+  cv::Point2f img[4] = {{0, 0},
+                        {static_cast<float>(s.width), 0},
                         {static_cast<float>(s.width), static_cast<float>(s.height)},
                         {0, static_cast<float>(s.height)}};
   const double ca = std::cos(angle), sa = std::sin(angle);
@@ -243,7 +244,8 @@ cv::Matx33d WallMap(cv::Size s, Random& r) {
     return cv::Point2f(static_cast<float>(kTilePx * (cr * u - sr * v + ox)),
                        static_cast<float>(kTilePx * (sr * u + cr * v + oy)));
   };
-  cv::Point2f img[4] = {{0, 0}, {static_cast<float>(s.width), 0},
+  cv::Point2f img[4] = {{0, 0},
+                        {static_cast<float>(s.width), 0},
                         {static_cast<float>(s.width), static_cast<float>(s.height)},
                         {0, static_cast<float>(s.height)}};
   cv::Point2f t[4] = {tex(0, (left_h - right_h) / 2), tex(w, 0), tex(w, right_h),
@@ -324,9 +326,9 @@ Background PaintBackground(Canvas& c, const Synth2dOptions& o, Random& r) {
       std::vector<cv::Point2f> band = boundary;
       for (auto it = boundary.rbegin(); it != boundary.rend(); ++it)
         band.push_back({it->x, it->y - hb});
-      const cv::Vec3f colour = r.Chance(0.5) ? Hsv(0, 0, r.Uniform(0.6, 0.95))
-                                             : Hsv(r.Uniform(0, 60), r.Uniform(0, 0.5),
-                                                   r.Uniform(0.1, 0.6));
+      const cv::Vec3f colour = r.Chance(0.5)
+                                   ? Hsv(0, 0, r.Uniform(0.6, 0.95))
+                                   : Hsv(r.Uniform(0, 60), r.Uniform(0, 0.5), r.Uniform(0.1, 0.6));
       Blend(img, cv::Mat(size, CV_32FC3, cv::Scalar(colour[0], colour[1], colour[2])),
             Coverage(band, full));
     }
@@ -348,7 +350,8 @@ Background PaintBackground(Canvas& c, const Synth2dOptions& o, Random& r) {
     const double ny = 2.0 * y / H - 1.0;
     for (int x = 0; x < W; ++x) {
       const double nx = 2.0 * x / W - 1.0;
-      l[x] *= static_cast<float>((1.0 + gx * nx + gy * ny) * (1.0 - vig * 0.5 * (nx * nx + ny * ny)));
+      l[x] *=
+          static_cast<float>((1.0 + gx * nx + gy * ny) * (1.0 - vig * 0.5 * (nx * nx + ny * ny)));
     }
   }
   c.img = c.img.mul(Replicate3(light));
@@ -510,8 +513,8 @@ Item MakeSpill(const Background& bg, cv::Size s, Random& r, const std::string& k
   const float near = std::clamp(y / s.height, 0.3f, 1.0f);
   it.half_width = static_cast<float>(r.Uniform(0.06, 0.28) * s.width) * near;
   it.centre = {x, y};
-  it.outline = BlobOutline(it.centre, it.half_width, static_cast<float>(r.Uniform(0.28, 0.6)),
-                           0.35, r);
+  it.outline =
+      BlobOutline(it.centre, it.half_width, static_cast<float>(r.Uniform(0.28, 0.6)), 0.35, r);
   it.bottom = y;
   return it;
 }
@@ -527,7 +530,8 @@ Item MakeBox(const Background& bg, cv::Size s, Random& r) {
   const float dx = static_cast<float>(r.Uniform(-0.3, 0.3)) * w;
   const float dy = static_cast<float>(r.Uniform(0.1, 0.35)) * w;
   // front face then the top face receding (dx, -dy): a hexagon outline
-  const cv::Point2f bl(x - w / 2, yb), br(x + w / 2, yb), tr(x + w / 2, yb - h), tl(x - w / 2, yb - h);
+  const cv::Point2f bl(x - w / 2, yb), br(x + w / 2, yb), tr(x + w / 2, yb - h),
+      tl(x - w / 2, yb - h);
   const cv::Point2f d(dx, -dy);
   if (dx >= 0)
     it.outline = {bl, tl, tl + d, tr + d, br + d, br};
@@ -549,8 +553,8 @@ Item MakeFlat(const Background& bg, cv::Size s, Random& r) {
   const float w = static_cast<float>(r.Uniform(0.1, 0.45) * s.width);
   const float h = w * static_cast<float>(r.Uniform(0.25, 1.2));
   const float skew = static_cast<float>(r.Uniform(-0.25, 0.25)) * w;
-  it.outline = {{x - w / 2 + skew, y - h}, {x + w / 2 + skew, y - h}, {x + w / 2, y},
-                {x - w / 2, y}};
+  it.outline = {
+      {x - w / 2 + skew, y - h}, {x + w / 2 + skew, y - h}, {x + w / 2, y}, {x - w / 2, y}};
   it.centre = {x, y - h / 2};
   it.bottom = y;
   return it;
@@ -615,8 +619,9 @@ int DrawHighlights(const Item& it, const cv::Rect& roi, double px, Random& r, cv
                     cv::Size(std::lround(a * 16), std::lround(a * 0.45 * 16)), 0, start,
                     start + r.Uniform(25, 80), value, thick(), cv::LINE_AA, kPolyShift);
       } else {
-        const cv::Point2f at = c + cv::Point2f(static_cast<float>(r.Uniform(-0.6, 0.6)) * it.half_width,
-                                               static_cast<float>(r.Uniform(-0.25, 0.25)) * it.half_width);
+        const cv::Point2f at =
+            c + cv::Point2f(static_cast<float>(r.Uniform(-0.6, 0.6)) * it.half_width,
+                            static_cast<float>(r.Uniform(-0.25, 0.25)) * it.half_width);
         const double len = px * r.Uniform(3, 14);
         cv::ellipse(h, cv::Point(std::lround(at.x * 16), std::lround(at.y * 16)),
                     cv::Size(std::lround(len * 16), std::lround(std::max(1.0, len * 0.25) * 16)),
@@ -630,7 +635,8 @@ int DrawHighlights(const Item& it, const cv::Rect& roi, double px, Random& r, cv
 // screen-blends near-white highlights `h` (ROI, unbounded) into `dst` where `alpha` allows
 void ApplyHighlights(cv::Mat dst, cv::Mat h, const cv::Mat& alpha, double px, Random& r) {
   // strokes fade in and out along their length rather than being uniform bars
-  cv::Mat fade = cv::max(0.75 + 0.6 * SmoothNoise(h.size(), px * r.Uniform(6, 16), r.engine()), 0.0);
+  cv::Mat fade =
+      cv::max(0.75 + 0.6 * SmoothNoise(h.size(), px * r.Uniform(6, 16), r.engine()), 0.0);
   h = h.mul(fade);
   cv::GaussianBlur(h, h, cv::Size(), px * r.Uniform(0.6, 1.6));
   cv::Mat glow;
@@ -713,8 +719,10 @@ void PaintGlass(Canvas& c, const Item& it, int id, const Synth2dOptions& o, Rand
   // tint (Cr/Cb shift) and absorption: mostly green-cyan, sometimes blue, grey, amber or green
   {
     const double u = r.Uniform(0, 1);
-    double hue = u < 0.55 ? r.Uniform(150, 195) : u < 0.75 ? r.Uniform(195, 235)
-                 : u < 0.9 ? r.Uniform(0, 360) : r.Uniform(25, 45);
+    double hue = u < 0.55   ? r.Uniform(150, 195)
+                 : u < 0.75 ? r.Uniform(195, 235)
+                 : u < 0.9  ? r.Uniform(0, 360)
+                            : r.Uniform(25, 45);
     double tint = patch.tint;
     if (it.kind == "bottle" && r.Chance(0.3)) {  // coloured bottle glass
       hue = r.Chance(0.5) ? r.Uniform(90, 140) : r.Uniform(20, 40);
@@ -734,9 +742,10 @@ void PaintGlass(Canvas& c, const Item& it, int id, const Synth2dOptions& o, Rand
     const cv::Vec3f sky = Hsv(r.Uniform(180, 230), r.Uniform(0, 0.15), r.Uniform(0.6, 1.0));
     cv::Mat veil(roi.size(), CV_32FC3, cv::Scalar(sky[0], sky[1], sky[2]));
     if (r.Chance(0.6)) {
-      const cv::Rect src = cv::Rect(r.Int(0, std::max(0, c.img.cols - roi.width)),
-                                    r.Int(0, std::max(0, c.img.rows - roi.height)), roi.width,
-                                    roi.height) & cv::Rect(0, 0, c.img.cols, c.img.rows);
+      const cv::Rect src =
+          cv::Rect(r.Int(0, std::max(0, c.img.cols - roi.width)),
+                   r.Int(0, std::max(0, c.img.rows - roi.height)), roi.width, roi.height) &
+          cv::Rect(0, 0, c.img.cols, c.img.rows);
       cv::Mat part;
       cv::resize(c.img(src), part, roi.size());
       cv::flip(part, part, 1);
@@ -813,9 +822,9 @@ void PaintOpaque(Canvas& c, const Item& it, int id, const Synth2dOptions& o, Ran
   const cv::Rect roi = BoundsOf(it.outline, 2, c.img.size());
   if (roi.empty()) return;
   cv::Mat alpha = Coverage(it.outline, roi);
-  const cv::Vec3f base = Hsv(r.Uniform(0, 360), r.Chance(0.7) ? r.Uniform(0.0, 0.3)
-                                                              : r.Uniform(0.3, 0.75),
-                             r.Uniform(0.15, 0.9));
+  const cv::Vec3f base =
+      Hsv(r.Uniform(0, 360), r.Chance(0.7) ? r.Uniform(0.0, 0.3) : r.Uniform(0.3, 0.75),
+          r.Uniform(0.15, 0.9));
   cv::Mat colour(roi.size(), CV_32FC3, cv::Scalar(base[0], base[1], base[2]));
   const bool textured = it.kind == "textured" || (it.kind == "box" && r.Chance(0.3)) ||
                         (it.kind == "blob" && r.Chance(0.75));
@@ -831,18 +840,21 @@ void PaintOpaque(Canvas& c, const Item& it, int id, const Synth2dOptions& o, Ran
   if (it.kind == "cylinder") {
     const double light = r.Uniform(-0.7, 0.7);
     for (int x = 0; x < roi.width; ++x) {
-      const double u = std::clamp((x + roi.x - it.centre.x) / static_cast<double>(it.half_width), -1.0, 1.0);
+      const double u =
+          std::clamp((x + roi.x - it.centre.x) / static_cast<double>(it.half_width), -1.0, 1.0);
       const double n_dot_l = std::cos(std::asin(u) - light);
       shade.col(x).setTo(0.35 + 0.75 * std::max(0.0, n_dot_l));
     }
   } else if (it.kind == "box") {
     const float top = it.centre.y - it.height - roi.y;
-    if (top > 0) shade.rowRange(0, std::min(roi.height, static_cast<int>(top))).setTo(r.Uniform(1.1, 1.35));
+    if (top > 0)
+      shade.rowRange(0, std::min(roi.height, static_cast<int>(top))).setTo(r.Uniform(1.1, 1.35));
   }
   // light from above (objects darken toward the floor), dark silhouette edges (occlusion)
   {
     const double fall = r.Uniform(0.0, 0.3);
-    for (int y = 0; y < roi.height; ++y) shade.row(y) *= 1.0 + fall * (0.5 - static_cast<double>(y) / roi.height);
+    for (int y = 0; y < roi.height; ++y)
+      shade.row(y) *= 1.0 + fall * (0.5 - static_cast<double>(y) / roi.height);
     cv::Mat dist, edge;
     cv::distanceTransform(alpha >= 0.5f, dist, cv::DIST_L2, 3);
     cv::exp(-dist / (px * r.Uniform(1.5, 5.0)), edge);
@@ -890,7 +902,8 @@ Item FrameOf(const Item& pane, double px, Random& r) {
 void ApplyCamera(Canvas& c, const Synth2dOptions& o, Random& r, cv::Mat& out8, cv::Mat& clean8) {
   const double blur = c.px * r.Uniform(0.0, 1.0);
   const cv::Scalar gain(r.Uniform(0.93, 1.07), r.Uniform(0.97, 1.03), r.Uniform(0.93, 1.07));
-  const double sigma = o.noise_sigma > 0.3 ? r.Uniform(0.3, o.noise_sigma) / 255.0 : o.noise_sigma / 255.0;
+  const double sigma =
+      o.noise_sigma > 0.3 ? r.Uniform(0.3, o.noise_sigma) / 255.0 : o.noise_sigma / 255.0;
   cv::Mat noise(c.img.size(), CV_32FC3);
   cv::RNG cv_rng(r.engine()());
   cv_rng.fill(noise, cv::RNG::NORMAL, 0.0, sigma);
@@ -910,18 +923,6 @@ void ApplyCamera(Canvas& c, const Synth2dOptions& o, Random& r, cv::Mat& out8, c
   };
   out8 = finish(c.img);
   if (!c.clean.empty()) clean8 = finish(c.clean);
-}
-
-const char* TextureName(TextureKind k) {
-  switch (k) {
-    case TextureKind::kTiles: return "tiles";
-    case TextureKind::kWood: return "wood";
-    case TextureKind::kCarpet: return "carpet";
-    case TextureKind::kBrick: return "brick";
-    case TextureKind::kStripes: return "stripes";
-    case TextureKind::kPoster: return "poster";
-    default: return "none";
-  }
 }
 
 }  // namespace
@@ -969,8 +970,8 @@ void Synth2dOptions::Validate() const {
 }
 
 std::vector<TextureKind> ParseTextureFamilies(const std::string& list) {
-  constexpr TextureKind kFamilies[] = {TextureKind::kTiles, TextureKind::kWood,
-                                       TextureKind::kCarpet, TextureKind::kBrick,
+  constexpr TextureKind kFamilies[] = {TextureKind::kTiles,   TextureKind::kWood,
+                                       TextureKind::kCarpet,  TextureKind::kBrick,
                                        TextureKind::kStripes, TextureKind::kPoster};
   std::vector<TextureKind> out;
   std::stringstream in(list);
@@ -1015,10 +1016,14 @@ Synth2dSample GenerateSynth2d(const Synth2dOptions& options, std::uint64_t seed,
                         (has_floor ? options.weight_spill : 0.0);
     double u = r.Uniform(0, wsum);
     Item it;
-    if ((u -= options.weight_pane) < 0) it = MakePane(bg, size, r);
-    else if ((u -= options.weight_bottle) < 0) it = MakeBottle(bg, size, r, "bottle");
-    else if ((u -= options.weight_ellipse) < 0 || !has_floor) it = MakeEllipse(bg, size, r);
-    else it = MakeSpill(bg, size, r, "spill");
+    if ((u -= options.weight_pane) < 0)
+      it = MakePane(bg, size, r);
+    else if ((u -= options.weight_bottle) < 0)
+      it = MakeBottle(bg, size, r, "bottle");
+    else if ((u -= options.weight_ellipse) < 0 || !has_floor)
+      it = MakeEllipse(bg, size, r);
+    else
+      it = MakeSpill(bg, size, r, "spill");
     it.glass = true;
     items.push_back(std::move(it));
   }
@@ -1058,8 +1063,8 @@ Synth2dSample GenerateSynth2d(const Synth2dOptions& options, std::uint64_t seed,
         // a faint shadow with a caustic: light focused by the bottle onto the floor
         const float w = it.half_width * 1.3f;
         PaintShadow(c, BlobOutline(it.centre, w, 0.25f, 0.05, r), r.Uniform(0.04, 0.2), c.px * 4);
-        const cv::Point2f at = it.centre + cv::Point2f(static_cast<float>(r.Uniform(-0.5, 0.5)) * w,
-                                                       0.1f * w);
+        const cv::Point2f at =
+            it.centre + cv::Point2f(static_cast<float>(r.Uniform(-0.5, 0.5)) * w, 0.1f * w);
         PaintShadow(c, BlobOutline(at, 0.35f * w, 0.3f, 0.1, r), -r.Uniform(0.05, 0.3), c.px * 2);
       }
       PaintGlass(c, it, id, options, r, patch);
@@ -1090,9 +1095,9 @@ std::string Synth2dMetaJson(const Synth2dSample& sample) {
   nlohmann::json j;
   j["index"] = sample.index;
   j["layout"] = sample.layout;
-  j["family"] = sample.surfaces.empty() ? "none" : internal::TextureName(sample.surfaces[0]);
+  j["family"] = sample.surfaces.empty() ? "none" : ToString(sample.surfaces[0]);
   nlohmann::json surfaces = nlohmann::json::array();
-  for (TextureKind k : sample.surfaces) surfaces.push_back(internal::TextureName(k));
+  for (TextureKind k : sample.surfaces) surfaces.push_back(ToString(k));
   j["surfaces"] = surfaces;
   j["glass_px"] = cv::countNonZero(sample.mask);
   nlohmann::json patches = nlohmann::json::array();
@@ -1134,11 +1139,13 @@ void WriteSynth2dDataset(const std::string& dir, int count, std::uint64_t seed,
     std::snprintf(name, sizeof(name), "%05d.png", i);
     std::vector<std::uint8_t> bytes;
     cv::imencode(".png", s.bgr, bytes);
-    WriteFileAtomically(fs::path(dir) / "images" / name,
-                        std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+    WriteFileAtomically(
+        fs::path(dir) / "images" / name,
+        std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
     cv::imencode(".png", s.mask, bytes);
-    WriteFileAtomically(fs::path(dir) / "masks" / name,
-                        std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+    WriteFileAtomically(
+        fs::path(dir) / "masks" / name,
+        std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
     meta += Synth2dMetaJson(s) + "\n";
   }
   WriteFileAtomically(fs::path(dir) / "meta.jsonl", meta);

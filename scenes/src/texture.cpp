@@ -76,8 +76,9 @@ cv::Mat Tiles(const Texture& t, int n, std::mt19937_64& rng) {
       const double shade = 1.0 + Normal(rng, 0.035);
       cv::Point2d p0(i * cell + half_grout, j * cell + half_grout);
       cv::Point2d p1((i + 1) * cell - half_grout, (j + 1) * cell - half_grout);
-      cv::rectangle(img, cv::Rect(cv::Point(std::lround(p0.x), std::lround(p0.y)),
-                                  cv::Point(std::lround(p1.x), std::lround(p1.y))),
+      cv::rectangle(img,
+                    cv::Rect(cv::Point(std::lround(p0.x), std::lround(p0.y)),
+                             cv::Point(std::lround(p1.x), std::lround(p1.y))),
                     ToScalar(Scaled(face, shade)), cv::FILLED);
     }
   }
@@ -109,8 +110,8 @@ cv::Mat Wood(const Texture& t, int n, std::mt19937_64& rng) {
     float* m = mix.ptr<float>(y);
     float* sh = shade.ptr<float>(y);
     for (int x = 0; x < n; ++x) {
-      const double ring = std::sin(kTwoPi * (rings * y / static_cast<double>(n) + 0.3 * w[x] +
-                                             phase[p]));
+      const double ring =
+          std::sin(kTwoPi * (rings * y / static_cast<double>(n) + 0.3 * w[x] + phase[p]));
       m[x] = static_cast<float>(0.45 + mix_shift[p] + 0.22 * ring + 0.16 * s[x]);
       sh[x] = static_cast<float>(bright[p]);
     }
@@ -161,7 +162,8 @@ cv::Mat Carpet(const Texture& t, int n, std::mt19937_64& rng) {
 cv::Mat Brick(const Texture& t, int n, std::mt19937_64& rng) {
   const int courses = 2 * UniformInt(rng, 2, 5);
   // bricks about 2 to 3 times as long as high
-  const int per_course = std::max(1, static_cast<int>(std::lround(courses / Uniform(rng, 2.0, 3.0))));
+  const int per_course =
+      std::max(1, static_cast<int>(std::lround(courses / Uniform(rng, 2.0, 3.0))));
   const double bh = static_cast<double>(n) / courses;
   const double bw = static_cast<double>(n) / per_course;
   const double mortar = std::max(0.8, n * Uniform(rng, 0.006, 0.014));
@@ -174,9 +176,9 @@ cv::Mat Brick(const Texture& t, int n, std::mt19937_64& rng) {
       for (int c = 0; c < 3; ++c) colour[c] *= static_cast<float>(1.0 + Normal(rng, 0.06));
       colour = Scaled(colour, 1.0 + Normal(rng, 0.08));
       const double x0 = offset + k * bw + mortar, y0 = r * bh + mortar;
-      const cv::Rect rect(cv::Point(std::lround(x0), std::lround(y0)),
-                          cv::Point(std::lround(x0 + bw - 2 * mortar),
-                                    std::lround(y0 + bh - 2 * mortar)));
+      const cv::Rect rect(
+          cv::Point(std::lround(x0), std::lround(y0)),
+          cv::Point(std::lround(x0 + bw - 2 * mortar), std::lround(y0 + bh - 2 * mortar)));
       DrawWrapped(n, [&](int dx, int dy) {
         cv::rectangle(img, rect + cv::Point(dx, dy), ToScalar(colour), cv::FILLED);
       });
@@ -224,8 +226,8 @@ cv::Mat Poster(const Texture& t, int n, std::mt19937_64& rng) {
   std::vector<cv::Scalar> palette{srgb8(Bgr(t.color_b))};
   const int extra = UniformInt(rng, 1, 3);
   for (int i = 0; i < extra; ++i) {
-    cv::Vec3f c = internal::HsvToBgr(Uniform(rng, 0, 360), Uniform(rng, 0.3, 0.9),
-                                     Uniform(rng, 0.25, 0.95));
+    cv::Vec3f c =
+        internal::HsvToBgr(Uniform(rng, 0, 360), Uniform(rng, 0.3, 0.9), Uniform(rng, 0.25, 0.95));
     palette.push_back(cv::Scalar(255.0 * c[0], 255.0 * c[1], 255.0 * c[2]));
   }
   cv::Mat canvas(n, n, CV_8UC3, srgb8(Bgr(t.color_a)));
@@ -275,8 +277,7 @@ cv::Mat Poster(const Texture& t, int n, std::mt19937_64& rng) {
   canvas.convertTo(srgb, CV_32FC3, 1.0 / 255.0);
   cv::Mat img(n, n, CV_32FC3);
   srgb.forEach<cv::Vec3f>([&](const cv::Vec3f& v, const int* pos) {
-    img.at<cv::Vec3f>(pos[0], pos[1]) = {internal::SrgbToLinear(v[0]),
-                                         internal::SrgbToLinear(v[1]),
+    img.at<cv::Vec3f>(pos[0], pos[1]) = {internal::SrgbToLinear(v[0]), internal::SrgbToLinear(v[1]),
                                          internal::SrgbToLinear(v[2])};
   });
   cv::Mat paper = FractalNoise(n, 8, 3, 0.5, rng);
@@ -306,21 +307,34 @@ cv::Mat MakeTextureTile(const Texture& texture, int size_px) {
                size_px < image.cols ? cv::INTER_AREA : cv::INTER_LINEAR);
     return tile;
   }
-  std::mt19937_64 rng(internal::Mix64(texture.seed ^
-                                      (0x51ED2701ull * (static_cast<std::uint64_t>(texture.kind) + 1))));
+  std::mt19937_64 rng(internal::Mix64(
+      texture.seed ^ (0x51ED2701ull * (static_cast<std::uint64_t>(texture.kind) + 1))));
   const int n = size_px;
   cv::Mat linear;
   switch (texture.kind) {
     case TextureKind::kNone:
       linear = cv::Mat(n, n, CV_32FC3, ToScalar(Bgr(texture.color_a)));
       break;
-    case TextureKind::kTiles: linear = Tiles(texture, n, rng); break;
-    case TextureKind::kWood: linear = Wood(texture, n, rng); break;
-    case TextureKind::kCarpet: linear = Carpet(texture, n, rng); break;
-    case TextureKind::kBrick: linear = Brick(texture, n, rng); break;
-    case TextureKind::kStripes: linear = Stripes(texture, n, rng); break;
-    case TextureKind::kPoster: linear = Poster(texture, n, rng); break;
-    case TextureKind::kImage: GLASSBOT_CHECK(false);
+    case TextureKind::kTiles:
+      linear = Tiles(texture, n, rng);
+      break;
+    case TextureKind::kWood:
+      linear = Wood(texture, n, rng);
+      break;
+    case TextureKind::kCarpet:
+      linear = Carpet(texture, n, rng);
+      break;
+    case TextureKind::kBrick:
+      linear = Brick(texture, n, rng);
+      break;
+    case TextureKind::kStripes:
+      linear = Stripes(texture, n, rng);
+      break;
+    case TextureKind::kPoster:
+      linear = Poster(texture, n, rng);
+      break;
+    case TextureKind::kImage:
+      GLASSBOT_CHECK(false);
   }
   if (texture.kind != TextureKind::kNone)
     linear = Roll(linear, UniformInt(rng, 0, n - 1), UniformInt(rng, 0, n - 1));

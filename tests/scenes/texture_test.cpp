@@ -5,17 +5,17 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <vector>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "glassbot/error.hpp"
 
 namespace glassbot::scenes {
 namespace {
 
-constexpr TextureKind kProcedural[] = {TextureKind::kTiles, TextureKind::kWood,
-                                       TextureKind::kCarpet, TextureKind::kBrick,
+constexpr TextureKind kProcedural[] = {TextureKind::kTiles,   TextureKind::kWood,
+                                       TextureKind::kCarpet,  TextureKind::kBrick,
                                        TextureKind::kStripes, TextureKind::kPoster};
 
 Texture Make(TextureKind kind, std::uint64_t seed = 7) {
@@ -104,7 +104,8 @@ TEST(TextureTest, FamiliesLookDifferent) {
     for (std::size_t j = i + 1; j < std::size(kProcedural); ++j) {
       cv::Mat a = MakeTextureTile(Make(kProcedural[i]), 96);
       cv::Mat b = MakeTextureTile(Make(kProcedural[j]), 96);
-      EXPECT_GT(LineDiff(a, b), 5.0) << ToString(kProcedural[i]) << " vs " << ToString(kProcedural[j]);
+      EXPECT_GT(LineDiff(a, b), 5.0)
+          << ToString(kProcedural[i]) << " vs " << ToString(kProcedural[j]);
     }
   }
 }

@@ -45,9 +45,9 @@ struct Synth2dOptions {
   double p_highlight = 0.75;   // probability that a glass patch carries specular highlights, [0, 1]
   double p_opaque_highlight = 0.35;  // same for shiny opaque objects (so highlights alone do not
                                      // mean glass), [0, 1]
-  double noise_sigma = 2.5;    // largest sensor noise sigma (8-bit levels), per image uniform in
-                               // [0.3, noise_sigma], [0, 20]
-  double p_jpeg = 0.5;         // probability of a JPEG round trip (quality 55..95), [0, 1]
+  double noise_sigma = 2.5;  // largest sensor noise sigma (8-bit levels), per image uniform in
+                             // [0.3, noise_sigma], [0, 20]
+  double p_jpeg = 0.5;       // probability of a JPEG round trip (quality 55..95), [0, 1]
   // Also return the same image with the glass left out (everything else identical, same noise),
   // for tests and cue measurements. Costs about a third more time.
   bool keep_glass_free = false;
@@ -58,15 +58,15 @@ struct Synth2dOptions {
 
 // One pasted patch, as listed in meta.jsonl.
 struct Synth2dPatch {
-  std::string kind;        // glass: pane, bottle, ellipse, spill; opaque: box, cylinder,
-                           // textured, blob; shadow
-  bool glass = false;      // in the mask
-  double strength = 0.0;   // glass strength in [strength_min, strength_max]; 0 for others
-  cv::Rect bbox;           // clipped to the image
-  int visible_px = 0;      // pixels it owns in the final image (after occlusion)
+  std::string kind;       // glass: pane, bottle, ellipse, spill; opaque: box, cylinder,
+                          // textured, blob, frame (of a pane); shadow (neither)
+  bool glass = false;     // in the mask
+  double strength = 0.0;  // glass strength in [strength_min, strength_max]; 0 for others
+  cv::Rect bbox;          // clipped to the image
+  int visible_px = 0;     // pixels it owns in the final image (after occlusion)
   // the cue magnitudes actually applied (glass only; 0 otherwise)
   double refraction_px = 0, blur_px = 0, tint = 0, veil = 0, desaturation = 0;
-  int highlights = 0;      // number of highlight strokes
+  int highlights = 0;  // number of highlight strokes
 };
 
 struct Synth2dSample {
@@ -75,7 +75,7 @@ struct Synth2dSample {
   cv::Mat labels;          // CV_8UC1: 0 background, 1 opaque object, 2 glass (renderer's Label)
   cv::Mat bgr_glass_free;  // CV_8UC3, only with Synth2dOptions::keep_glass_free
   int index = 0;
-  std::string layout;      // floor, wall, floor_wall or corner
+  std::string layout;                 // floor, wall, floor_wall or corner
   std::vector<TextureKind> surfaces;  // family of each background surface
   std::vector<Synth2dPatch> patches;  // in painting order (far to near)
 };
