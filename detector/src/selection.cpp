@@ -54,6 +54,7 @@ Selector::Selector(const NodeSet& nodes, const Clusters& clusters, const std::ve
   const int height = nodes.grid_y.empty() ? 1 : nodes.grid_y.back() + 1;
   image_ = cv::Rect(0, 0, width, height);
   scored_.reserve(nodes.grid_count);
+  for (double w : fitness) log_fitness_.push_back(w > 0.0 ? static_cast<float>(std::log(w)) : -1e30f);
 }
 
 float Selector::Weight(const PointNode& interior, int exterior) const {
@@ -152,19 +153,24 @@ int Selector::SelectFast(int interior, const cv::Rect& region, std::mt19937_64& 
 
 int Selector::SelectNative(int interior, const cv::Rect& region, Connection* out) {
   const PointNode& p = nodes_.nodes[interior];
+  // rank by log W = log W_C - d^2 / (2 sigma^2): the same order as W without an exp per node
+  const double sigma = options_.sigma_distance_px * scale_;
+  const float inv_two_sigma2 = static_cast<float>(1.0 / (2.0 * sigma * sigma));
+  const float* log_fitness = log_fitness_.data() + p.cluster * cluster_count_;
   scored_.clear();
   for (int e = 0; e < nodes_.grid_count; ++e) {
     const PointNode& node = nodes_.nodes[e];
     if (region.contains(cv::Point(static_cast<int>(node.x), static_cast<int>(node.y)))) continue;
-    scored_.emplace_back(Weight(p, e), e);
+    const float dx = node.x - p.x, dy = node.y - p.y;
+    scored_.emplace_back(log_fitness[node.cluster] - (dx * dx + dy * dy) * inv_two_sigma2, e);
   }
   const int k = std::min<int>(options_.k, static_cast<int>(scored_.size()));
-  // best k by weight; ties go to the lower node index so the result is fully determined
+  // best k; ties go to the lower node index so the result is fully determined
   std::partial_sort(scored_.begin(), scored_.begin() + k, scored_.end(),
                     [](const auto& a, const auto& b) {
                       return a.first != b.first ? a.first > b.first : a.second < b.second;
                     });
-  for (int j = 0; j < k; ++j) out[j] = Connection{scored_[j].second, scored_[j].first};
+  for (int j = 0; j < k; ++j) out[j] = Connection{scored_[j].second, Weight(p, scored_[j].second)};
   return k;
 }
 

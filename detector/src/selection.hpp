@@ -61,6 +61,7 @@ class Selector {
   std::vector<int> quota_;
   std::vector<int> cursor_;             // per-bucket write position while gathering
   std::vector<std::pair<float, int>> scored_;
+  std::vector<float> log_fitness_;      // log W_C, for the native ranking
 };
 
 }  // namespace glassbot::detector::internal
