@@ -59,10 +59,10 @@ NodeSet BuildNodes(const FeatureMaps& maps, const std::vector<cv::Rect>& regions
 
   set.patch_size = options.ncc_samples * options.ncc_samples;
   set.nodes.resize(positions.size());
-  set.patches.resize(positions.size() * set.patch_size);
+  set.patches = std::make_unique_for_overwrite<float[]>(positions.size() * set.patch_size);
   for (size_t i = 0; i < positions.size(); ++i) {
     SampleNode(maps, positions[i].x, positions[i].y, options.ncc_samples, set.nodes[i],
-               set.patches.data() + i * set.patch_size);
+               set.patches.get() + i * set.patch_size);
   }
   return set;
 }

@@ -3,6 +3,7 @@
 // its feature values sampled once from the feature maps.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -32,9 +33,11 @@ struct NodeSet {
   std::vector<PointNode> nodes;      // exterior lattice (row-major), then interior per region
   std::vector<int> interior_begin;   // region r's interior nodes: [interior_begin[r], [r + 1])
   int patch_size = 0;                // floats per NCC patch
-  std::vector<float> patches;        // nodes.size() * patch_size
+  // nodes.size() * patch_size; left uninitialised until sampled (every entry is written), which
+  // spares zeroing a few hundred kB per frame
+  std::unique_ptr<float[]> patches;
 
-  const float* Patch(int node) const { return patches.data() + static_cast<size_t>(node) * patch_size; }
+  const float* Patch(int node) const { return patches.get() + static_cast<size_t>(node) * patch_size; }
   int GridIndex(int ix, int iy) const { return iy * static_cast<int>(grid_x.size()) + ix; }
 };
 
