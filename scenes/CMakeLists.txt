@@ -11,3 +11,8 @@ glassbot_add_library(scenes
     src/synth2d.cpp
   PUBLIC_DEPS Eigen3::Eigen glassbot::base ${OpenCV_LIBS}
   PRIVATE_DEPS yaml-cpp assimp::assimp nlohmann_json::nlohmann_json)
+
+# Regenerates the lathed meshes in scenes/meshes/ (see scenes/README.md).
+add_executable(glassbot_make_meshes tools/make_meshes.cpp)
+target_compile_options(glassbot_make_meshes PRIVATE ${GLASSBOT_WARNINGS})
+target_link_libraries(glassbot_make_meshes PRIVATE glassbot::scenes)
