@@ -159,7 +159,8 @@ void main() {
   specular *= u_highlight.x;
   float F = u_glass.y + (1.0 - u_glass.y) * pow(1.0 - ndv, 5.0);  // Schlick
   vec3 env = mix(kEnvDown, kEnvUp, smoothstep(-0.25, 0.25, reflect(-V, n).z));
-  vec3 c = mix(mix(transmitted, u_tint * lit, u_glass.x), env, F) + specular;
+  // the surface's own scattered light (dust, the material): half of the light falling on it
+  vec3 c = mix(mix(transmitted, 0.5 * u_tint * lit, u_glass.x), env, F) + specular;
   // a highlight covers what is behind it, so it saturates towards white
   float alpha = clamp(u_blend.x + max(specular.r, max(specular.g, specular.b)), 0.0, 1.0);
   o_color = vec4(sqrt(c), alpha);

@@ -45,7 +45,7 @@ TEST(ScenesRenderTest, EveryShippedSceneRendersSomethingWithoutGlErrors) {
       EXPECT_GT(cv::countNonZero(TransparentMask(frame->labels)), 0)
           << name << ": its glass is not in view from the start";
   }
-  if (found == 0) GTEST_SKIP() << "no shipped scenes in scenes/ yet";
+  EXPECT_EQ(found, 6) << "a shipped scene is missing from scenes/";
 }
 
 // Renders `scene_path` from the robot's start at 160x120 and compares with the golden PNG.
@@ -67,6 +67,14 @@ void ExpectMatchesGolden(const std::string& scene_path, const std::string& golde
   cv::cvtColor(diff, gray, cv::COLOR_BGR2GRAY);
   EXPECT_LT(cv::mean(gray)[0], 2.0) << golden_name;
   EXPECT_LT(cv::countNonZero(gray > 24), static_cast<int>(gray.total() / 100)) << golden_name;
+}
+
+TEST(ScenesRenderTest, TwoPanesGapMatchesItsGoldenImage) {
+  ExpectMatchesGolden("scenes/two_panes_gap.yaml", "two_panes_gap");
+}
+
+TEST(ScenesRenderTest, GlassDoorMatchesItsGoldenImage) {
+  ExpectMatchesGolden("scenes/glass_door.yaml", "glass_door");
 }
 
 TEST(ScenesRenderTest, PaneRoomMatchesItsGoldenImage) {

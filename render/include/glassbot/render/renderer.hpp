@@ -43,7 +43,7 @@ struct Options {
   double far_m = 100.0;               // far clip plane (m), > near_m
   float refraction_alpha = 0.85f;     // blend weight of the refracted glass composite over the straight-through
                                       // image, [0, 1]: 1 = pure refraction, lower leaves a faint double image
-  float highlight_gain = 6.0f;        // multiplier of glass specular highlights, [0, 100]: high saturates to white
+  float highlight_gain = 4.0f;        // multiplier of glass specular highlights, [0, 100]: high saturates to white
   float ripple = 0.2f;                // waviness of the refraction offset, share of refraction_px, [0, 1]
   int texture_size_px = 256;          // pixels per texture repeat, [8, 2048]: more = sharper, more memory
   bool sync_passes = false;           // glFinish after each pass so FrameTiming splits exactly (slower)
