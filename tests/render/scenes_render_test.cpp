@@ -39,11 +39,12 @@ TEST(ScenesRenderTest, EveryShippedSceneRendersSomethingWithoutGlErrors) {
     EXPECT_GT(cv::countNonZero(frame->depth), frame->depth.total() / 2) << name;
     const bool has_glass = std::any_of(scene.objects.begin(), scene.objects.end(),
                                        [&](const auto& o) { return scene.IsTransparent(o); });
-    if (std::string(name) == "opaque_control")
+    if (std::string(name) == "opaque_control") {
       EXPECT_EQ(cv::countNonZero(TransparentMask(frame->labels)), 0) << name;
-    else if (has_glass)
+    } else if (has_glass) {
       EXPECT_GT(cv::countNonZero(TransparentMask(frame->labels)), 0)
           << name << ": its glass is not in view from the start";
+    }
   }
   EXPECT_EQ(found, 6) << "a shipped scene is missing from scenes/";
 }
