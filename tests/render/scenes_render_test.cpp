@@ -39,13 +39,14 @@ TEST(ScenesRenderTest, EveryShippedSceneRendersSomethingWithoutGlErrors) {
     EXPECT_GT(cv::countNonZero(frame->depth), frame->depth.total() / 2) << name;
     const bool has_glass = std::any_of(scene.objects.begin(), scene.objects.end(),
                                        [&](const auto& o) { return scene.IsTransparent(o); });
-    if (std::string(name) == "opaque_control")
+    if (std::string(name) == "opaque_control") {
       EXPECT_EQ(cv::countNonZero(TransparentMask(frame->labels)), 0) << name;
-    else if (has_glass)
+    } else if (has_glass) {
       EXPECT_GT(cv::countNonZero(TransparentMask(frame->labels)), 0)
           << name << ": its glass is not in view from the start";
+    }
   }
-  if (found == 0) GTEST_SKIP() << "no shipped scenes in scenes/ yet";
+  EXPECT_EQ(found, 6) << "a shipped scene is missing from scenes/";
 }
 
 // Renders `scene_path` from the robot's start at 160x120 and compares with the golden PNG.
@@ -67,6 +68,14 @@ void ExpectMatchesGolden(const std::string& scene_path, const std::string& golde
   cv::cvtColor(diff, gray, cv::COLOR_BGR2GRAY);
   EXPECT_LT(cv::mean(gray)[0], 2.0) << golden_name;
   EXPECT_LT(cv::countNonZero(gray > 24), static_cast<int>(gray.total() / 100)) << golden_name;
+}
+
+TEST(ScenesRenderTest, TwoPanesGapMatchesItsGoldenImage) {
+  ExpectMatchesGolden("scenes/two_panes_gap.yaml", "two_panes_gap");
+}
+
+TEST(ScenesRenderTest, GlassDoorMatchesItsGoldenImage) {
+  ExpectMatchesGolden("scenes/glass_door.yaml", "glass_door");
 }
 
 TEST(ScenesRenderTest, PaneRoomMatchesItsGoldenImage) {
