@@ -8,17 +8,18 @@
 #include <sstream>
 #include <utility>
 
+#include "glassbot/enum_names.hpp"
 #include "glassbot/error.hpp"
 
 namespace glassbot::controller {
 namespace {
 
-constexpr std::array<std::pair<Kind, const char*>, 3> kKinds{{
+constexpr EnumNames<Kind, 3> kKinds{{
     {Kind::kCrba, "crba"},
     {Kind::kOracle, "oracle"},
     {Kind::kBlind, "blind"},
 }};
-constexpr std::array<std::pair<State, const char*>, 6> kStates{{
+constexpr EnumNames<State, 6> kStates{{
     {State::kCruise, "cruise"},
     {State::kSlow, "slow"},
     {State::kTurnLeft, "turn_left"},
@@ -26,24 +27,6 @@ constexpr std::array<std::pair<State, const char*>, 6> kStates{{
     {State::kDriveOn, "drive_on"},
     {State::kReturnToGoal, "return_to_goal"},
 }};
-
-template <typename Enum, std::size_t N>
-std::string NameOf(const std::array<std::pair<Enum, const char*>, N>& table, Enum value) {
-  for (const auto& [e, name] : table)
-    if (e == value) return name;
-  GLASSBOT_CHECK(false);
-}
-
-template <typename Enum, std::size_t N>
-Enum ValueOf(const std::array<std::pair<Enum, const char*>, N>& table, const std::string& text,
-             const char* what) {
-  std::string choices;
-  for (const auto& [e, name] : table) {
-    if (text == name) return e;
-    choices += choices.empty() ? name : std::string(", ") + name;
-  }
-  throw Error(std::string(what) + ": '" + text + "' is not one of " + choices);
-}
 
 void Require(bool ok, const char* field, const std::string& bound, double value) {
   if (ok) return;
@@ -58,10 +41,10 @@ bool IsTurn(State s) { return s == State::kTurnLeft || s == State::kTurnRight; }
 
 }  // namespace
 
-std::string ToString(Kind kind) { return NameOf(kKinds, kind); }
-Kind KindFromString(const std::string& text) { return ValueOf(kKinds, text, "controller"); }
-std::string ToString(State state) { return NameOf(kStates, state); }
-State StateFromString(const std::string& text) { return ValueOf(kStates, text, "state"); }
+std::string ToString(Kind kind) { return EnumName(kKinds, kind); }
+Kind KindFromString(const std::string& text) { return EnumFromName(kKinds, text, "controller"); }
+std::string ToString(State state) { return EnumName(kStates, state); }
+State StateFromString(const std::string& text) { return EnumFromName(kStates, text, "state"); }
 
 void Options::Validate() const {
   Require(std::isfinite(cruise_speed) && cruise_speed > 0, "cruise_speed", "> 0", cruise_speed);

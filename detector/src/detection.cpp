@@ -1,25 +1,18 @@
 // Enum conversions and small queries on the detector's result types.
 #include "glassbot/detector/detection.hpp"
 
-#include "glassbot/error.hpp"
+#include "glassbot/enum_names.hpp"
 
 namespace glassbot::detector {
+namespace {
 
-std::string ToString(Mode mode) {
-  switch (mode) {
-    case Mode::kFast:
-      return "fast";
-    case Mode::kNative:
-      return "native";
-  }
-  GLASSBOT_CHECK(false);
-}
+constexpr EnumNames<Mode, 2> kModes{{{Mode::kFast, "fast"}, {Mode::kNative, "native"}}};
 
-Mode ModeFromString(const std::string& text) {
-  if (text == "fast") return Mode::kFast;
-  if (text == "native") return Mode::kNative;
-  throw Error("mode: '" + text + "' is not one of fast, native");
-}
+}  // namespace
+
+std::string ToString(Mode mode) { return EnumName(kModes, mode); }
+
+Mode ModeFromString(const std::string& text) { return EnumFromName(kModes, text, "mode"); }
 
 int Detection::HighlightedCount() const {
   int count = 0;

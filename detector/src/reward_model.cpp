@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "glassbot/enum_names.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
 
@@ -96,29 +97,22 @@ RewardTable ReadTable(const Reader& parent, const std::string& key) {
   return table;
 }
 
+constexpr EnumNames<Feature, 6> kFeatureNames{{
+    {Feature::kHighlight, "highlight"},
+    {Feature::kCr, "cr"},
+    {Feature::kCb, "cb"},
+    {Feature::kSaturation, "saturation"},
+    {Feature::kIntensity, "intensity"},
+    {Feature::kCrossCorrelation, "ncc"},
+}};
+
 Json WriteTable(const RewardTable& table) {
   return Json{{"lo", table.lo}, {"hi", table.hi}, {"values", table.values}};
 }
 
 }  // namespace
 
-std::string ToString(Feature feature) {
-  switch (feature) {
-    case Feature::kHighlight:
-      return "highlight";
-    case Feature::kCr:
-      return "cr";
-    case Feature::kCb:
-      return "cb";
-    case Feature::kSaturation:
-      return "saturation";
-    case Feature::kIntensity:
-      return "intensity";
-    case Feature::kCrossCorrelation:
-      return "ncc";
-  }
-  GLASSBOT_CHECK(false);
-}
+std::string ToString(Feature feature) { return EnumName(kFeatureNames, feature); }
 
 double RewardTable::operator()(double d) const {
   GLASSBOT_CHECK(!values.empty());

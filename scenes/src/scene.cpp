@@ -5,30 +5,13 @@
 #include <numbers>
 #include <utility>
 
+#include "glassbot/enum_names.hpp"
 #include "glassbot/error.hpp"
 
 namespace glassbot::scenes {
 namespace {
 
-template <typename Enum, std::size_t N>
-std::string NameOf(const std::array<std::pair<Enum, const char*>, N>& table, Enum value) {
-  for (const auto& [e, name] : table)
-    if (e == value) return name;
-  GLASSBOT_CHECK(false);
-}
-
-template <typename Enum, std::size_t N>
-Enum ValueOf(const std::array<std::pair<Enum, const char*>, N>& table, const std::string& text,
-             const char* what) {
-  std::string choices;
-  for (const auto& [e, name] : table) {
-    if (text == name) return e;
-    choices += choices.empty() ? name : std::string(", ") + name;
-  }
-  throw Error(std::string(what) + ": '" + text + "' is not one of " + choices);
-}
-
-constexpr std::array<std::pair<TextureKind, const char*>, 8> kTextureKinds{{
+constexpr EnumNames<TextureKind, 8> kTextureKinds{{
     {TextureKind::kNone, "none"},
     {TextureKind::kTiles, "tiles"},
     {TextureKind::kWood, "wood"},
@@ -38,7 +21,7 @@ constexpr std::array<std::pair<TextureKind, const char*>, 8> kTextureKinds{{
     {TextureKind::kPoster, "poster"},
     {TextureKind::kImage, "image"},
 }};
-constexpr std::array<std::pair<Shape, const char*>, 6> kShapes{{
+constexpr EnumNames<Shape, 6> kShapes{{
     {Shape::kMesh, "mesh"},
     {Shape::kBox, "box"},
     {Shape::kCylinder, "cylinder"},
@@ -46,7 +29,7 @@ constexpr std::array<std::pair<Shape, const char*>, 6> kShapes{{
     {Shape::kPlane, "plane"},
     {Shape::kPane, "pane"},
 }};
-constexpr std::array<std::pair<Physics, const char*>, 4> kPhysics{{
+constexpr EnumNames<Physics, 4> kPhysics{{
     {Physics::kStatic, "static"},
     {Physics::kDynamic, "dynamic"},
     {Physics::kHazard, "hazard"},
@@ -85,13 +68,13 @@ Eigen::Isometry3d Scene::RobotPose(const Pose2& pose) {
   return X;
 }
 
-std::string ToString(TextureKind kind) { return NameOf(kTextureKinds, kind); }
+std::string ToString(TextureKind kind) { return EnumName(kTextureKinds, kind); }
 TextureKind TextureKindFromString(const std::string& text) {
-  return ValueOf(kTextureKinds, text, "texture");
+  return EnumFromName(kTextureKinds, text, "texture");
 }
-std::string ToString(Shape shape) { return NameOf(kShapes, shape); }
-Shape ShapeFromString(const std::string& text) { return ValueOf(kShapes, text, "shape"); }
-std::string ToString(Physics physics) { return NameOf(kPhysics, physics); }
-Physics PhysicsFromString(const std::string& text) { return ValueOf(kPhysics, text, "physics"); }
+std::string ToString(Shape shape) { return EnumName(kShapes, shape); }
+Shape ShapeFromString(const std::string& text) { return EnumFromName(kShapes, text, "shape"); }
+std::string ToString(Physics physics) { return EnumName(kPhysics, physics); }
+Physics PhysicsFromString(const std::string& text) { return EnumFromName(kPhysics, text, "physics"); }
 
 }  // namespace glassbot::scenes

@@ -19,6 +19,7 @@
 
 #include "glassbot/detector/detector.hpp"
 #include "glassbot/detector/reward_model.hpp"
+#include "glassbot/enum_names.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
 #include "glassbot/render/camera.hpp"
@@ -104,6 +105,12 @@ class Perception {
   detector::Detection detection_;
 };
 
+constexpr EnumNames<Outcome, 3> kOutcomes{{
+    {Outcome::kGoal, "goal"},
+    {Outcome::kCollision, "collision"},
+    {Outcome::kTimeout, "timeout"},
+}};
+
 std::string Fixed(double value, int digits) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
@@ -112,22 +119,10 @@ std::string Fixed(double value, int digits) {
 
 }  // namespace
 
-std::string ToString(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::kGoal:
-      return "goal";
-    case Outcome::kCollision:
-      return "collision";
-    case Outcome::kTimeout:
-      return "timeout";
-  }
-  GLASSBOT_CHECK(false);
-}
+std::string ToString(Outcome outcome) { return EnumName(kOutcomes, outcome); }
 
 Outcome OutcomeFromString(const std::string& text) {
-  for (Outcome o : {Outcome::kGoal, Outcome::kCollision, Outcome::kTimeout})
-    if (ToString(o) == text) return o;
-  throw Error("outcome: '" + text + "' is not one of goal, collision, timeout");
+  return EnumFromName(kOutcomes, text, "outcome");
 }
 
 void EpisodeOptions::Validate() const {
