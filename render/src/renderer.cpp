@@ -1,10 +1,12 @@
 // The renderer: scene upload (one vertex/index buffer, one texture per material), the opaque
 // and glass passes into reusable framebuffers, and readback into reusable cv::Mat buffers.
+// Programs (per light layout) and textures (per texture) are cached across SetScene calls.
 #include "glassbot/render/renderer.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -42,6 +44,19 @@ Eigen::Matrix4d Projection(const CameraModel& c, double near_m, double far_m) {
   return P;
 }
 
+// Cached textures beyond this many are dropped (about 260 kB each at 256 px): a data generator
+// drawing thousands of scenes keeps its memory bounded.
+constexpr std::size_t kMaxCachedTextures = 128;
+
+// Everything MakeTextureTile reads, as a cache key.
+std::string TextureKey(const scenes::Texture& t, int size_px) {
+  char key[256];
+  std::snprintf(key, sizeof(key), "%d|%a,%a,%a|%a,%a,%a|%llu|%d|", static_cast<int>(t.kind),
+                t.color_a.x(), t.color_a.y(), t.color_a.z(), t.color_b.x(), t.color_b.y(),
+                t.color_b.z(), static_cast<unsigned long long>(t.seed), size_px);
+  return key + t.image;
+}
+
 struct DrawRange {
   GLint base_vertex = 0;
   GLsizei first_index = 0, index_count = 0;
@@ -51,36 +66,45 @@ struct DrawRange {
 }  // namespace
 
 struct Renderer::Impl {
-  const scenes::Scene& scene;
+  const scenes::Scene* bound = nullptr;  // the scene drawn, set by Bind
   Options options;
   internal::GlContext context;
   internal::SensorModel sensor;
 
+  // kept across scenes: programs by fragment source, textures by TextureKey
+  std::map<std::string, GLuint> program_cache;
+  std::map<std::string, GLuint> texture_cache;
+
   GLuint plain_program = 0, textured_program = 0, glass_program = 0;
   GLuint vao = 0, vbo = 0, ibo = 0;
-  std::vector<DrawRange> ranges;        // per object
-  std::vector<GLuint> material_textures;  // 0 for untextured materials
+  std::vector<DrawRange> ranges;                // per object
+  std::vector<GLuint> material_textures;        // 0 for untextured materials
   std::vector<std::uint8_t> label_of_instance;  // instance value -> Label
   std::vector<int> opaque_objects, glass_objects;
 
   // size-dependent targets, rebuilt only when the camera size changes
   int width = 0, height = 0;
-  GLuint color_tex = 0, background_tex = 0, instance_tex = 0, depth_tex = 0,
-         depth_opaque_tex = 0, depth_rb = 0, opaque_fbo = 0, glass_fbo = 0, readback_fbo = 0;
+  GLuint color_tex = 0, background_tex = 0, instance_tex = 0, depth_tex = 0, depth_opaque_tex = 0,
+         depth_rb = 0, opaque_fbo = 0, glass_fbo = 0, readback_fbo = 0;
 
   Frame frame;
-  cv::Mat rgba;                     // readback scratch
-  std::vector<bool> closed;         // per object: a closed primitive whose back faces can be culled
+  cv::Mat rgba;              // readback scratch
+  std::vector<bool> closed;  // per object: a closed primitive whose back faces can be culled
   std::vector<int> opaque_order, glass_order;  // per-frame draw orders
   std::vector<double> distance;                // per-frame sort keys, per object
-  std::vector<Eigen::Isometry3d> poses;  // per-frame X_WO
+  std::vector<Eigen::Isometry3d> poses;        // per-frame X_WO
 
-  Impl(const scenes::Scene& s, const Options& o) : scene(s), options(o), sensor(o) {}
+  explicit Impl(const Options& o) : options(o), sensor(o) {}
   ~Impl();
-  void Upload();
+  const scenes::Scene& scene() const { return *bound; }
+  // Makes `s` the scene drawn: validates it, uploads its meshes, picks its programs and textures
+  // (compiling or generating only what the caches lack) and sets its light uniforms.
+  void Bind(const scenes::Scene& s, const Options& o);
+  GLuint Program(const char* name, const std::string& vertex, const std::string& fragment);
+  GLuint Texture(const scenes::Material& material, int size_px);
   void Resize(int w, int h);
-  void SetCameraUniforms(GLuint program, const Eigen::Matrix4d& P_CW,
-                         const Eigen::Isometry3d& X_CW, const Eigen::Vector3d& eye_W);
+  void SetCameraUniforms(GLuint program, const Eigen::Matrix4d& P_CW, const Eigen::Isometry3d& X_CW,
+                         const Eigen::Vector3d& eye_W);
   GLuint ProgramOf(int object) const;
   // `order` = `objects` sorted by distance of their box centres from the eye; obstacles before
   // structure when front to back
@@ -97,35 +121,60 @@ Renderer::Impl::~Impl() {
   const GLuint textures[] = {color_tex, background_tex, instance_tex, depth_tex, depth_opaque_tex};
   glDeleteTextures(5, textures);
   glDeleteRenderbuffers(1, &depth_rb);
-  glDeleteTextures(static_cast<GLsizei>(material_textures.size()), material_textures.data());
+  for (const auto& [key, tex] : texture_cache) glDeleteTextures(1, &tex);
   glDeleteBuffers(1, &vbo);
   glDeleteBuffers(1, &ibo);
   glDeleteVertexArrays(1, &vao);
-  for (GLuint program : {plain_program, textured_program, glass_program}) glDeleteProgram(program);
+  for (const auto& [source, program] : program_cache) glDeleteProgram(program);
 }
 
-void Renderer::Impl::Upload() {
-  const std::string vertex = VertexShader();
-  plain_program = BuildProgram(
-      "opaque", vertex.c_str(),
-      OpaqueFragmentShader(scene, false, kPointLightRange_m, kMaxLights).c_str());
-  textured_program = BuildProgram(
-      "textured", vertex.c_str(),
-      OpaqueFragmentShader(scene, true, kPointLightRange_m, kMaxLights).c_str());
-  glass_program = BuildProgram("glass", vertex.c_str(),
-                               GlassFragmentShader(scene, kPointLightRange_m, kMaxLights).c_str());
+GLuint Renderer::Impl::Program(const char* name, const std::string& vertex,
+                               const std::string& fragment) {
+  auto [it, inserted] = program_cache.try_emplace(fragment, 0);
+  if (inserted) {
+    try {
+      it->second = BuildProgram(name, vertex.c_str(), fragment.c_str());
+    } catch (...) {
+      program_cache.erase(it);
+      throw;
+    }
+  }
+  return it->second;
+}
 
-  // meshes: one interleaved buffer (position, normal, uv), shared meshes uploaded once
-  std::vector<float> vertices;
-  std::vector<std::uint32_t> indices;
-  std::map<const scenes::Mesh*, DrawRange> uploaded;
-  label_of_instance.assign(scene.objects.size() + 1, kLabelBackground);
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const scenes::Object& object = scene.objects[i];
-    if (object.material < 0 || object.material >= static_cast<int>(scene.materials.size()))
+GLuint Renderer::Impl::Texture(const scenes::Material& material, int size_px) {
+  const std::string key = TextureKey(material.opaque.texture, size_px);
+  if (const auto it = texture_cache.find(key); it != texture_cache.end()) return it->second;
+  const cv::Mat tile = TextureTile(material, size_px);
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  const int levels = 1 + static_cast<int>(std::log2(std::max(tile.cols, tile.rows)));
+  glTexStorage2D(GL_TEXTURE_2D, levels, GL_RGB8, tile.cols, tile.rows);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, static_cast<GLint>(tile.step / tile.elemSize()));
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, tile.cols, tile.rows, GL_BGR, GL_UNSIGNED_BYTE,
+                  tile.data);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  texture_cache.emplace(key, tex);
+  return tex;
+}
+
+void Renderer::Impl::Bind(const scenes::Scene& s, const Options& o) {
+  if (s.objects.size() >= 65535)
+    throw Error("render: scene has " + std::to_string(s.objects.size()) +
+                " objects; instance ids allow at most 65534");
+  // validate before touching any state, so a bad scene leaves the previous one drawable
+  for (const scenes::Object& object : s.objects) {
+    if (object.material < 0 || object.material >= static_cast<int>(s.materials.size()))
       throw Error("render: object '" + object.name + "' has material index " +
                   std::to_string(object.material) + " but the scene has " +
-                  std::to_string(scene.materials.size()) + " materials");
+                  std::to_string(s.materials.size()) + " materials");
     if (!object.mesh) throw Error("render: object '" + object.name + "' has no mesh");
     const scenes::Mesh& mesh = *object.mesh;
     if (mesh.normals.size() != mesh.positions.size() || mesh.uvs.size() != mesh.positions.size() ||
@@ -137,6 +186,69 @@ void Renderer::Impl::Upload() {
         throw Error("render: mesh of object '" + object.name + "' has index " +
                     std::to_string(index) + " past its " + std::to_string(mesh.positions.size()) +
                     " positions");
+  }
+  context.MakeCurrent();
+  if (texture_cache.size() > kMaxCachedTextures) {
+    // keep the textures of the scene drawn now: it stays drawable if this one fails
+    for (auto it = texture_cache.begin(); it != texture_cache.end();) {
+      if (std::find(material_textures.begin(), material_textures.end(), it->second) !=
+          material_textures.end()) {
+        ++it;
+        continue;
+      }
+      glDeleteTextures(1, &it->second);
+      it = texture_cache.erase(it);
+    }
+  }
+  const scenes::Scene& scene = s;
+  // what can fail (shader compilation, an unreadable image texture) comes before any state
+  // of the previous scene is replaced
+  const Lighting lighting = LightingOf(scene, kMaxLights, o.bake_lights);
+  const std::string vertex = VertexShader();
+  const GLuint plain =
+      Program("opaque", vertex, OpaqueFragmentShader(lighting, false, kPointLightRange_m));
+  const GLuint textured =
+      Program("textured", vertex, OpaqueFragmentShader(lighting, true, kPointLightRange_m));
+  const GLuint glass = Program("glass", vertex, GlassFragmentShader(lighting, kPointLightRange_m));
+  // one mipmapped, repeating texture per textured material (gamma-2 decoded in the shader)
+  std::vector<GLuint> textures(scene.materials.size(), 0);
+  for (std::size_t m = 0; m < scene.materials.size(); ++m)
+    if (!scene.materials[m].transparent &&
+        scene.materials[m].opaque.texture.kind != scenes::TextureKind::kNone)
+      textures[m] = Texture(scene.materials[m], o.texture_size_px);
+
+  options = o;
+  sensor = internal::SensorModel(o);
+  bound = &s;
+  plain_program = plain;
+  textured_program = textured;
+  glass_program = glass;
+  material_textures = std::move(textures);
+  if (!lighting.baked) {
+    for (GLuint program : {plain_program, textured_program, glass_program}) {
+      glProgramUniform3fv(program, kLocAmbient, 1, lighting.ambient.data());
+      for (std::size_t i = 0; i < lighting.vectors.size(); ++i) {
+        glProgramUniform3fv(program, kLocLightVector + static_cast<GLint>(i), 1,
+                            lighting.vectors[i].data());
+        glProgramUniform3fv(program, kLocLightColor + static_cast<GLint>(i), 1,
+                            lighting.colors[i].data());
+      }
+    }
+    glProgramUniform3fv(glass_program, kLocEnvUp, 1, lighting.env_up.data());
+  }
+
+  // meshes: one interleaved buffer (position, normal, uv), shared meshes uploaded once
+  std::vector<float> vertices;
+  std::vector<std::uint32_t> indices;
+  std::map<const scenes::Mesh*, DrawRange> uploaded;
+  ranges.clear();
+  closed.clear();
+  opaque_objects.clear();
+  glass_objects.clear();
+  label_of_instance.assign(scene.objects.size() + 1, kLabelBackground);
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const scenes::Object& object = scene.objects[i];
+    const scenes::Mesh& mesh = *object.mesh;
     auto [it, inserted] = uploaded.try_emplace(&mesh);
     if (inserted) {
       DrawRange& range = it->second;
@@ -164,9 +276,11 @@ void Renderer::Impl::Upload() {
                                                                         : kLabelBackground;
   }
   // classic bind-to-edit calls: libOSMesa exports GL <= 4.3 entry points, not the 4.5 DSA ones
-  glGenVertexArrays(1, &vao);
-  glGenBuffers(1, &vbo);
-  glGenBuffers(1, &ibo);
+  if (vao == 0) {
+    glGenVertexArrays(1, &vao);
+    glGenBuffers(1, &vbo);
+    glGenBuffers(1, &ibo);
+  }
   glBindVertexArray(vao);
   glBindBuffer(GL_ARRAY_BUFFER, vbo);
   glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(float), vertices.data(), GL_STATIC_DRAW);
@@ -181,29 +295,6 @@ void Renderer::Impl::Upload() {
   }
   glBindVertexArray(0);
 
-  // one mipmapped, repeating texture per textured material (gamma-2 decoded in the shader)
-  material_textures.assign(scene.materials.size(), 0);
-  for (std::size_t m = 0; m < scene.materials.size(); ++m) {
-    if (scene.materials[m].transparent ||
-        scene.materials[m].opaque.texture.kind == scenes::TextureKind::kNone)
-      continue;
-    const cv::Mat tile = TextureTile(scene.materials[m], options.texture_size_px);
-    GLuint& tex = material_textures[m];
-    glGenTextures(1, &tex);
-    glBindTexture(GL_TEXTURE_2D, tex);
-    const int levels = 1 + static_cast<int>(std::log2(std::max(tile.cols, tile.rows)));
-    glTexStorage2D(GL_TEXTURE_2D, levels, GL_RGB8, tile.cols, tile.rows);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, static_cast<GLint>(tile.step / tile.elemSize()));
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, tile.cols, tile.rows, GL_BGR, GL_UNSIGNED_BYTE,
-                    tile.data);
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-    glGenerateMipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-  }
   CheckGl("scene upload");
 }
 
@@ -252,9 +343,9 @@ void Renderer::Impl::Resize(int w, int h) {
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb);
     glDrawBuffers(attachments, buffers);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw Error("render: framebuffer incomplete at " + std::to_string(w) + "x" +
-                      std::to_string(h),
-                  Error::Kind::kInternal);
+      throw Error(
+          "render: framebuffer incomplete at " + std::to_string(w) + "x" + std::to_string(h),
+          Error::Kind::kInternal);
     return fbo;
   };
   opaque_fbo = make_fbo(3);
@@ -285,6 +376,7 @@ void Renderer::Impl::SetCameraUniforms(GLuint program, const Eigen::Matrix4d& P_
 
 void Renderer::Impl::SortByDistance(const std::vector<int>& objects, std::vector<int>& order,
                                     const Eigen::Vector3d& eye_W, bool front_to_back) {
+  const scenes::Scene& scene = *bound;
   order = objects;
   distance.resize(scene.objects.size());
   for (int object : order) {
@@ -300,6 +392,7 @@ void Renderer::Impl::SortByDistance(const std::vector<int>& objects, std::vector
 }
 
 GLuint Renderer::Impl::ProgramOf(int object) const {
+  const scenes::Scene& scene = *bound;
   const scenes::Object& o = scene.objects[object];
   if (scene.IsTransparent(o)) return glass_program;
   return material_textures[o.material] != 0 ? textured_program : plain_program;
@@ -318,11 +411,13 @@ void Renderer::Impl::Draw(int object) {
 
 Renderer::Renderer(const scenes::Scene& scene, Options options) {
   options.Validate();
-  if (scene.objects.size() >= 65535)
-    throw Error("render: scene has " + std::to_string(scene.objects.size()) +
-                " objects; instance ids allow at most 65534");
-  impl_ = std::make_unique<Impl>(scene, options);
-  impl_->Upload();
+  impl_ = std::make_unique<Impl>(options);
+  impl_->Bind(scene, options);
+}
+
+void Renderer::SetScene(const scenes::Scene& scene, Options options) {
+  options.Validate();
+  impl_->Bind(scene, options);
 }
 
 Renderer::~Renderer() = default;
@@ -332,7 +427,7 @@ std::string Renderer::GlVersion() const { return impl_->context.version(); }
 const Frame& Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d& X_WC,
                               std::span<const Eigen::Isometry3d> X_WO, std::uint64_t seed) {
   Impl& r = *impl_;
-  const scenes::Scene& scene = r.scene;
+  const scenes::Scene& scene = r.scene();
   camera.Validate();
   if (!X_WO.empty() && X_WO.size() != scene.objects.size())
     throw Error("render: X_WO has " + std::to_string(X_WO.size()) + " poses but the scene has " +
@@ -410,8 +505,8 @@ const Frame& Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d
   if (!r.glass_objects.empty()) {
     glCopyImageSubData(r.color_tex, GL_TEXTURE_2D, 0, 0, 0, 0, r.background_tex, GL_TEXTURE_2D, 0,
                        0, 0, 0, camera.width, camera.height, 1);
-    glCopyImageSubData(r.depth_tex, GL_TEXTURE_2D, 0, 0, 0, 0, r.depth_opaque_tex, GL_TEXTURE_2D,
-                       0, 0, 0, 0, camera.width, camera.height, 1);
+    glCopyImageSubData(r.depth_tex, GL_TEXTURE_2D, 0, 0, 0, 0, r.depth_opaque_tex, GL_TEXTURE_2D, 0,
+                       0, 0, 0, camera.width, camera.height, 1);
     r.SortByDistance(r.glass_objects, r.glass_order, eye_W, /*front_to_back=*/false);
     glBindFramebuffer(GL_FRAMEBUFFER, r.glass_fbo);
     glEnablei(GL_BLEND, 0);

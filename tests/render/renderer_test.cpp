@@ -36,7 +36,8 @@ TEST(RendererTest, AKnownWorldPointLandsOnThePixelThePinholeModelPredicts) {
   // a tilted, turned camera, so that no axis of the image lines up with the world
   Eigen::Isometry3d X_WC = CameraLookingAlongX(0.8);
   X_WC.linear() = Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
-                  X_WC.linear() * Eigen::AngleAxisd(-0.15, Eigen::Vector3d::UnitX()).toRotationMatrix();
+                  X_WC.linear() *
+                  Eigen::AngleAxisd(-0.15, Eigen::Vector3d::UnitX()).toRotationMatrix();
   for (const CameraModel& camera :
        {CameraModel::FromFov(320, 240, 60.0), CameraModel::FromFov(640, 480, 75.0)}) {
     const Frame& frame = renderer.Render(camera, X_WC);
@@ -64,8 +65,8 @@ TEST(RendererTest, ThePaneMaskMatchesItsProjectedOutline) {
   std::vector<cv::Point2f> corners;
   for (int i = 0; i < 8; ++i) {
     const Eigen::Vector3d corner(i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, i & 4 ? 0.5 : -0.5);
-    const Eigen::Vector2d uv = camera.Project(
-        X_WC.inverse() * (pane.pose.ToIsometry() * corner.cwiseProduct(pane.size)));
+    const Eigen::Vector2d uv =
+        camera.Project(X_WC.inverse() * (pane.pose.ToIsometry() * corner.cwiseProduct(pane.size)));
     corners.emplace_back(uv.x(), uv.y());
   }
   std::vector<cv::Point2f> hull;
@@ -255,6 +256,36 @@ TEST(RendererTest, RenderersInSeveralThreadsDrawWhatOneThreadDraws) {
   for (const cv::Mat& result : results) EXPECT_EQ(cv::norm(result, reference, cv::NORM_INF), 0.0);
 }
 
+TEST(RendererTest, SetSceneDrawsWhatAFreshRendererOfThatSceneDraws) {
+  // a second scene that differs in its lights (values and layout), materials and objects
+  const scenes::Scene first = StripedRoom(true);
+  scenes::Scene second = StripedRoom(false, true);
+  second.lights.push_back(second.lights.front());
+  second.lights.back().intensity *= 0.5f;
+  second.lights.front().color = {1.0f, 0.8f, 0.6f};
+  second.ambient = {0.1f, 0.15f, 0.2f};
+  const CameraModel camera = CameraModel::FromFov(160, 120, 60.0);
+  const Eigen::Isometry3d X_WC = CameraLookingAlongX(0.8);
+  const cv::Mat fresh = Renderer(second, Options::Webcam()).Render(camera, X_WC, {}, 3).bgr.clone();
+  Renderer renderer(first);
+  const cv::Mat before = renderer.Render(camera, X_WC).bgr.clone();
+  renderer.SetScene(second, Options::Webcam());
+  EXPECT_EQ(cv::norm(renderer.Render(camera, X_WC, {}, 3).bgr, fresh, cv::NORM_INF), 0.0);
+  // lights as uniforms draw what baked lights draw, up to float rounding
+  Options unbaked = Options::Webcam();
+  unbaked.bake_lights = false;
+  renderer.SetScene(second, unbaked);
+  EXPECT_LE(cv::norm(renderer.Render(camera, X_WC, {}, 3).bgr, fresh, cv::NORM_INF), 2.0);
+  // and back: the cached programs of the first layout give the first image again
+  renderer.SetScene(first);
+  EXPECT_EQ(cv::norm(renderer.Render(camera, X_WC).bgr, before, cv::NORM_INF), 0.0);
+  // a scene the renderer cannot draw is refused and the previous one stays drawable
+  scenes::Scene broken = second;
+  broken.objects.back().material = 99;
+  EXPECT_THROW(renderer.SetScene(broken), Error);
+  EXPECT_EQ(cv::norm(renderer.Render(camera, X_WC).bgr, before, cv::NORM_INF), 0.0);
+}
+
 TEST(RendererTest, PosesOverrideTheSceneAndTheirCountIsChecked) {
   const scenes::Scene scene = StripedRoom(false, true);
   Renderer renderer(scene);
@@ -289,8 +320,8 @@ TEST(RendererTest, BadOptionsAndCamerasAreRefusedByName) {
 }
 
 TEST(GroundTruthTest, MaskColoursAndMillimetres) {
-  cv::Mat labels = (cv::Mat_<std::uint8_t>(1, 3) << kLabelBackground, kLabelOpaque,
-                    kLabelTransparent);
+  cv::Mat labels =
+      (cv::Mat_<std::uint8_t>(1, 3) << kLabelBackground, kLabelOpaque, kLabelTransparent);
   const cv::Mat mask = TransparentMask(labels);
   EXPECT_EQ(mask.at<std::uint8_t>(0, 2), 255);
   EXPECT_EQ(mask.at<std::uint8_t>(0, 1), 0);

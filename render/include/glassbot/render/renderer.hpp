@@ -27,11 +27,14 @@ struct FrameTiming {
 };
 
 struct Frame {
-  cv::Mat bgr;           // CV_8UC3, sRGB-encoded
-  cv::Mat labels;        // CV_8UC1, Label: transparent wherever a glass surface is in front of the opaque depth
-  cv::Mat instance;      // CV_16UC1: 0 = none, else 1 + index into Scene::objects (front-most glass for
-                         // transparent pixels, the opaque object otherwise; structure gets its index too)
-  cv::Mat depth;         // CV_32FC1 metres, z along the optical axis, first surface (glass included); 0 = nothing
+  cv::Mat bgr;     // CV_8UC3, sRGB-encoded
+  cv::Mat labels;  // CV_8UC1, Label: transparent wherever a glass surface is in front of the opaque
+                   // depth
+  cv::Mat
+      instance;   // CV_16UC1: 0 = none, else 1 + index into Scene::objects (front-most glass for
+                  // transparent pixels, the opaque object otherwise; structure gets its index too)
+  cv::Mat depth;  // CV_32FC1 metres, z along the optical axis, first surface (glass included); 0 =
+                  // nothing
   cv::Mat depth_opaque;  // CV_32FC1 metres, first opaque surface (behind any glass); 0 = nothing
   FrameTiming timing;
 };
@@ -39,19 +42,25 @@ struct Frame {
 // How the renderer draws glass and which sensor effects it adds. The sensor model is off by
 // default (clean pixels that match the ground truth exactly); Webcam() turns on a mild one.
 struct Options {
-  double near_m = 0.02;               // near clip plane (m), > 0: smaller sees closer, coarser depth buffer
-  double far_m = 100.0;               // far clip plane (m), > near_m
-  float refraction_alpha = 0.85f;     // blend weight of the refracted glass composite over the straight-through
-                                      // image, [0, 1]: 1 = pure refraction, lower leaves a faint double image
-  float highlight_gain = 4.0f;        // multiplier of glass specular highlights, [0, 100]: high saturates to white
-  float ripple = 0.2f;                // waviness of the refraction offset, share of refraction_px, [0, 1]
-  int texture_size_px = 256;          // pixels per texture repeat, [8, 2048]: more = sharper, more memory
-  bool sync_passes = false;           // glFinish after each pass so FrameTiming splits exactly (slower)
+  double near_m = 0.02;  // near clip plane (m), > 0: smaller sees closer, coarser depth buffer
+  double far_m = 100.0;  // far clip plane (m), > near_m
+  float refraction_alpha =
+      0.85f;  // blend weight of the refracted glass composite over the straight-through
+              // image, [0, 1]: 1 = pure refraction, lower leaves a faint double image
+  float highlight_gain =
+      4.0f;  // multiplier of glass specular highlights, [0, 100]: high saturates to white
+  float ripple = 0.2f;        // waviness of the refraction offset, share of refraction_px, [0, 1]
+  int texture_size_px = 256;  // pixels per texture repeat, [8, 2048]: more = sharper, more memory
+  bool sync_passes = false;   // glFinish after each pass so FrameTiming splits exactly (slower)
+  // lights, ambient light and sky as constants in the shaders: ~30 % faster frames, but each new
+  // lighting compiles new programs (tens of ms); false makes them uniforms, so SetScene between
+  // scenes with the same number and types of lights compiles nothing (data generation)
+  bool bake_lights = true;
   // sensor model, applied to bgr after readback (the ground truth is untouched)
-  double noise_sigma = 0.0;           // std dev of additive gaussian noise in 8-bit levels, [0, 50]
-  double blur_sigma_px = 0.0;         // gaussian optics blur (pixels of the output), [0, 10]
-  double vignetting = 0.0;            // brightness lost in the image corners, [0, 0.9]
-  int jpeg_quality = 0;               // JPEG round trip at this quality [1, 100]; 0 = off
+  double noise_sigma = 0.0;    // std dev of additive gaussian noise in 8-bit levels, [0, 50]
+  double blur_sigma_px = 0.0;  // gaussian optics blur (pixels of the output), [0, 10]
+  double vignetting = 0.0;     // brightness lost in the image corners, [0, 0.9]
+  int jpeg_quality = 0;        // JPEG round trip at this quality [1, 100]; 0 = off
 
   // A mild webcam: noise 2 levels, blur 0.5 px, 25 % vignetting, no JPEG.
   static Options Webcam();
@@ -75,11 +84,19 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Renders the scene from camera pose X_WC (OpenCV camera frame). `X_WO` optionally overrides the pose of
-  // every scene object (one per Scene::objects, e.g. dynamic bodies moved by physics); empty = as loaded.
-  // `seed` drives the sensor noise only. The returned frame's buffers are reused: valid until
-  // the next Render call (clone to keep). Throws Error on a bad camera or X_WO size, Error(kInternal)
-  // on a GL error.
+  // Draws `scene` from now on, with `options`, keeping the GL context, the framebuffers, the
+  // compiled programs (per lighting; with bake_lights off per number and types of the lights)
+  // and the texture tiles (one per distinct texture, at most 128 kept): switching between many
+  // different scenes (data generation) costs a mesh upload, not a new context, shader
+  // compilation and texture generation. The scene must outlive its use. Same errors as the
+  // constructor; on error the previous scene stays drawable.
+  void SetScene(const scenes::Scene& scene, Options options = {});
+
+  // Renders the scene from camera pose X_WC (OpenCV camera frame). `X_WO` optionally overrides the
+  // pose of every scene object (one per Scene::objects, e.g. dynamic bodies moved by physics);
+  // empty = as loaded. `seed` drives the sensor noise only. The returned frame's buffers are
+  // reused: valid until the next Render call (clone to keep). Throws Error on a bad camera or X_WO
+  // size, Error(kInternal) on a GL error.
   const Frame& Render(const CameraModel& camera, const Eigen::Isometry3d& X_WC,
                       std::span<const Eigen::Isometry3d> X_WO = {}, std::uint64_t seed = 0);
 
