@@ -9,6 +9,7 @@ glassbot_add_library(scenes
     src/image_ops.cpp
     src/texture.cpp
     src/synth2d.cpp
+    src/datagen_spec.cpp
   PUBLIC_DEPS Eigen3::Eigen glassbot::base ${OpenCV_LIBS}
   PRIVATE_DEPS yaml-cpp assimp::assimp nlohmann_json::nlohmann_json)
 

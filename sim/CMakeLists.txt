@@ -6,6 +6,7 @@ glassbot_add_library(sim
     src/world.cpp
     src/episode.cpp
     src/video.cpp
+    src/datagen.cpp
   PUBLIC_DEPS glassbot::base glassbot::scenes glassbot::controller glassbot::detector
               glassbot::render Eigen3::Eigen ${OpenCV_LIBS}
   PRIVATE_DEPS PkgConfig::BULLET nlohmann_json::nlohmann_json)

@@ -29,35 +29,8 @@ constexpr double kPaneThickness = 0.012;
 constexpr int kCylinderSegments = 32;
 constexpr int kSphereSegments = 24;
 
-// One of `choices` (an enum written as text), with a suggestion for a near miss.
-int Choice(const Value& v, const std::vector<std::string>& choices) {
-  const std::string text = v.String();
-  for (std::size_t i = 0; i < choices.size(); ++i)
-    if (text == choices[i]) return static_cast<int>(i);
-  std::string list;
-  for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
-  const std::string guess = ClosestMatch(text, choices);
-  v.Fail("expected one of " + list + (guess.empty() ? "" : " (did you mean '" + guess + "'?)"));
-}
-
-// Paths in a scene file are relative to the file's folder.
-std::string Resolve(const std::string& base_dir, const std::string& path) {
-  const std::filesystem::path p(path);
-  if (p.is_absolute()) return p.lexically_normal().string();
-  return (std::filesystem::path(base_dir) / p).lexically_normal().string();
-}
-
 Eigen::Vector2d Vec2(const Value& v) { return v.Numbers(2); }
 Eigen::Vector3d Vec3(const Value& v) { return v.Numbers(3); }
-
-// a list of positive numbers, e.g. a box size
-Eigen::VectorXd PositiveNumbers(const Value& v, int count) {
-  const Eigen::VectorXd numbers = v.Numbers(count);
-  const std::vector<Value> items = v.Items();
-  for (int i = 0; i < count; ++i)
-    if (numbers[i] <= 0.0) items[i].Fail("must be > 0");
-  return numbers;
-}
 
 class SceneParser {
  public:
@@ -140,8 +113,8 @@ class SceneParser {
 
   // `texture: brick` or `texture: {kind: brick, scale: 0.25, ...}`
   Texture ParseTexture(const Value& v) {
-    static const std::vector<std::string> kKinds = {"none",    "tiles",   "wood",   "carpet",
-                                                     "brick",   "stripes", "poster", "image"};
+    static const std::vector<std::string> kKinds = {"none",  "tiles",   "wood",   "carpet",
+                                                    "brick", "stripes", "poster", "image"};
     Texture texture;
     if (v.IsScalar()) {
       texture.kind = TextureKindFromString(kKinds[Choice(v, kKinds)]);
@@ -157,7 +130,7 @@ class SceneParser {
     if (auto seed = m.Get("seed")) texture.seed = seed->Uint64();
     if (texture.kind == TextureKind::kImage) {
       const Value image = m.Required("image");
-      texture.image = Resolve(base_dir_, image.String());
+      texture.image = ResolvePath(base_dir_, image.String());
       std::error_code ec;
       if (!std::filesystem::is_regular_file(texture.image, ec))
         image.Fail("image file not found (looked for " + texture.image + ")");
@@ -196,24 +169,24 @@ class SceneParser {
     Object object;
     const Value name = m.Required("name");
     object.name = ClaimName(name, name.String());
-    static const std::vector<std::string> kShapes = {"mesh",  "box",   "cylinder",
-                                                      "sphere", "plane", "pane"};
+    static const std::vector<std::string> kShapes = {"mesh",   "box",   "cylinder",
+                                                     "sphere", "plane", "pane"};
     if (auto s = m.Get("shape"))
       object.shape = ShapeFromString(kShapes[Choice(*s, kShapes)]);
     else if (m.Has("mesh"))
       object.shape = Shape::kMesh;
     else
-      v.FailWithoutValue("missing required key 'shape' (box, pane, cylinder, sphere, plane, or "
-                         "give 'mesh: FILE')");
+      v.FailWithoutValue(
+          "missing required key 'shape' (box, pane, cylinder, sphere, plane, or "
+          "give 'mesh: FILE')");
 
     // each shape reads its own dimension keys and refuses the others
     const std::string shape_name = ToString(object.shape);
     auto forbid_all_but = [&](std::initializer_list<const char*> own, const char* takes) {
-      for (const char* key : {"size", "width", "height", "thickness", "radius", "segments", "mesh",
-                              "scale"}) {
-        if (std::find_if(own.begin(), own.end(), [&](const char* k) {
-              return std::string(k) == key;
-            }) == own.end())
+      for (const char* key :
+           {"size", "width", "height", "thickness", "radius", "segments", "mesh", "scale"}) {
+        if (std::find_if(own.begin(), own.end(),
+                         [&](const char* k) { return std::string(k) == key; }) == own.end())
           m.Forbid(key, "shape " + shape_name + " takes " + takes);
       }
     };
@@ -270,7 +243,7 @@ class SceneParser {
         if (auto s = m.Get("scale"))
           object.scale = s->IsScalar() ? Eigen::Vector3d::Constant(s->Positive())
                                        : Eigen::Vector3d(PositiveNumbers(*s, 3));
-        object.mesh_file = Resolve(base_dir_, file.String());
+        object.mesh_file = ResolvePath(base_dir_, file.String());
         object.mesh = LoadCached(file, object.mesh_file, object.scale);
         object.size = Bounds(*object.mesh).sizes().cast<double>();
         break;
@@ -409,9 +382,9 @@ class SceneParser {
   }
 
   RobotSpec ParseRobot(const Value& v) {
-    const Map m(v, {"start", "camera", "wheel_radius", "track_width", "chassis_size",
-                    "chassis_mass", "wheel_mass", "max_wheel_speed", "max_wheel_torque",
-                    "max_speed"});
+    const Map m(v,
+                {"start", "camera", "wheel_radius", "track_width", "chassis_size", "chassis_mass",
+                 "wheel_mass", "max_wheel_speed", "max_wheel_torque", "max_speed"});
     RobotSpec robot;
     if (auto s = m.Get("start")) {
       const Map start(*s, {"x", "y", "yaw"});
@@ -487,15 +460,7 @@ class SceneParser {
 
 Scene ParseScene(const std::string& yaml_text, const std::string& source_name,
                  const std::string& base_dir) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    std::string message = source_name;
-    if (!e.mark.is_null())
-      message += ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1);
-    throw Error(message + ": malformed YAML: " + e.msg);
-  }
+  const YAML::Node root = internal::LoadYaml(yaml_text, source_name);
   Scene scene = internal::SceneParser(source_name, base_dir).Parse(root);
   scene.name = std::filesystem::path(source_name).stem().string();
   scene.source_path = source_name;

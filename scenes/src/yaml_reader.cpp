@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <set>
 #include <sstream>
 
@@ -15,9 +16,9 @@ namespace {
 
 // YAML 1.2 spellings of infinity and not-a-number, which strtod does not know
 bool IsYamlNonFinite(const std::string& text) {
-  static const std::set<std::string> kForms = {".nan", ".NaN", ".NAN", ".inf", ".Inf", ".INF",
-                                               "+.inf", "+.Inf", "+.INF", "-.inf", "-.Inf",
-                                               "-.INF"};
+  static const std::set<std::string> kForms = {".nan",  ".NaN",  ".NAN",  ".inf",
+                                               ".Inf",  ".INF",  "+.inf", "+.Inf",
+                                               "+.INF", "-.inf", "-.Inf", "-.INF"};
   return kForms.count(text) != 0;
 }
 
@@ -54,6 +55,40 @@ std::string ClosestMatch(const std::string& word, const std::vector<std::string>
   // a typo changes a few letters; beyond that the suggestion would only confuse
   const int limit = std::max(2, static_cast<int>(word.size()) / 3);
   return best_distance <= limit ? best : "";
+}
+
+YAML::Node LoadYaml(const std::string& text, const std::string& source_name) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    std::string message = source_name;
+    if (!e.mark.is_null())
+      message += ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1);
+    throw Error(message + ": malformed YAML: " + e.msg);
+  }
+}
+
+int Choice(const Value& v, const std::vector<std::string>& choices) {
+  const std::string text = v.String();
+  for (std::size_t i = 0; i < choices.size(); ++i)
+    if (text == choices[i]) return static_cast<int>(i);
+  const std::string guess = ClosestMatch(text, choices);
+  v.Fail("expected one of " + Join(choices) +
+         (guess.empty() ? "" : " (did you mean '" + guess + "'?)"));
+}
+
+Eigen::VectorXd PositiveNumbers(const Value& v, int count) {
+  const Eigen::VectorXd numbers = v.Numbers(count);
+  const std::vector<Value> items = v.Items();
+  for (int i = 0; i < count; ++i)
+    if (numbers[i] <= 0.0) items[i].Fail("must be > 0");
+  return numbers;
+}
+
+std::string ResolvePath(const std::string& base_dir, const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute()) return p.lexically_normal().string();
+  return (std::filesystem::path(base_dir) / p).lexically_normal().string();
 }
 
 Value::Value(const std::string* source, YAML::Node node, std::string path, YAML::Mark fallback)
@@ -194,9 +229,9 @@ Map::Map(const Value& value, std::initializer_list<const char*> allowed) : value
     const Value at(&value.source(), entry.first, where, value.mark());
     if (std::find(keys.begin(), keys.end(), name) == keys.end()) {
       const std::string guess = ClosestMatch(name, keys);
-      at.FailWithoutValue("unknown key '" + name + "'" +
-                          (guess.empty() ? "; expected one of: " + Join(keys)
-                                         : "; did you mean '" + guess + "'?"));
+      at.FailWithoutValue(
+          "unknown key '" + name + "'" +
+          (guess.empty() ? "; expected one of: " + Join(keys) : "; did you mean '" + guess + "'?"));
     }
     if (!seen.insert(name).second) at.FailWithoutValue("key '" + name + "' given twice");
   }

@@ -19,6 +19,20 @@ int EditDistance(const std::string& a, const std::string& b);
 // The candidate closest to `word` if it is close enough to be a plausible typo, else "".
 std::string ClosestMatch(const std::string& word, const std::vector<std::string>& candidates);
 
+class Value;
+
+// Parses YAML text; throws Error "SOURCE:LINE:COL: malformed YAML: ..." on a syntax error.
+YAML::Node LoadYaml(const std::string& text, const std::string& source_name);
+
+// One of `choices` (an enum written as text) as its index, with a suggestion for a near miss.
+int Choice(const Value& v, const std::vector<std::string>& choices);
+
+// A list of `count` numbers, each > 0 (e.g. a box size).
+Eigen::VectorXd PositiveNumbers(const Value& v, int count);
+
+// Paths in a YAML file are relative to the file's folder.
+std::string ResolvePath(const std::string& base_dir, const std::string& path);
+
 // A node with the path that led to it. `fallback` is the mark used when the node has none
 // (a missing key reports at its parent map).
 class Value {
@@ -39,17 +53,17 @@ class Value {
   bool IsSequence() const { return node_.IsSequence(); }
   bool IsScalar() const { return node_.IsScalar(); }
 
-  std::string String() const;                     // a non-empty scalar
-  double Number() const;                          // a finite number
-  double Positive() const;                        // finite, > 0
-  double NonNegative() const;                     // finite, >= 0
-  double InRange(double lo, double hi) const;     // finite, in [lo, hi]
-  double OpenRange(double lo, double hi) const;   // finite, in (lo, hi)
-  int PositiveInt() const;                        // an integer >= 1
-  std::uint64_t Uint64() const;                   // an integer >= 0
-  std::vector<Value> Items() const;               // a sequence (empty allowed)
-  Eigen::VectorXd Numbers(int count) const;       // a sequence of `count` finite numbers
-  Eigen::Vector3f Color() const;                  // [r, g, b], each in [0, 1]
+  std::string String() const;                    // a non-empty scalar
+  double Number() const;                         // a finite number
+  double Positive() const;                       // finite, > 0
+  double NonNegative() const;                    // finite, >= 0
+  double InRange(double lo, double hi) const;    // finite, in [lo, hi]
+  double OpenRange(double lo, double hi) const;  // finite, in (lo, hi)
+  int PositiveInt() const;                       // an integer >= 1
+  std::uint64_t Uint64() const;                  // an integer >= 0
+  std::vector<Value> Items() const;              // a sequence (empty allowed)
+  Eigen::VectorXd Numbers(int count) const;      // a sequence of `count` finite numbers
+  Eigen::Vector3f Color() const;                 // [r, g, b], each in [0, 1]
 
   // A short rendering of the value for messages.
   std::string Describe() const;

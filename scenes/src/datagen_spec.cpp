@@ -1,0 +1,936 @@
+// Data-generation specs: parsing with the scene loader's validating reader, and the sampler that
+// builds one randomised scene and camera view per index.
+#include "glassbot/scenes/datagen_spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "glassbot/enum_names.hpp"
+#include "glassbot/error.hpp"
+#include "glassbot/file_io.hpp"
+#include "glassbot/scenes/loader.hpp"
+#include "glassbot/scenes/mesh_io.hpp"
+#include "glassbot/scenes/primitives.hpp"
+#include "yaml_reader.hpp"
+
+namespace glassbot::scenes {
+namespace internal {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr int kMaxPlacementTries = 12;  // per object, before it is placed overlapping
+constexpr double kWallMargin_m = 0.05;  // objects keep this far inside the floor's edge
+
+const std::vector<std::string> kGlassShapeNames = {"pane", "box",  "cylinder", "bottle",
+                                                   "vase", "door", "spill"};
+const std::vector<std::string> kDistractorNames = {"box", "cylinder", "sphere"};
+const std::vector<std::string> kSurfaceKinds = {"none",  "tiles",   "wood",  "carpet",
+                                                "brick", "stripes", "poster"};
+
+std::uint64_t SplitMix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+std::uint64_t Fnv1a(const std::string& text, std::uint64_t hash = 0xcbf29ce484222325ull) {
+  for (unsigned char c : text) hash = (hash ^ c) * 0x100000001b3ull;
+  return hash;
+}
+
+// ---------------------------------------------------------------------------------------------
+// parsing
+
+class SpecParser {
+ public:
+  SpecParser(const std::string& source, const std::string& base_dir)
+      : source_(source), base_dir_(base_dir) {}
+
+  DatagenSpec Parse(const YAML::Node& root) {
+    const Value top(&source_, root, "", YAML::Mark());
+    if (!root.IsDefined() || root.IsNull())
+      top.FailWithoutValue("the spec is empty; expected a mapping with bases, glass, ...");
+    const Map m(top, {"description", "image", "bases", "floor", "walls", "glass", "distractors",
+                      "lights", "camera", "sensor"});
+    DatagenSpec spec;
+    spec.description = m.String("description", "");
+    const Value bases = m.Required("bases");
+    const std::vector<Value> items = bases.Items();
+    if (items.empty()) bases.Fail("empty list: name at least one base scene");
+    for (const Value& item : items) spec.bases.push_back(ParseBase(item));
+    if (auto v = m.Get("image")) ParseImage(*v, spec.camera);
+    if (auto v = m.Get("floor")) spec.floor = ParseSurface(*v, spec.floor);
+    if (auto v = m.Get("walls")) spec.walls = ParseSurface(*v, spec.walls);
+    if (auto v = m.Get("glass")) spec.glass = ParseGlass(*v);
+    if (auto v = m.Get("distractors")) spec.distractors = ParseDistractors(*v);
+    if (auto v = m.Get("lights")) spec.lights = ParseLights(*v);
+    if (auto v = m.Get("camera")) ParseCamera(*v, spec.camera);
+    if (auto v = m.Get("sensor")) spec.sensor = ParseSensor(*v);
+    CheckMeshes(m, spec.glass);
+    return spec;
+  }
+
+ private:
+  // `key: 0.3` (fixed) or `key: [min, max]`, both ends in [lo, hi]
+  Range ParseRange(const Map& m, const char* key, Range fallback, double lo, double hi) {
+    const auto v = m.Get(key);
+    if (!v) return fallback;
+    Range r;
+    if (v->IsScalar()) {
+      r.min = r.max = v->InRange(lo, hi);
+      return r;
+    }
+    if (!v->IsSequence()) v->Fail("expected a number or a range [min, max]");
+    const std::vector<Value> ends = v->Items();
+    if (ends.empty()) v->Fail("empty range: expected [min, max]");
+    if (ends.size() != 2) v->Fail("expected a range [min, max]");
+    r.min = ends[0].InRange(lo, hi);
+    r.max = ends[1].InRange(lo, hi);
+    if (r.min > r.max) v->Fail("min > max in the range [min, max]");
+    return r;
+  }
+
+  IntRange ParseIntRange(const Map& m, const char* key, IntRange fallback, int lo, int hi) {
+    const auto v = m.Get(key);
+    if (!v) return fallback;
+    const auto whole = [&](const Value& e) {
+      const double x = e.InRange(lo, hi);
+      if (x != std::floor(x)) e.Fail("expected a whole number");
+      return static_cast<int>(x);
+    };
+    IntRange r;
+    if (v->IsScalar()) {
+      r.min = r.max = whole(*v);
+      return r;
+    }
+    if (!v->IsSequence()) v->Fail("expected a whole number or a range [min, max]");
+    const std::vector<Value> ends = v->Items();
+    if (ends.empty()) v->Fail("empty range: expected [min, max]");
+    if (ends.size() != 2) v->Fail("expected a range [min, max]");
+    r.min = whole(ends[0]);
+    r.max = whole(ends[1]);
+    if (r.min > r.max) v->Fail("min > max in the range [min, max]");
+    return r;
+  }
+
+  // `key: [r, g, b]` (fixed) or `key: {min: [r, g, b], max: [r, g, b]}`
+  ColorRange ParseColorRange(const Map& m, const char* key, ColorRange fallback) {
+    const auto v = m.Get(key);
+    if (!v) return fallback;
+    ColorRange r;
+    if (v->IsSequence()) {
+      r.min = r.max = v->Color();
+      return r;
+    }
+    const Map c(*v, {"min", "max"});
+    r.min = c.Required("min").Color();
+    const Value max = c.Required("max");
+    r.max = max.Color();
+    for (int i = 0; i < 3; ++i)
+      if (r.min[i] > r.max[i]) max.Fail("min > max in channel " + std::to_string(i));
+    return r;
+  }
+
+  double Probability(const Map& m, const char* key, double fallback) {
+    return m.InRange(key, 0.0, 1.0, fallback);
+  }
+
+  // a name or a non-empty list of names, each one of `choices`
+  std::vector<int> Choices(const Value& v, const std::vector<std::string>& choices) {
+    if (v.IsScalar()) return {Choice(v, choices)};
+    const std::vector<Value> items = v.Items();
+    if (items.empty()) v.Fail("empty list: name at least one of them");
+    std::vector<int> out;
+    for (const Value& item : items) out.push_back(Choice(item, choices));
+    return out;
+  }
+
+  BaseScene ParseBase(const Value& v) {
+    BaseScene base;
+    const Value* scene_value = &v;
+    std::optional<Value> scene_key;
+    if (v.IsScalar()) {
+      base.path = ResolvePath(base_dir_, v.String());
+    } else {
+      const Map m(v, {"scene", "weight", "keep_obstacles", "floor"});
+      scene_key = m.Required("scene");
+      scene_value = &*scene_key;
+      base.path = ResolvePath(base_dir_, scene_key->String());
+      base.weight = m.Positive("weight", base.weight);
+      if (auto k = m.Get("keep_obstacles")) base.keep_obstacles = Choice(*k, {"false", "true"});
+      base.floor = m.String("floor", base.floor);
+    }
+    try {
+      base.scene = LoadScene(base.path);
+    } catch (const Error& e) {
+      scene_value->FailWithoutValue(e.what());
+    }
+    if (!base.keep_obstacles)
+      std::erase_if(base.scene.objects, [](const Object& o) { return o.role == Role::kObstacle; });
+    const auto floor = std::find_if(base.scene.objects.begin(), base.scene.objects.end(),
+                                    [&](const Object& o) { return o.name == base.floor; });
+    if (floor == base.scene.objects.end())
+      scene_value->Fail("the base scene has no object named '" + base.floor +
+                        "' to stand things on (set 'floor: NAME')");
+    const Eigen::Isometry3d X_WF = floor->pose.ToIsometry();
+    for (const Eigen::Vector3f& p : floor->mesh->positions)
+      base.floor_bounds.extend((X_WF * p.cast<double>()).head<2>());
+    const Eigen::Vector2d start(base.scene.robot.start.x, base.scene.robot.start.y);
+    if ((base.scene.goal.position - start).norm() < 1e-6)
+      scene_value->Fail("the base scene's goal equals its robot start: no path to sample along");
+    return base;
+  }
+
+  void ParseImage(const Value& v, CameraSampleSpec& camera) {
+    const Map m(v, {"width", "height"});
+    if (auto w = m.Get("width")) camera.width = w->PositiveInt();
+    if (auto h = m.Get("height")) camera.height = h->PositiveInt();
+    if (camera.width < 16 || camera.width > 4096) m.Required("width").Fail("must be in [16, 4096]");
+    if (camera.height < 16 || camera.height > 4096)
+      m.Required("height").Fail("must be in [16, 4096]");
+  }
+
+  SurfaceSpec ParseSurface(const Value& v, SurfaceSpec s) {
+    const Map m(v, {"textures", "variants", "color_a", "color_b", "scale", "tint", "specular",
+                    "shininess"});
+    if (auto t = m.Get("textures")) {
+      s.textures.clear();
+      for (int k : Choices(*t, kSurfaceKinds))
+        s.textures.push_back(TextureKindFromString(kSurfaceKinds[k]));
+    }
+    if (auto n = m.Get("variants")) {
+      s.variants = n->PositiveInt();
+      if (s.variants > 64) n->Fail("must be in [1, 64]");
+    }
+    s.color_a = ParseColorRange(m, "color_a", s.color_a);
+    s.color_b = ParseColorRange(m, "color_b", s.color_b);
+    s.scale = ParseRange(m, "scale", s.scale, 0.01, 100.0);
+    s.tint = ParseColorRange(m, "tint", s.tint);
+    s.specular = ParseRange(m, "specular", s.specular, 0.0, 1.0);
+    s.shininess = ParseRange(m, "shininess", s.shininess, 1.0, 10000.0);
+    return s;
+  }
+
+  GlassSpec ParseGlass(const Value& v) {
+    const Map m(v, {"p_none", "count", "shapes", "distance", "lateral", "yaw", "material", "pane",
+                    "box", "cylinder", "bottle", "vase", "door", "spill"});
+    GlassSpec g;
+    g.p_none = Probability(m, "p_none", g.p_none);
+    g.count = ParseIntRange(m, "count", g.count, 1, 16);
+    if (auto s = m.Get("shapes")) ParseWeights(*s, g);
+    g.distance = ParseRange(m, "distance", g.distance, 0.05, 100.0);
+    g.lateral = ParseRange(m, "lateral", g.lateral, -5.0, 5.0);
+    g.yaw = ParseRange(m, "yaw", g.yaw, -180.0, 180.0);
+    if (auto mat = m.Get("material")) {
+      const Map mm(*mat, {"tint", "opacity", "ior", "refraction", "blur", "specular", "shininess"});
+      GlassMaterialSpec& s = g.material;
+      s.tint = ParseColorRange(mm, "tint", s.tint);
+      s.opacity = ParseRange(mm, "opacity", s.opacity, 0.0, 1.0);
+      s.ior = ParseRange(mm, "ior", s.ior, 1.0, 3.0);
+      s.refraction = ParseRange(mm, "refraction", s.refraction, 0.0, 100.0);
+      s.blur = ParseRange(mm, "blur", s.blur, 0.0, 50.0);
+      s.specular = ParseRange(mm, "specular", s.specular, 0.0, 1.0);
+      s.shininess = ParseRange(mm, "shininess", s.shininess, 1.0, 10000.0);
+    }
+    constexpr double kBig = 50.0;  // m: no glass object is larger
+    if (auto p = m.Get("pane")) {
+      const Map pm(*p, {"width", "height", "thickness", "lift"});
+      g.pane_width = ParseRange(pm, "width", g.pane_width, 0.01, kBig);
+      g.pane_height = ParseRange(pm, "height", g.pane_height, 0.01, kBig);
+      g.pane_thickness = ParseRange(pm, "thickness", g.pane_thickness, 0.001, 0.5);
+      g.pane_lift = ParseRange(pm, "lift", g.pane_lift, 0.0, kBig);
+    }
+    if (auto p = m.Get("box")) {
+      const Map pm(*p, {"x", "y", "z"});
+      g.box_x = ParseRange(pm, "x", g.box_x, 0.01, kBig);
+      g.box_y = ParseRange(pm, "y", g.box_y, 0.01, kBig);
+      g.box_z = ParseRange(pm, "z", g.box_z, 0.01, kBig);
+    }
+    if (auto p = m.Get("cylinder")) {
+      const Map pm(*p, {"radius", "height"});
+      g.cylinder_radius = ParseRange(pm, "radius", g.cylinder_radius, 0.005, kBig);
+      g.cylinder_height = ParseRange(pm, "height", g.cylinder_height, 0.005, kBig);
+    }
+    if (auto p = m.Get("bottle")) {
+      const Map pm(*p, {"mesh", "scale", "lying"});
+      g.bottle_meshes = ParseMeshes(pm);
+      g.bottle_scale = ParseRange(pm, "scale", g.bottle_scale, 0.01, 100.0);
+      g.bottle_lying = Probability(pm, "lying", g.bottle_lying);
+    }
+    if (auto p = m.Get("vase")) {
+      const Map pm(*p, {"mesh", "scale"});
+      g.vase_meshes = ParseMeshes(pm);
+      g.vase_scale = ParseRange(pm, "scale", g.vase_scale, 0.01, 100.0);
+    }
+    if (auto p = m.Get("door")) {
+      const Map pm(*p, {"width", "height", "frame", "frame_color"});
+      g.door_width = ParseRange(pm, "width", g.door_width, 0.05, kBig);
+      g.door_height = ParseRange(pm, "height", g.door_height, 0.05, kBig);
+      g.door_frame = ParseRange(pm, "frame", g.door_frame, 0.005, 1.0);
+      g.door_frame_color = ParseColorRange(pm, "frame_color", g.door_frame_color);
+    }
+    if (auto p = m.Get("spill")) {
+      const Map pm(*p, {"mesh", "length", "width"});
+      g.spill_meshes = ParseMeshes(pm);
+      g.spill_length = ParseRange(pm, "length", g.spill_length, 0.01, kBig);
+      g.spill_width = ParseRange(pm, "width", g.spill_width, 0.01, kBig);
+    }
+    return g;
+  }
+
+  // `shapes: [pane, box]` (equal weights) or `shapes: {pane: 2, box: 1}`
+  void ParseWeights(const Value& v, GlassSpec& g) {
+    g.shapes.clear();
+    g.weights.clear();
+    if (v.IsMap()) {
+      const Map m(v, {"pane", "box", "cylinder", "bottle", "vase", "door", "spill"});
+      for (std::size_t i = 0; i < kGlassShapeNames.size(); ++i)
+        if (auto w = m.Get(kGlassShapeNames[i])) {
+          const double weight = w->NonNegative();
+          if (weight > 0) {
+            g.shapes.push_back(static_cast<GlassShape>(i));
+            g.weights.push_back(weight);
+          }
+        }
+      if (g.shapes.empty()) v.Fail("empty list: give at least one shape a weight > 0");
+      return;
+    }
+    for (int k : Choices(v, kGlassShapeNames)) {
+      g.shapes.push_back(static_cast<GlassShape>(k));
+      g.weights.push_back(1.0);
+    }
+  }
+
+  std::vector<MeshChoice> ParseMeshes(const Map& m) {
+    const Value files = m.Required("mesh");
+    std::vector<Value> items;
+    if (files.IsScalar()) {
+      items.push_back(files);
+    } else {
+      items = files.Items();
+      if (items.empty()) files.Fail("empty list: name at least one mesh file");
+    }
+    std::vector<MeshChoice> meshes;
+    for (const Value& item : items) {
+      MeshChoice c;
+      c.path = ResolvePath(base_dir_, item.String());
+      try {
+        c.mesh = std::make_shared<const Mesh>(LoadMesh(c.path, Eigen::Vector3d::Ones()));
+      } catch (const Error& e) {
+        item.FailWithoutValue(e.what());
+      }
+      for (const Eigen::Vector3f& p : c.mesh->positions) c.bounds.extend(p);
+      meshes.push_back(std::move(c));
+    }
+    return meshes;
+  }
+
+  // a mesh family among the shapes needs its files
+  void CheckMeshes(const Map& m, const GlassSpec& g) {
+    for (GlassShape s : g.shapes) {
+      const bool missing = (s == GlassShape::kBottle && g.bottle_meshes.empty()) ||
+                           (s == GlassShape::kVase && g.vase_meshes.empty()) ||
+                           (s == GlassShape::kSpill && g.spill_meshes.empty());
+      if (missing) {
+        const std::string name = ToString(s);
+        const auto glass = m.Get("glass");
+        glass->FailWithoutValue("shape '" + name + "' needs its mesh files: glass." + name +
+                                ".mesh: FILE or [FILE, ...]");
+      }
+    }
+  }
+
+  DistractorSpec ParseDistractors(const Value& v) {
+    const Map m(v, {"count", "shapes", "size", "distance", "lateral", "surface"});
+    DistractorSpec d;
+    d.count = ParseIntRange(m, "count", d.count, 0, 32);
+    if (auto s = m.Get("shapes")) {
+      d.shapes.clear();
+      for (int k : Choices(*s, kDistractorNames))
+        d.shapes.push_back(static_cast<DistractorShape>(k));
+    }
+    d.size = ParseRange(m, "size", d.size, 0.01, 10.0);
+    d.distance = ParseRange(m, "distance", d.distance, 0.05, 100.0);
+    d.lateral = ParseRange(m, "lateral", d.lateral, -5.0, 5.0);
+    d.surface.textures = {TextureKind::kNone, TextureKind::kStripes};
+    d.surface.color_a = {{0.1f, 0.1f, 0.1f}, {0.9f, 0.9f, 0.9f}};
+    d.surface.color_b = {{0.1f, 0.1f, 0.1f}, {0.9f, 0.9f, 0.9f}};
+    d.surface.tint = {{0.3f, 0.3f, 0.3f}, {1.0f, 1.0f, 1.0f}};
+    d.surface.specular = {0.0, 0.7};
+    if (auto s = m.Get("surface")) d.surface = ParseSurface(*s, d.surface);
+    return d;
+  }
+
+  LightSpec ParseLights(const Value& v) {
+    const Map m(v, {"directional", "point", "azimuth", "elevation", "point_ahead", "point_side",
+                    "point_height", "color", "intensity", "ambient", "sky"});
+    LightSpec l;
+    l.directional = ParseIntRange(m, "directional", l.directional, 0, 8);
+    l.point = ParseIntRange(m, "point", l.point, 0, 8);
+    if (l.directional.max + l.point.max > 8)
+      m.value().FailWithoutValue("directional.max + point.max must be <= 8 (the renderer's limit)");
+    l.azimuth = ParseRange(m, "azimuth", l.azimuth, -360.0, 360.0);
+    l.elevation = ParseRange(m, "elevation", l.elevation, 1.0, 90.0);
+    l.point_ahead = ParseRange(m, "point_ahead", l.point_ahead, -50.0, 50.0);
+    l.point_side = ParseRange(m, "point_side", l.point_side, -50.0, 50.0);
+    l.point_height = ParseRange(m, "point_height", l.point_height, 0.05, 50.0);
+    l.color = ParseColorRange(m, "color", l.color);
+    l.intensity = ParseRange(m, "intensity", l.intensity, 0.0, 10.0);
+    l.ambient = ParseRange(m, "ambient", l.ambient, 0.0, 1.0);
+    l.sky = ParseColorRange(m, "sky", l.sky);
+    return l;
+  }
+
+  void ParseCamera(const Value& v, CameraSampleSpec& c) {
+    const Map m(v, {"height", "pitch", "hfov", "path", "lateral", "yaw"});
+    c.height_m = ParseRange(m, "height", c.height_m, 0.02, 5.0);
+    c.pitch = ParseRange(m, "pitch", c.pitch, -89.0, 89.0);
+    c.hfov = ParseRange(m, "hfov", c.hfov, 1.0, 170.0);
+    c.path = ParseRange(m, "path", c.path, 0.0, 1.0);
+    c.lateral = ParseRange(m, "lateral", c.lateral, -10.0, 10.0);
+    c.yaw = ParseRange(m, "yaw", c.yaw, -180.0, 180.0);
+  }
+
+  SensorSpec ParseSensor(const Value& v) {
+    const Map m(v, {"noise", "blur", "vignetting", "p_jpeg", "jpeg_quality"});
+    SensorSpec s;
+    s.noise = ParseRange(m, "noise", s.noise, 0.0, 50.0);
+    s.blur = ParseRange(m, "blur", s.blur, 0.0, 10.0);
+    s.vignetting = ParseRange(m, "vignetting", s.vignetting, 0.0, 0.9);
+    s.p_jpeg = Probability(m, "p_jpeg", s.p_jpeg);
+    s.jpeg_quality = ParseIntRange(m, "jpeg_quality", s.jpeg_quality, 1, 100);
+    return s;
+  }
+
+  std::string source_;
+  std::string base_dir_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// sampling
+
+template <typename T>
+const T& Pick(const std::vector<T>& items, std::mt19937_64& engine) {
+  GLASSBOT_CHECK(!items.empty());
+  return items[std::uniform_int_distribution<std::size_t>(0, items.size() - 1)(engine)];
+}
+
+bool Chance(double p, std::mt19937_64& engine) {
+  return std::uniform_real_distribution<double>(0.0, 1.0)(engine) < p;
+}
+
+nlohmann::json Json(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json Json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+// a copy of the mesh scaled per axis (normals by the inverse scale, renormalised)
+std::shared_ptr<const Mesh> Scaled(const Mesh& mesh, const Eigen::Vector3f& s) {
+  auto out = std::make_shared<Mesh>(mesh);
+  for (auto& p : out->positions) p = p.cwiseProduct(s);
+  for (auto& n : out->normals) n = n.cwiseQuotient(s).normalized();
+  return out;
+}
+
+class Sampler {
+ public:
+  Sampler(const DatagenSpec& spec, std::uint64_t seed, int index)
+      : spec_(spec), seed_(seed), engine_(SampleEngine(seed, static_cast<std::uint64_t>(index))) {
+    sample_.index = index;
+    char name[16];
+    std::snprintf(name, sizeof(name), "%06d", index);
+    sample_.name = name;
+  }
+
+  DatagenSample Run() {
+    // base layout
+    std::vector<double> weights;
+    for (const BaseScene& b : spec_.bases) weights.push_back(b.weight);
+    const int base_index = std::discrete_distribution<int>(weights.begin(), weights.end())(engine_);
+    base_ = &spec_.bases[base_index];
+    Scene& scene = sample_.scene;
+    scene = base_->scene;
+    meta_["index"] = sample_.index;
+    meta_["name"] = sample_.name;
+    meta_["seed"] = seed_;
+    meta_["base"] = base_->scene.name;
+    meta_["width"] = spec_.camera.width;
+    meta_["height"] = spec_.camera.height;
+
+    SampleCamera();
+    SampleSurfaces();
+    SampleLights();
+    SampleGlass();
+    SampleDistractors();
+    SampleSensor();
+    sample_.meta_json = meta_.dump();
+    return std::move(sample_);
+  }
+
+ private:
+  double Uniform(const Range& r) { return r.Sample(engine_); }
+
+  void SampleCamera() {
+    const CameraSampleSpec& c = spec_.camera;
+    const Scene& base = base_->scene;
+    const Eigen::Vector2d start(base.robot.start.x, base.robot.start.y);
+    const Eigen::Vector2d along = base.goal.position - start;
+    const double t = Uniform(c.path), lateral = Uniform(c.lateral);
+    const double heading = std::atan2(along.y(), along.x());
+    const Eigen::Vector2d left(-std::sin(heading), std::cos(heading));
+    Eigen::Vector2d xy = start + t * along + lateral * left;
+    const Eigen::AlignedBox2d inside(base_->floor_bounds.min().array() + 0.2,
+                                     base_->floor_bounds.max().array() - 0.2);
+    if (!inside.isEmpty()) xy = xy.cwiseMax(inside.min()).cwiseMin(inside.max());
+    yaw_ = heading + Uniform(c.yaw) * kDegToRad;
+    CameraSpec camera;
+    camera.width = c.width;
+    camera.height = c.height;
+    camera.hfov_deg = Uniform(c.hfov);
+    camera.mount_x = 0.0;
+    camera.mount_height = Uniform(c.height_m);
+    camera.mount_pitch_deg = Uniform(c.pitch);
+    sample_.scene.robot.camera = camera;
+    sample_.scene.robot.start = {xy.x(), xy.y(), yaw_};
+    sample_.X_WC = Scene::RobotPose({xy.x(), xy.y(), yaw_}) * camera.X_RC();
+    sample_.width = c.width;
+    sample_.height = c.height;
+    sample_.hfov_deg = camera.hfov_deg;
+    eye_ = xy;
+    half_tan_ = std::tan(camera.hfov_deg * kDegToRad / 2.0);
+    meta_["camera"] = {{"x", xy.x()},
+                       {"y", xy.y()},
+                       {"yaw_deg", yaw_ / kDegToRad},
+                       {"path", t},
+                       {"lateral", lateral},
+                       {"height", camera.mount_height},
+                       {"pitch_deg", camera.mount_pitch_deg},
+                       {"hfov_deg", camera.hfov_deg}};
+  }
+
+  // A material for a surface: one of the spec's texture variants, with this view's tint, scale
+  // and shine. `what` names the surface in the texture seeds and the meta.
+  Material SurfaceMaterial(const SurfaceSpec& s, const std::string& what, nlohmann::json& meta) {
+    const TextureKind kind = Pick(s.textures, engine_);
+    const int variant = std::uniform_int_distribution<int>(0, s.variants - 1)(engine_);
+    Material m;
+    m.name = "datagen_" + what + std::to_string(sample_.scene.materials.size());
+    m.opaque.color = s.tint.Sample(engine_);
+    m.opaque.specular = static_cast<float>(Uniform(s.specular));
+    m.opaque.shininess = static_cast<float>(Uniform(s.shininess));
+    m.opaque.texture.kind = kind;
+    m.opaque.texture.scale_m = Uniform(s.scale);
+    // the variant's pattern and colours come from their own stream of (seed, surface, kind,
+    // variant), the same in every image
+    std::mt19937_64 variant_engine(
+        SplitMix64(seed_ ^ Fnv1a(what + "/" + ToString(kind) + "/" + std::to_string(variant))));
+    m.opaque.texture.seed = variant_engine() % 100000;
+    m.opaque.texture.color_a = s.color_a.Sample(variant_engine);
+    m.opaque.texture.color_b = s.color_b.Sample(variant_engine);
+    if (kind == TextureKind::kNone) {
+      m.opaque.color = m.opaque.color.cwiseProduct(m.opaque.texture.color_a);
+      m.opaque.texture = Texture{};
+    }
+    meta = {{"texture", ToString(kind)},
+            {"variant", variant},
+            {"scale", m.opaque.texture.scale_m},
+            {"tint", Json(m.opaque.color)},
+            {"specular", m.opaque.specular}};
+    return m;
+  }
+
+  int AddMaterial(Material m) {
+    sample_.scene.materials.push_back(std::move(m));
+    return static_cast<int>(sample_.scene.materials.size()) - 1;
+  }
+
+  void SampleSurfaces() {
+    Scene& scene = sample_.scene;
+    nlohmann::json floor_meta, wall_meta;
+    const int floor = AddMaterial(SurfaceMaterial(spec_.floor, "floor", floor_meta));
+    const int wall = AddMaterial(SurfaceMaterial(spec_.walls, "wall", wall_meta));
+    for (Object& o : scene.objects) {
+      if (o.role != Role::kStructure) continue;
+      o.material = o.name == base_->floor ? floor : wall;
+    }
+    meta_["floor"] = floor_meta;
+    meta_["walls"] = wall_meta;
+    meta_["floor_texture"] = floor_meta["texture"];
+    meta_["wall_texture"] = wall_meta["texture"];
+  }
+
+  void SampleLights() {
+    const LightSpec& l = spec_.lights;
+    Scene& scene = sample_.scene;
+    scene.lights.clear();
+    const int directional = l.directional.Sample(engine_);
+    const int point = l.point.Sample(engine_);
+    nlohmann::json lights = nlohmann::json::array();
+    // directional lights first: scenes with the same counts share the renderer's programs
+    for (int i = 0; i < directional; ++i) {
+      Light light;
+      light.type = Light::Type::kDirectional;
+      const double azimuth = Uniform(l.azimuth) * kDegToRad;
+      const double elevation = Uniform(l.elevation) * kDegToRad;
+      light.direction =
+          Eigen::Vector3d(std::cos(elevation) * std::cos(azimuth),
+                          std::cos(elevation) * std::sin(azimuth), -std::sin(elevation));
+      light.color = l.color.Sample(engine_);
+      light.intensity = static_cast<float>(Uniform(l.intensity));
+      lights.push_back({{"type", "directional"},
+                        {"direction", Json(light.direction)},
+                        {"color", Json(light.color)},
+                        {"intensity", light.intensity}});
+      scene.lights.push_back(light);
+    }
+    const Eigen::Vector2d forward(std::cos(yaw_), std::sin(yaw_)), left(-forward.y(), forward.x());
+    for (int i = 0; i < point; ++i) {
+      Light light;
+      light.type = Light::Type::kPoint;
+      const Eigen::Vector2d xy =
+          eye_ + Uniform(l.point_ahead) * forward + Uniform(l.point_side) * left;
+      light.position = Eigen::Vector3d(xy.x(), xy.y(), Uniform(l.point_height));
+      light.color = l.color.Sample(engine_);
+      light.intensity = static_cast<float>(Uniform(l.intensity));
+      lights.push_back({{"type", "point"},
+                        {"position", Json(light.position)},
+                        {"color", Json(light.color)},
+                        {"intensity", light.intensity}});
+      scene.lights.push_back(light);
+    }
+    const float ambient = static_cast<float>(Uniform(l.ambient));
+    scene.ambient = Eigen::Vector3f::Constant(ambient);
+    scene.sky = l.sky.Sample(engine_);
+    meta_["lights"] = lights;
+    meta_["ambient"] = ambient;
+    meta_["sky"] = Json(scene.sky);
+  }
+
+  // A floor position in view: `distance` ahead, `lateral` share of the half view width to the
+  // side, kept inside the floor and (when it can be) off the objects placed before.
+  Eigen::Vector2d Place(const Range& distance, const Range& lateral, double radius) {
+    const Eigen::Vector2d forward(std::cos(yaw_), std::sin(yaw_)), left(-forward.y(), forward.x());
+    const Eigen::AlignedBox2d& floor = base_->floor_bounds;
+    const double margin = radius + kWallMargin_m;
+    Eigen::Vector2d xy = Eigen::Vector2d::Zero();
+    for (int attempt = 0; attempt < kMaxPlacementTries; ++attempt) {
+      const double d = Uniform(distance);
+      xy = eye_ + d * forward + Uniform(lateral) * d * half_tan_ * left;
+      for (int a = 0; a < 2; ++a)
+        xy[a] = floor.max()[a] - floor.min()[a] > 2 * margin
+                    ? std::clamp(xy[a], floor.min()[a] + margin, floor.max()[a] - margin)
+                    : floor.center()[a];
+      const bool free = std::none_of(placed_.begin(), placed_.end(), [&](const auto& p) {
+        return (p.first - xy).norm() < p.second + radius;
+      });
+      if (free) break;
+    }
+    placed_.emplace_back(xy, radius);
+    return xy;
+  }
+
+  Object NewObject(const std::string& name, Shape shape, std::shared_ptr<const Mesh> mesh,
+                   int material) {
+    Object o;
+    o.name = name;
+    o.shape = shape;
+    o.mesh = std::move(mesh);
+    o.material = material;
+    o.physics = Physics::kNone;
+    return o;
+  }
+
+  int AddObject(Object o) {
+    sample_.scene.objects.push_back(std::move(o));
+    return static_cast<int>(sample_.scene.objects.size()) - 1;
+  }
+
+  void SampleGlass() {
+    const GlassSpec& g = spec_.glass;
+    nlohmann::json glass = nlohmann::json::array();
+    const bool none = Chance(g.p_none, engine_);
+    const int count = none ? 0 : g.count.Sample(engine_);
+    std::discrete_distribution<int> shape_of(g.weights.begin(), g.weights.end());
+    for (int i = 0; i < count; ++i) {
+      const GlassShape shape = g.shapes[shape_of(engine_)];
+      nlohmann::json meta;
+      meta["shape"] = ToString(shape);
+      Material material;
+      material.name = "datagen_glass" + std::to_string(i);
+      material.transparent = true;
+      GlassMaterial& m = material.glass;
+      m.tint = g.material.tint.Sample(engine_);
+      m.opacity = static_cast<float>(Uniform(g.material.opacity));
+      m.ior = static_cast<float>(Uniform(g.material.ior));
+      m.refraction_px = static_cast<float>(Uniform(g.material.refraction));
+      m.blur_px = static_cast<float>(Uniform(g.material.blur));
+      m.specular = static_cast<float>(Uniform(g.material.specular));
+      m.shininess = static_cast<float>(Uniform(g.material.shininess));
+      meta["material"] = {
+          {"tint", Json(m.tint)},          {"opacity", m.opacity}, {"ior", m.ior},
+          {"refraction", m.refraction_px}, {"blur", m.blur_px},    {"specular", m.specular},
+          {"shininess", m.shininess}};
+      const int mat = AddMaterial(material);
+      const double turn = Uniform(g.yaw) * kDegToRad;
+      const std::string name = "glass" + std::to_string(i);
+      Object o;
+      switch (shape) {
+        case GlassShape::kPane:
+        case GlassShape::kDoor: {
+          const bool door = shape == GlassShape::kDoor;
+          const double width = Uniform(door ? g.door_width : g.pane_width);
+          const double height = Uniform(door ? g.door_height : g.pane_height);
+          const double thickness = Uniform(g.pane_thickness);
+          const double lift = door ? 0.01 : Uniform(g.pane_lift);
+          const double frame = door ? Uniform(g.door_frame) : 0.0;
+          const Eigen::Vector2d xy = Place(g.distance, g.lateral, width / 2 + frame);
+          const Eigen::Vector3d size(thickness, width, height);
+          o = NewObject(name, Shape::kPane, std::make_shared<const Mesh>(MakeBox(size)), mat);
+          o.size = size;
+          o.pose.xyz = Eigen::Vector3d(xy.x(), xy.y(), lift + height / 2);
+          o.pose.yaw = yaw_ + turn;
+          meta["size"] = Json(size);
+          meta["lift"] = lift;
+          if (door) {
+            meta["frame"] = frame;
+            AddDoorFrame(o, frame, g.door_frame_color.Sample(engine_));
+          }
+          break;
+        }
+        case GlassShape::kBox: {
+          const Eigen::Vector3d size(Uniform(g.box_x), Uniform(g.box_y), Uniform(g.box_z));
+          const Eigen::Vector2d xy = Place(g.distance, g.lateral, size.head<2>().norm() / 2);
+          o = NewObject(name, Shape::kBox, std::make_shared<const Mesh>(MakeBox(size)), mat);
+          o.size = size;
+          o.pose.xyz = Eigen::Vector3d(xy.x(), xy.y(), size.z() / 2);
+          o.pose.yaw = yaw_ + turn;
+          meta["size"] = Json(size);
+          break;
+        }
+        case GlassShape::kCylinder: {
+          const double r = Uniform(g.cylinder_radius), h = Uniform(g.cylinder_height);
+          const Eigen::Vector2d xy = Place(g.distance, g.lateral, r);
+          o = NewObject(name, Shape::kCylinder, std::make_shared<const Mesh>(MakeCylinder(r, h)),
+                        mat);
+          o.size = Eigen::Vector3d(r, r, h);
+          o.pose.xyz = Eigen::Vector3d(xy.x(), xy.y(), 0.0);
+          meta["size"] = Json(o.size);
+          break;
+        }
+        case GlassShape::kBottle:
+        case GlassShape::kVase: {
+          const bool bottle = shape == GlassShape::kBottle;
+          const MeshChoice& choice = Pick(bottle ? g.bottle_meshes : g.vase_meshes, engine_);
+          const float s = static_cast<float>(Uniform(bottle ? g.bottle_scale : g.vase_scale));
+          const bool lying = bottle && Chance(g.bottle_lying, engine_);
+          const Eigen::Vector3f extent = choice.bounds.sizes() * s;
+          const double radius = (lying ? extent.z() : extent.head<2>().maxCoeff()) / 2;
+          const Eigen::Vector2d xy = Place(g.distance, g.lateral, radius);
+          o = NewObject(name, Shape::kMesh, Scaled(*choice.mesh, Eigen::Vector3f::Constant(s)),
+                        mat);
+          o.mesh_file = choice.path;
+          o.scale = Eigen::Vector3d::Constant(s);
+          o.size = extent.cast<double>();
+          o.pose.xyz = Eigen::Vector3d(xy.x(), xy.y(), 0.0);
+          o.pose.yaw = yaw_ + turn;
+          if (lying) {
+            // on its side: roll 90 deg turns the axis to -y; it rests on its widest radius
+            o.pose.roll = std::numbers::pi / 2;
+            o.pose.xyz.z() = extent.x() / 2 - choice.bounds.center().x() * s;
+          }
+          meta["mesh"] = std::filesystem::path(choice.path).filename().string();
+          meta["scale"] = s;
+          meta["lying"] = lying;
+          break;
+        }
+        case GlassShape::kSpill: {
+          const MeshChoice& choice = Pick(g.spill_meshes, engine_);
+          const Eigen::Vector3f extent = choice.bounds.sizes();
+          const Eigen::Vector3f s(static_cast<float>(Uniform(g.spill_length) / extent.x()),
+                                  static_cast<float>(Uniform(g.spill_width) / extent.y()), 1.0f);
+          const Eigen::Vector2d xy =
+              Place(g.distance, g.lateral, extent.head<2>().cwiseProduct(s.head<2>()).norm() / 2);
+          o = NewObject(name, Shape::kMesh, Scaled(*choice.mesh, s), mat);
+          o.mesh_file = choice.path;
+          o.scale = s.cast<double>();
+          o.size = extent.cwiseProduct(s).cast<double>();
+          o.pose.xyz = Eigen::Vector3d(xy.x(), xy.y(), 0.0);
+          o.pose.yaw = yaw_ + turn;
+          meta["mesh"] = std::filesystem::path(choice.path).filename().string();
+          meta["size"] = Json(o.size);
+          break;
+        }
+      }
+      meta["xyz"] = Json(o.pose.xyz);
+      meta["yaw_deg"] = o.pose.yaw / kDegToRad;
+      sample_.glass_objects.push_back(AddObject(std::move(o)));
+      sample_.glass_shapes.push_back(shape);
+      glass.push_back(meta);
+    }
+    meta_["glass"] = glass;
+  }
+
+  // posts and a head of an opaque frame around a door pane `door` (structure, like a wall)
+  void AddDoorFrame(const Object& door, double bar, const Eigen::Vector3f& color) {
+    Material m;
+    m.name = "datagen_door_frame" + std::to_string(sample_.scene.materials.size());
+    m.opaque.color = color;
+    m.opaque.specular = 0.5f;
+    m.opaque.shininess = 60.0f;
+    const int mat = AddMaterial(m);
+    const Eigen::Isometry3d X_WD = door.pose.ToIsometry();
+    const double w = door.size.y(), h = door.size.z(), depth = std::max(0.04, 2 * bar);
+    const struct {
+      Eigen::Vector3d size, offset;
+    } parts[3] = {{{depth, bar, h + bar}, {0, (w + bar) / 2, bar / 2}},
+                  {{depth, bar, h + bar}, {0, -(w + bar) / 2, bar / 2}},
+                  {{depth, w + 2 * bar, bar}, {0, 0, (h + bar) / 2}}};
+    for (const auto& part : parts) {
+      Object o = NewObject(door.name + "_frame" + std::to_string(&part - parts), Shape::kBox,
+                           std::make_shared<const Mesh>(MakeBox(part.size)), mat);
+      o.role = Role::kStructure;
+      o.size = part.size;
+      const Eigen::Vector3d p = X_WD * part.offset;
+      o.pose.xyz = p;
+      o.pose.yaw = door.pose.yaw;
+      AddObject(std::move(o));
+    }
+  }
+
+  void SampleDistractors() {
+    const DistractorSpec& d = spec_.distractors;
+    nlohmann::json distractors = nlohmann::json::array();
+    const int count = d.count.Sample(engine_);
+    for (int i = 0; i < count; ++i) {
+      const DistractorShape shape = Pick(d.shapes, engine_);
+      nlohmann::json meta;
+      meta["shape"] = kDistractorNames[static_cast<int>(shape)];
+      const int mat = AddMaterial(SurfaceMaterial(d.surface, "distractor", meta["surface"]));
+      const double a = Uniform(d.size), b = Uniform(d.size), c = Uniform(d.size);
+      const std::string name = "distractor" + std::to_string(i);
+      Object o;
+      Eigen::Vector2d xy;
+      switch (shape) {
+        case DistractorShape::kBox: {
+          const Eigen::Vector3d size(a, b, c);
+          xy = Place(d.distance, d.lateral, size.head<2>().norm() / 2);
+          o = NewObject(name, Shape::kBox, std::make_shared<const Mesh>(MakeBox(size)), mat);
+          o.size = size;
+          o.pose.xyz = Eigen::Vector3d(xy.x(), xy.y(), c / 2);
+          o.pose.yaw = Uniform(Range{-180.0, 180.0}) * kDegToRad;
+          break;
+        }
+        case DistractorShape::kCylinder: {
+          xy = Place(d.distance, d.lateral, a / 2);
+          o = NewObject(name, Shape::kCylinder,
+                        std::make_shared<const Mesh>(MakeCylinder(a / 2, c)), mat);
+          o.size = Eigen::Vector3d(a / 2, a / 2, c);
+          o.pose.xyz = Eigen::Vector3d(xy.x(), xy.y(), 0.0);
+          break;
+        }
+        case DistractorShape::kSphere: {
+          xy = Place(d.distance, d.lateral, a / 2);
+          o = NewObject(name, Shape::kSphere, std::make_shared<const Mesh>(MakeSphere(a / 2)), mat);
+          o.size = Eigen::Vector3d::Constant(a / 2);
+          o.pose.xyz = Eigen::Vector3d(xy.x(), xy.y(), a / 2);
+          break;
+        }
+      }
+      meta["size"] = Json(o.size);
+      meta["xyz"] = Json(o.pose.xyz);
+      AddObject(std::move(o));
+      distractors.push_back(meta);
+    }
+    meta_["distractors"] = distractors;
+  }
+
+  void SampleSensor() {
+    const SensorSpec& s = spec_.sensor;
+    SensorSample& out = sample_.sensor;
+    out.noise_sigma = Uniform(s.noise);
+    out.blur_sigma_px = Uniform(s.blur);
+    out.vignetting = Uniform(s.vignetting);
+    out.jpeg_quality = Chance(s.p_jpeg, engine_) ? s.jpeg_quality.Sample(engine_) : 0;
+    sample_.noise_seed = engine_();
+    meta_["sensor"] = {{"noise", out.noise_sigma},
+                       {"blur", out.blur_sigma_px},
+                       {"vignetting", out.vignetting},
+                       {"jpeg_quality", out.jpeg_quality}};
+  }
+
+  const DatagenSpec& spec_;
+  std::uint64_t seed_;
+  std::mt19937_64 engine_;
+  DatagenSample sample_;
+  nlohmann::json meta_;
+  const BaseScene* base_ = nullptr;
+  Eigen::Vector2d eye_ = Eigen::Vector2d::Zero();           // camera on the floor
+  double yaw_ = 0.0;                                        // camera heading (rad)
+  double half_tan_ = 0.5;                                   // tan(hfov / 2)
+  std::vector<std::pair<Eigen::Vector2d, double>> placed_;  // footprint centres and radii
+};
+
+}  // namespace
+}  // namespace internal
+
+double Range::Sample(std::mt19937_64& engine) const {
+  if (min == max) return min;
+  return std::uniform_real_distribution<double>(min, max)(engine);
+}
+
+int IntRange::Sample(std::mt19937_64& engine) const {
+  return std::uniform_int_distribution<int>(min, max)(engine);
+}
+
+Eigen::Vector3f ColorRange::Sample(std::mt19937_64& engine) const {
+  Eigen::Vector3f c;
+  for (int i = 0; i < 3; ++i)
+    c[i] =
+        min[i] == max[i] ? min[i] : std::uniform_real_distribution<float>(min[i], max[i])(engine);
+  return c;
+}
+
+namespace {
+constexpr EnumNames<GlassShape, 7> kGlassShapes{{{GlassShape::kPane, "pane"},
+                                                 {GlassShape::kBox, "box"},
+                                                 {GlassShape::kCylinder, "cylinder"},
+                                                 {GlassShape::kBottle, "bottle"},
+                                                 {GlassShape::kVase, "vase"},
+                                                 {GlassShape::kDoor, "door"},
+                                                 {GlassShape::kSpill, "spill"}}};
+}  // namespace
+
+std::string ToString(GlassShape shape) { return EnumName(kGlassShapes, shape); }
+GlassShape GlassShapeFromString(const std::string& text) {
+  return EnumFromName(kGlassShapes, text, "glass shape");
+}
+
+DatagenSpec ParseDatagenSpec(const std::string& yaml_text, const std::string& source_name,
+                             const std::string& base_dir) {
+  const YAML::Node root = internal::LoadYaml(yaml_text, source_name);
+  DatagenSpec spec = internal::SpecParser(source_name, base_dir).Parse(root);
+  spec.source = source_name;
+  spec.text_hash = internal::Fnv1a(yaml_text);
+  return spec;
+}
+
+DatagenSpec LoadDatagenSpec(const std::string& path) {
+  const std::string text = ReadFile(path);
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  return ParseDatagenSpec(text, path, parent.empty() ? "." : parent.string());
+}
+
+std::mt19937_64 SampleEngine(std::uint64_t seed, std::uint64_t index) {
+  // two rounds: neighbouring (seed, index) pairs get unrelated streams
+  return std::mt19937_64(internal::SplitMix64(internal::SplitMix64(seed) ^ index));
+}
+
+DatagenSample SampleDatagen(const DatagenSpec& spec, std::uint64_t seed, int index) {
+  if (index < 0) throw Error("datagen: sample index " + std::to_string(index) + " is negative");
+  return internal::Sampler(spec, seed, index).Run();
+}
+
+}  // namespace glassbot::scenes
