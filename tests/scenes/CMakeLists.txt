@@ -7,3 +7,6 @@ glassbot_add_test(texture_test
 glassbot_add_test(synth2d_test
   SOURCES synth2d_test.cpp
   LIBS glassbot::scenes)
+glassbot_add_test(datagen_spec_test
+  SOURCES datagen_spec_test.cpp
+  LIBS glassbot::scenes)

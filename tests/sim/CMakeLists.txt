@@ -3,3 +3,6 @@ glassbot_add_test(sim_test
   LIBS glassbot::sim glassbot::scenes)
 # footprint_test exercises an internal helper of sim/src
 target_include_directories(sim_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
+glassbot_add_test(datagen_test
+  SOURCES datagen_test.cpp
+  LIBS glassbot::sim glassbot::scenes)

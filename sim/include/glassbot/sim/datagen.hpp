@@ -15,12 +15,12 @@
 namespace glassbot::sim {
 
 struct DatagenOptions {
-  int count = 1;            // images 0..count-1, [1, 10^7]
-  std::uint64_t seed = 1;   // image i is a pure function of (spec, seed, i)
-  int jobs = 1;             // worker threads, each with its own renderer, [1, 64]
-  bool resume = false;      // continue the run in the output folder (same spec and seed)
-  int png_compression = 1;  // zlib level of the PNGs, [0, 9]: 1 encodes ~3x faster than 6 for
-                            // ~15 % bigger files
+  int count = 1;                     // images 0..count-1, [1, 10^7]
+  std::uint64_t seed = 1;            // image i is a pure function of (spec, seed, i)
+  int jobs = 1;                      // worker threads, each with its own renderer, [1, 64]
+  bool resume = false;               // continue the run in the output folder (same spec and seed)
+  int png_compression = 1;           // zlib level of the PNGs (run-length strategy), [0, 9]: higher
+                                     // levels cost time and barely shrink noisy renders
   double progress_interval_s = 2.0;  // seconds between progress lines, >= 0 (0: every image)
   // Throws Error naming the field and its bound.
   void Validate() const;
