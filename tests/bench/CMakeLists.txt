@@ -11,3 +11,6 @@ glassbot_add_benchmark(synth2d_bench
 glassbot_add_benchmark(render_bench
   SOURCES render_bench.cpp
   LIBS glassbot::render glassbot::scenes)
+glassbot_add_benchmark(datagen_bench
+  SOURCES datagen_bench.cpp
+  LIBS glassbot::sim glassbot::scenes)
