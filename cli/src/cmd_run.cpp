@@ -8,6 +8,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "detector_flags.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/scenes/loader.hpp"
 #include "glassbot/sim/episode.hpp"
@@ -28,6 +29,7 @@ struct RunArgs {
   bool continue_after_collision = false;
   double latency = 0.0;
   std::string model;
+  std::vector<std::string> overrides;  // --option NAME=VALUE
 };
 
 void Run(const RunArgs& args) {
@@ -39,6 +41,7 @@ void Run(const RunArgs& args) {
   options.continue_after_collision = args.continue_after_collision;
   options.latency_s = args.latency;
   options.model_path = args.model;
+  ApplyDetectorOptions(args.overrides, options.detector);
   options.Validate();
 
   const std::filesystem::path out(args.out);
@@ -102,6 +105,7 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--latency", args->latency, "Capture-to-actuation delay of commands (s)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--model", args->model, "Reward model file for crba (default: the shipped one)");
+  AddDetectorOptionFlag(*cmd, args->overrides);
   cmd->callback([args] { Run(*args); });
 }
 

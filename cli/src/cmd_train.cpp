@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "detector_flags.hpp"
 #include "glassbot/detector/training.hpp"
 
 namespace glassbot::cli {
@@ -16,11 +17,13 @@ struct TrainArgs {
   std::uint64_t seed = 1;
   std::string dataset_note;
   double validation_fraction = detector::TrainOptions{}.validation_fraction;
+  std::vector<std::string> overrides;  // --option NAME=VALUE
 };
 
 void RunTrain(const TrainArgs& args, const std::string& command_line) {
   detector::TrainOptions options;
   options.validation_fraction = args.validation_fraction;
+  ApplyDetectorOptions(args.overrides, options.detector);
   detector::TrainReport report;
   detector::RewardModel model = detector::Train(args.dataset, options, args.seed, &report);
   model.provenance.dataset = args.dataset_note.empty() ? args.dataset : args.dataset + " (" + args.dataset_note + ")";
@@ -53,10 +56,12 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_option("--dataset-note", args->dataset_note,
                   "How the data set was made (e.g. the synth2d command), kept in the provenance")
       ->capture_default_str();
+  AddDetectorOptionFlag(*cmd, args->overrides);
   cmd->callback([args, cmd] {
     std::string command = "glassbot train " + args->dataset + " --out " + args->out + " --seed " +
                           std::to_string(args->seed);
     if (cmd->count("--validation-fraction")) command += " --validation-fraction " + std::to_string(args->validation_fraction);
+    for (const std::string& text : args->overrides) command += " --option " + text;
     RunTrain(*args, command);
   });
 }

@@ -1,8 +1,10 @@
-// Flags shared by the detector subcommands (detect, eval): model, mode, seed, threads.
+// Flags shared by the detector subcommands (detect, eval): model, mode, seed, threads, and
+// `--option NAME=VALUE` overrides of any numeric detector option (also used by train and run).
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -13,11 +15,30 @@
 
 namespace glassbot::cli {
 
+// Adds the repeatable `--option NAME=VALUE` flag that overrides detector::Options fields.
+inline void AddDetectorOptionFlag(CLI::App& cmd, std::vector<std::string>& overrides) {
+  std::string names;
+  for (const std::string& name : detector::Options::FieldNames()) names += (names.empty() ? "" : ", ") + name;
+  cmd.add_option("--option", overrides,
+                 "Override a detector option, NAME=VALUE, repeatable (defaults and ranges in "
+                 "detector/include/glassbot/detector/options.hpp): " + names);
+}
+
+// Applies NAME=VALUE overrides to `options`; throws Error naming the flag and the bad text.
+inline void ApplyDetectorOptions(const std::vector<std::string>& overrides, detector::Options& options) {
+  for (const std::string& text : overrides) {
+    const size_t equals = text.find('=');
+    if (equals == std::string::npos) throw Error("--option: '" + text + "' is not NAME=VALUE");
+    options.Set(text.substr(0, equals), text.substr(equals + 1));
+  }
+}
+
 struct DetectorFlags {
   std::string model = detector::DefaultModelPath();
   std::string mode = "fast";
   std::uint64_t seed = 1;
   int threads = 1;
+  std::vector<std::string> overrides;  // --option NAME=VALUE
 
   void AddTo(CLI::App& cmd) {
     cmd.add_option("--model", model, "Reward-model file (JSON)")->capture_default_str();
@@ -27,6 +48,7 @@ struct DetectorFlags {
         ->capture_default_str();
     cmd.add_option("--threads", threads, "Threads the regions are spread over, 1..64 (results do not change)")
         ->capture_default_str();
+    AddDetectorOptionFlag(cmd, overrides);
   }
 
   // Throws Error naming the flag when a value is bad.
@@ -35,6 +57,7 @@ struct DetectorFlags {
     options.mode = detector::ModeFromString(mode);
     if (threads < 1 || threads > 64) throw Error("--threads: " + std::to_string(threads) + " is not in [1, 64]");
     options.threads = threads;
+    ApplyDetectorOptions(overrides, options);
     options.Validate();
     return options;
   }

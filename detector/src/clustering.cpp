@@ -20,11 +20,19 @@ std::vector<int> RankByHueAngle(const std::vector<cv::Point2f>& centres) {
 }
 
 Clusters ClusterNodes(NodeSet& nodes, const Options& options, std::uint64_t seed) {
-  const int n = nodes.grid_count;
+  // the centres are fitted on a sub-lattice (every kmeans_subsample-th node per axis): the
+  // clustering is coarse by design, and a quarter of the points costs a quarter of the time
+  const int nx = static_cast<int>(nodes.grid_x.size()), ny = static_cast<int>(nodes.grid_y.size());
+  const int step = options.kmeans_subsample;
+  std::vector<int> fitted;
+  for (int iy = 0; iy < ny; iy += step) {
+    for (int ix = 0; ix < nx; ix += step) fitted.push_back(nodes.GridIndex(ix, iy));
+  }
+  const int n = static_cast<int>(fitted.size());
   cv::Mat samples(n, 2, CV_32F);
   for (int i = 0; i < n; ++i) {
-    samples.at<float>(i, 0) = nodes.nodes[i].cr;
-    samples.at<float>(i, 1) = nodes.nodes[i].cb;
+    samples.at<float>(i, 0) = nodes.nodes[fitted[i]].cr;
+    samples.at<float>(i, 1) = nodes.nodes[fitted[i]].cb;
   }
   const int k = std::min(options.clusters, n);
   cv::Mat labels, centres;
@@ -41,9 +49,8 @@ Clusters ClusterNodes(NodeSet& nodes, const Options& options, std::uint64_t seed
   Clusters clusters;
   for (int c = 0; c < k; ++c) clusters.centres.emplace_back(centres.at<float>(c, 0), centres.at<float>(c, 1));
   clusters.rank = RankByHueAngle(clusters.centres);
-  for (int i = 0; i < n; ++i) nodes.nodes[i].cluster = labels.at<int>(i);
-  for (size_t i = n; i < nodes.nodes.size(); ++i) {
-    PointNode& node = nodes.nodes[i];
+  // every node, fitted or not, belongs to its nearest centre
+  for (PointNode& node : nodes.nodes) {
     float best = 1e30f;
     for (int c = 0; c < k; ++c) {
       const float dx = node.cr - clusters.centres[c].x, dy = node.cb - clusters.centres[c].y;

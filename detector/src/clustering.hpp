@@ -23,7 +23,8 @@ struct Clusters {
 std::vector<int> RankByHueAngle(const std::vector<cv::Point2f>& centres);
 
 // k-means (cv::kmeans, k-means++ seeded through cv::RNG(seed)) over the exterior lattice, which
-// covers the whole image; every node, interior ones included, gets its nearest centre.
+// covers the whole image, thinned to every Options::kmeans_subsample-th node per axis; every
+// node, interior ones included, gets its nearest centre.
 Clusters ClusterNodes(NodeSet& nodes, const Options& options, std::uint64_t seed);
 
 }  // namespace glassbot::detector::internal

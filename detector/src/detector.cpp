@@ -34,10 +34,12 @@ void ScoreRegion(const internal::FrameAnalysis& frame, int region, const Options
   for (int n = 0; n < interior_count; ++n) {
     const int node = connections.begin + n;
     internal::CollectiveRewardAccumulator collective;  // eq. (4), all six features
+    const double highlight = internal::HighlightReward(frame.nodes.nodes[node].highlight_distance,
+                                                       model.hand_set.highlight_sigma_px);
     for (int j = 0; j < connections.counts[n]; ++j) {
       const Connection& c = connections.connections[static_cast<size_t>(n) * connections.k + j];
       const internal::Distortion d = internal::ComputeDistortion(frame.nodes, node, c.exterior);
-      collective.Add(c.weight, internal::FeatureRewards(d, model));
+      collective.Add(c.weight, internal::FeatureRewards(d, model, highlight));
     }
     Node& result = detection.nodes[node - frame.nodes.grid_count];
     result.score = model.ensemble.Score(collective.Result());

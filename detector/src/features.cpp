@@ -5,11 +5,18 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Core>
 #include <opencv2/imgproc.hpp>
 
 #include "glassbot/error.hpp"
 
 namespace glassbot::detector::internal {
+
+namespace {
+// Cell side of the highlight-distance lattice, reference px: far below the Gaussian's sigma
+// (tens of px), so the quantisation does not show in the reward, and 4x cheaper than 4 px.
+constexpr double kHighlightLatticePx = 8.0;
+}  // namespace
 
 int ScaledLength(double reference_px, double scale, int min_px) {
   return std::max(min_px, static_cast<int>(std::lround(reference_px * scale)));
@@ -65,7 +72,7 @@ FeatureMaps ComputeFeatureMaps(const cv::Mat& bgr, const Options& options) {
 
   // distance to the nearest highlight on a coarse lattice: a cell holds a highlight if any of
   // its pixels does
-  maps.highlight_step = ScaledLength(4.0, maps.scale);
+  maps.highlight_step = ScaledLength(kHighlightLatticePx, maps.scale);
   const cv::Size coarse((bgr.cols + maps.highlight_step - 1) / maps.highlight_step,
                         (bgr.rows + maps.highlight_step - 1) / maps.highlight_step);
   if (!any) {
@@ -161,8 +168,8 @@ bool SampleNormalizedPatch(const FeatureMaps& maps, int x, int y, int samples, f
 }
 
 double NormalizedCrossCorrelation(const float* a, const float* b, int size) {
-  float dot = 0.0f;
-  for (int i = 0; i < size; ++i) dot += a[i] * b[i];
+  // Eigen's dot product is vectorised (a plain float loop is not, without -ffast-math)
+  const float dot = Eigen::Map<const Eigen::VectorXf>(a, size).dot(Eigen::Map<const Eigen::VectorXf>(b, size));
   return std::clamp(static_cast<double>(dot), -1.0, 1.0);
 }
 

@@ -1,8 +1,11 @@
 // Validation of the detector options: every field against its documented range.
 #include "glassbot/detector/options.hpp"
 
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <sstream>
+#include <variant>
 
 #include "glassbot/error.hpp"
 
@@ -22,7 +25,66 @@ void RequirePositive(double value, const char* field) {
   Require(std::isfinite(value) && value > 0.0, field, value, "> 0");
 }
 
+// Every numeric field by name, for Set (mode has its own flag and parser).
+using Field = std::variant<int Options::*, double Options::*>;
+struct NamedField {
+  const char* name;
+  Field field;
+};
+#define GLASSBOT_FIELD(name) NamedField{#name, &Options::name}
+constexpr std::array kFields{
+    GLASSBOT_FIELD(threads),           GLASSBOT_FIELD(rows),
+    GLASSBOT_FIELD(cols),              GLASSBOT_FIELD(detection_ratio_threshold),
+    GLASSBOT_FIELD(reference_width_px), GLASSBOT_FIELD(interior_stride_px),
+    GLASSBOT_FIELD(exterior_stride_px), GLASSBOT_FIELD(clusters),
+    GLASSBOT_FIELD(kmeans_iterations), GLASSBOT_FIELD(kmeans_subsample),
+    GLASSBOT_FIELD(k),
+    GLASSBOT_FIELD(sigma_c),           GLASSBOT_FIELD(sigma_d),
+    GLASSBOT_FIELD(sigma_distance_px), GLASSBOT_FIELD(mask_offset_px),
+    GLASSBOT_FIELD(min_candidates),    GLASSBOT_FIELD(mask_growth),
+    GLASSBOT_FIELD(smoothing_px),      GLASSBOT_FIELD(patch_radius_px),
+    GLASSBOT_FIELD(ncc_samples),       GLASSBOT_FIELD(highlight_min_intensity),
+    GLASSBOT_FIELD(highlight_max_saturation), GLASSBOT_FIELD(highlight_min_excess),
+    GLASSBOT_FIELD(highlight_window_px),
+};
+#undef GLASSBOT_FIELD
+
+// Parses all of `text` as a T; false when any character is left over or it does not fit.
+template <typename T>
+bool ParseNumber(const std::string& text, T& out) {
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, out);
+  return ec == std::errc() && ptr == end && !text.empty();
+}
+
 }  // namespace
+
+void Options::Set(const std::string& name, const std::string& value) {
+  for (const NamedField& named : kFields) {
+    if (name != named.name) continue;
+    std::visit(
+        [&](auto member) {
+          using T = std::remove_reference_t<decltype(this->*member)>;
+          T parsed{};
+          if (!ParseNumber(value, parsed)) {
+            throw Error("detector option " + name + " = '" + value + "' is not " +
+                        (std::is_integral_v<T> ? "an integer" : "a number"));
+          }
+          this->*member = parsed;
+        },
+        named.field);
+    return;
+  }
+  std::string known;
+  for (const NamedField& named : kFields) known += std::string(known.empty() ? "" : ", ") + named.name;
+  throw Error("detector option '" + name + "' is unknown (known: " + known + ")");
+}
+
+std::vector<std::string> Options::FieldNames() {
+  std::vector<std::string> names;
+  for (const NamedField& named : kFields) names.emplace_back(named.name);
+  return names;
+}
 
 void Options::Validate() const {
   Require(threads >= 1 && threads <= 64, "threads", threads, "[1, 64]");
@@ -37,6 +99,8 @@ void Options::Validate() const {
   Require(clusters >= 1 && clusters <= 64, "clusters", clusters, "[1, 64]");
   Require(kmeans_iterations >= 1 && kmeans_iterations <= 1000, "kmeans_iterations",
           kmeans_iterations, "[1, 1000]");
+  Require(kmeans_subsample >= 1 && kmeans_subsample <= 8, "kmeans_subsample", kmeans_subsample,
+          "[1, 8]");
   Require(k >= 1 && k <= 1024, "k", k, "[1, 1024]");
   RequirePositive(sigma_c, "sigma_c");
   RequirePositive(sigma_d, "sigma_d");

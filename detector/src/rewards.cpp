@@ -46,9 +46,13 @@ double CrossCorrelationReward(double ncc, bool valid, const HandSetParameters& p
 }
 
 std::array<double, kFeatureCount> FeatureRewards(const Distortion& d, const RewardModel& model) {
+  return FeatureRewards(d, model, HighlightReward(d.highlight_distance, model.hand_set.highlight_sigma_px));
+}
+
+std::array<double, kFeatureCount> FeatureRewards(const Distortion& d, const RewardModel& model,
+                                                 double highlight_reward) {
   std::array<double, kFeatureCount> rewards{};
-  rewards[static_cast<int>(Feature::kHighlight)] =
-      HighlightReward(d.highlight_distance, model.hand_set.highlight_sigma_px);
+  rewards[static_cast<int>(Feature::kHighlight)] = highlight_reward;
   rewards[static_cast<int>(Feature::kCr)] = model.cr(d.cr);
   rewards[static_cast<int>(Feature::kCb)] = model.cb(d.cb);
   rewards[static_cast<int>(Feature::kSaturation)] = model.saturation(d.saturation);

@@ -32,6 +32,10 @@ double CrossCorrelationReward(double ncc, bool valid, const HandSetParameters& p
 
 // I_{i,j}^f = Rw(d) for every feature f, in Feature order.
 std::array<double, kFeatureCount> FeatureRewards(const Distortion& d, const RewardModel& model);
+// The same with the highlight reward given: it depends on p_i alone (its distance to the
+// nearest highlight), so a caller scoring k connections of one point computes it once.
+std::array<double, kFeatureCount> FeatureRewards(const Distortion& d, const RewardModel& model,
+                                                 double highlight_reward);
 
 // n_d^tr and n_d^bg of eq. (1), over equal bins of [lo, hi) (d outside goes to the end bins).
 class RewardHistogram {

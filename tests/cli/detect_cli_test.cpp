@@ -75,6 +75,8 @@ TEST_F(DetectCliTest, BadInputExitsTwoWithOneLineAndNoOutput) {
       {"detect " + image_ + " --mode quick", "'quick' is not one of fast, native"},
       {"detect " + image_ + " --threads 0", "--threads: 0"},
       {"detect " + image_ + " --seed minus", "--seed"},
+      {"detect " + image_ + " --option sigma_d", "'sigma_d' is not NAME=VALUE"},
+      {"detect " + image_ + " --option sigma_d=-1", "sigma_d = -1 violates > 0"},
       {"detect " + image_ + " --model " + bad_model, "'version' value 99"},
       {"detect " + image_ + " --model /nonexistent.json", "/nonexistent.json"},
       {"detect " + image_ + " " + text, "notes.png"},  // one bad image of two: nothing written

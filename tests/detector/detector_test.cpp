@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
+#include <tuple>
 
 #include "glassbot/error.hpp"
 #include "synthetic_images.hpp"
@@ -77,6 +79,32 @@ TEST(DetectorTest, InvalidOptionsAreRejectedNamingTheField) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("k = 0"), std::string::npos) << e.what();
+  }
+}
+
+TEST(DetectorOptionsTest, SetOverridesANamedFieldAndNamesWhatIsWrong) {
+  Options options;
+  options.Set("sigma_d", "8.5");
+  options.Set("clusters", "12");
+  EXPECT_DOUBLE_EQ(options.sigma_d, 8.5);
+  EXPECT_EQ(options.clusters, 12);
+  EXPECT_NE(std::find(Options::FieldNames().begin(), Options::FieldNames().end(), "kmeans_subsample"),
+            Options::FieldNames().end());
+  for (const auto& [name, value, message] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"sigmad", "1", "'sigmad' is unknown"},
+           {"clusters", "1.5", "clusters = '1.5' is not an integer"},
+           {"sigma_d", "", "sigma_d = '' is not a number"},
+           {"sigma_d", "nan", ""}}) {
+    Options o;
+    try {
+      o.Set(name, value);
+      o.Validate();  // "nan" parses; Validate rejects it
+      ADD_FAILURE() << name << "=" << value;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), Error::Kind::kBadInput);
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -3,6 +3,9 @@
 // scale with the image width, so one set of options serves any resolution.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "glassbot/detector/detection.hpp"
 
 namespace glassbot::detector {
@@ -20,6 +23,7 @@ struct Options {
 
   int clusters = 8;            // coarse k-means clusters in Cr-Cb, [1, 64]
   int kmeans_iterations = 10;  // k-means iterations, [1, 1000]; coarse clustering needs few
+  int kmeans_subsample = 2;    // centres fitted on every n-th lattice node per axis, [1, 8]; 1 = all
   int k = 32;                  // suitably-fit exterior points per interior point, [1, 1024]
   double sigma_c = 1.5;        // eq. (2) std of the cluster-rank difference, > 0
   double sigma_d = 24.0;       // eq. (2) std of the Cr-Cb centre distance, 8-bit units, > 0
@@ -38,6 +42,13 @@ struct Options {
 
   // Throws glassbot::Error naming the field and the broken bound.
   void Validate() const;
+
+  // Sets the numeric field called `name` (as spelled above, e.g. "sigma_d") from `value`; throws
+  // Error naming both when the name is unknown or the value is not a number of the field's type.
+  // The result is not validated (call Validate once all overrides are in).
+  void Set(const std::string& name, const std::string& value);
+  // The names Set accepts, in declaration order.
+  static std::vector<std::string> FieldNames();
 };
 
 }  // namespace glassbot::detector
