@@ -1,4 +1,4 @@
-// Feature maps, once per frame (colour conversion, integral image, highlight map, a coarse
+// Feature maps, once per frame (colour conversion, top-hat highlight map, a coarse
 // distance transform), and the per-point features read from them.
 #include "features.hpp"
 
@@ -45,27 +45,27 @@ FeatureMaps ComputeFeatureMaps(const cv::Mat& bgr, const Options& options) {
   maps.patch_radius = ScaledLength(options.patch_radius_px, maps.scale);
   cv::cvtColor(bgr, maps.ycrcb, cv::COLOR_BGR2YCrCb);
 
-  // specular highlights (cf. [9]): bright, unsaturated and well above the local mean intensity,
-  // the mean taken from an integral image; most pixels fail the cheap brightness test first
-  const int half_window = ScaledLength(options.highlight_window_px, maps.scale) / 2;
-  cv::Mat integral;
-  cv::Mat luma;
+  // specular highlights (cf. [9]): small bright unsaturated spots. "Small" is the white
+  // top-hat: intensity minus its morphological opening, which keeps only bright structures
+  // narrower than the window, so a large white wall or poster is no highlight however bright.
+  const int window = ScaledLength(options.highlight_window_px, maps.scale) | 1;
+  cv::Mat luma, opened;
   cv::extractChannel(maps.ycrcb, luma, 0);
-  cv::integral(luma, integral, CV_32S);
+  cv::morphologyEx(luma, opened, cv::MORPH_OPEN,
+                   cv::getStructuringElement(cv::MORPH_RECT, cv::Size(window, window)));
   maps.highlight = cv::Mat::zeros(bgr.size(), CV_8U);
   bool any = false;
   for (int y = 0; y < bgr.rows; ++y) {
     const std::uint8_t* l = luma.ptr<std::uint8_t>(y);
-    const int y0 = std::max(0, y - half_window), y1 = std::min(bgr.rows, y + half_window + 1);
+    const std::uint8_t* o = opened.ptr<std::uint8_t>(y);
+    const cv::Vec3b* pixels = bgr.ptr<cv::Vec3b>(y);
+    std::uint8_t* h = maps.highlight.ptr<std::uint8_t>(y);
     for (int x = 0; x < bgr.cols; ++x) {
+      // most pixels fail the cheap brightness test first
       if (l[x] < options.highlight_min_intensity) continue;
-      if (Saturation(bgr.at<cv::Vec3b>(y, x)) > options.highlight_max_saturation) continue;
-      const int x0 = std::max(0, x - half_window), x1 = std::min(bgr.cols, x + half_window + 1);
-      const double sum = integral.at<int>(y1, x1) - integral.at<int>(y0, x1) -
-                         integral.at<int>(y1, x0) + integral.at<int>(y0, x0);
-      const double mean = sum / ((y1 - y0) * (x1 - x0));
-      if (l[x] - mean < options.highlight_min_excess) continue;
-      maps.highlight.at<std::uint8_t>(y, x) = 255;
+      if (l[x] - o[x] < options.highlight_min_excess) continue;
+      if (Saturation(pixels[x]) > options.highlight_max_saturation) continue;
+      h[x] = 255;
       any = true;
     }
   }

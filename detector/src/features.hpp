@@ -1,5 +1,5 @@
 // Feature maps (paper section II), computed once per frame: YCrCb, a specular-highlight map and
-// its distance transform, an integral image of intensity; and the per-point feature values
+// its distance transform; and the per-point feature values
 // (box-smoothed Cr, Cb, saturation, local Michelson contrast, NCC patches) read from them.
 #pragma once
 

@@ -37,8 +37,9 @@ struct Options {
   int ncc_samples = 5;         // NCC patch samples per side, [2, 15]; more = slower, finer
   double highlight_min_intensity = 215;   // highlight pixel: intensity Y at least this, [0, 255]
   double highlight_max_saturation = 70;   // and HSV saturation at most this, [0, 255]
-  double highlight_min_excess = 35;       // and Y above its local mean by this, [0, 255]
-  double highlight_window_px = 31;        // side of the local-mean window for the excess, > 0
+  double highlight_min_excess = 35;       // and Y above its opening (white top-hat) by this, [0, 255]
+  double highlight_window_px = 31;        // side of the opening: brighter spots narrower than this
+                                          // are highlights, wider ones (a white wall) are not, > 0
 
   // Throws glassbot::Error naming the field and the broken bound.
   void Validate() const;
