@@ -66,27 +66,53 @@ std::array<double, kFeatureCount> FeatureRewards(const Distortion& d, const Rewa
 RewardHistogram::RewardHistogram(double lo, double hi, int bins)
     : lo_(lo), hi_(hi), transparent_(bins), background_(bins) {}
 
-void RewardHistogram::Add(double d, bool transparent) {
+void RewardHistogram::Add(double d, bool transparent, double weight) {
   const int bins = static_cast<int>(transparent_.size());
   const int bin = std::clamp(static_cast<int>(std::floor((d - lo_) / (hi_ - lo_) * bins)), 0, bins - 1);
-  (transparent ? transparent_ : background_)[bin] += 1.0;
+  (transparent ? transparent_ : background_)[bin] += weight;
 }
 
 double RewardHistogram::TransparentTotal() const {
   return std::accumulate(transparent_.begin(), transparent_.end(), 0.0);
 }
 
-RewardTable RewardHistogram::Table(double pseudo_count) const {
+namespace {
+
+// The histogram convolved with a Gaussian of sigma bins (truncated at 3 sigma, mass kept at the
+// ends by renormalising the kernel there).
+std::vector<double> Smoothed(const std::vector<double>& counts, double sigma) {
+  if (sigma <= 0.0) return counts;
+  const int n = static_cast<int>(counts.size());
+  const int reach = static_cast<int>(std::ceil(3.0 * sigma));
+  std::vector<double> out(n, 0.0);
+  for (int b = 0; b < n; ++b) {
+    double sum = 0.0, norm = 0.0;
+    for (int o = std::max(0, b - reach); o <= std::min(n - 1, b + reach); ++o) {
+      const double w = std::exp(-0.5 * (o - b) * (o - b) / (sigma * sigma));
+      sum += w * counts[o];
+      norm += w;
+    }
+    out[b] = sum / norm;
+  }
+  return out;
+}
+
+}  // namespace
+
+RewardTable RewardHistogram::Table(double prior_strength, double smoothing_bins) const {
   // reweight each class to half of the sample set, then eq. (1) on the balanced counts
   const double total_tr = TransparentTotal();
   const double total_bg = std::accumulate(background_.begin(), background_.end(), 0.0);
   const double total = total_tr + total_bg;
   const double w_tr = total_tr > 0.0 ? total / (2.0 * total_tr) : 0.0;
   const double w_bg = total_bg > 0.0 ? total / (2.0 * total_bg) : 0.0;
+  const std::vector<double> transparent = Smoothed(transparent_, smoothing_bins);
+  const std::vector<double> background = Smoothed(background_, smoothing_bins);
+  const double prior = prior_strength * total / static_cast<double>(transparent_.size());
   RewardTable table{lo_, hi_, {}};
-  for (size_t b = 0; b < transparent_.size(); ++b) {
-    const double tr = w_tr * transparent_[b] + pseudo_count;
-    const double bg = w_bg * background_[b] + pseudo_count;
+  for (size_t b = 0; b < transparent.size(); ++b) {
+    const double tr = w_tr * transparent[b] + prior;
+    const double bg = w_bg * background[b] + prior;
     table.values.push_back(tr + bg > 0.0 ? tr / (tr + bg) : 0.5);
   }
   return table;

@@ -41,12 +41,16 @@ std::array<double, kFeatureCount> FeatureRewards(const Distortion& d, const Rewa
 class RewardHistogram {
  public:
   RewardHistogram(double lo, double hi, int bins);
-  void Add(double d, bool transparent);
+  // Counts d once, or `weight` times (a connection's fitness W, so that the table describes the
+  // connections as eq. (4) weighs them: mostly those to a similar background).
+  void Add(double d, bool transparent, double weight = 1.0);
   double TransparentTotal() const;
   // Rw(d) = n_tr / (n_tr + n_bg), eq. (1), with each class reweighted to half of the sample set
-  // (so the table does not learn how rare glass is) and pseudo_count added to every bin of both
-  // classes (empty bins give 0.5, "no evidence").
-  RewardTable Table(double pseudo_count) const;
+  // (so the table does not learn how rare glass is), both histograms smoothed by a Gaussian of
+  // smoothing_bins (a density estimate, not raw counts: sparse bins far out do not spike), and
+  // prior_strength * (mean bin count) added to every bin of both classes, which pulls bins with
+  // little evidence towards 0.5 ("no evidence").
+  RewardTable Table(double prior_strength, double smoothing_bins) const;
 
  private:
   double lo_, hi_;

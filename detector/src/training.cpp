@@ -25,7 +25,8 @@ void TrainOptions::Validate() const {
   if (table_bins < 2 || table_bins > 4096) fail("table_bins", table_bins, "[2, 4096]");
   if (!(chroma_range > 0.0)) fail("chroma_range", chroma_range, "> 0");
   if (!(saturation_range > 0.0)) fail("saturation_range", saturation_range, "> 0");
-  if (!(table_pseudo_count >= 0.0)) fail("table_pseudo_count", table_pseudo_count, ">= 0");
+  if (!(table_prior_strength >= 0.0)) fail("table_prior_strength", table_prior_strength, ">= 0");
+  if (!(table_smoothing_bins >= 0.0)) fail("table_smoothing_bins", table_smoothing_bins, ">= 0");
   if (max_validation_images < 1) fail("max_validation_images", max_validation_images, ">= 1");
 }
 
@@ -156,9 +157,9 @@ RewardModel Train(const std::string& dataset_dir, const TrainOptions& options, s
       if (MaskAt(mask, nodes.nodes[c.exterior])) return;
       const bool transparent = MaskAt(mask, nodes.nodes[node]);
       const Distortion d = internal::ComputeDistortion(nodes, node, c.exterior);
-      cr.Add(d.cr, transparent);
-      cb.Add(d.cb, transparent);
-      saturation.Add(d.saturation, transparent);
+      cr.Add(d.cr, transparent, c.weight);
+      cb.Add(d.cb, transparent, c.weight);
+      saturation.Add(d.saturation, transparent, c.weight);
       ++out.train_connections;
     });
   }
@@ -166,9 +167,9 @@ RewardModel Train(const std::string& dataset_dir, const TrainOptions& options, s
     throw Error(dataset_dir + ": no interior node of the training part lies on glass (masks all zero?)");
   }
   RewardModel model;
-  model.cr = cr.Table(options.table_pseudo_count);
-  model.cb = cb.Table(options.table_pseudo_count);
-  model.saturation = saturation.Table(options.table_pseudo_count);
+  model.cr = cr.Table(options.table_prior_strength, options.table_smoothing_bins);
+  model.cb = cb.Table(options.table_prior_strength, options.table_smoothing_bins);
+  model.saturation = saturation.Table(options.table_prior_strength, options.table_smoothing_bins);
 
   // validation part: connections of every interior node, kept for the search and the fit
   std::vector<ValidationNode> nodes;

@@ -14,7 +14,7 @@ TEST(RewardHistogramTest, Equation1OnAHandComputedCase) {
   histogram.Add(0.5, false);
   histogram.Add(1.5, true);
   for (int i = 0; i < 3; ++i) histogram.Add(1.5, false);
-  const RewardTable table = histogram.Table(0.0);
+  const RewardTable table = histogram.Table(0.0, 0.0);
   EXPECT_DOUBLE_EQ(table(0.5), 3.0 / (3.0 + 1.0));
   EXPECT_DOUBLE_EQ(table(1.5), 1.0 / (1.0 + 3.0));
   // out-of-range d clamps to the end bins
@@ -27,9 +27,27 @@ TEST(RewardHistogramTest, BalancesClassTotalsAndSmoothsEmptyBins) {
   RewardHistogram histogram(0.0, 3.0, 3);
   histogram.Add(0.5, true);
   for (int i = 0; i < 10; ++i) histogram.Add(0.5, false);
-  const RewardTable table = histogram.Table(0.0);
+  const RewardTable table = histogram.Table(0.0, 0.0);
   EXPECT_DOUBLE_EQ(table(0.5), 0.5);
-  EXPECT_DOUBLE_EQ(histogram.Table(1.0)(2.5), 0.5);  // empty bin
+  EXPECT_DOUBLE_EQ(histogram.Table(0.1, 0.0)(2.5), 0.5);  // empty bin
+}
+
+TEST(RewardHistogramTest, SmoothingKeepsAnIsolatedSpikeFromDominatingItsBin) {
+  // plenty of evidence that small d is background and larger d glass, and one stray glass
+  // connection far out among background ones
+  RewardHistogram histogram(0.0, 20.0, 20);
+  for (int b = 0; b < 20; ++b) {
+    for (int i = 0; i < 50; ++i) histogram.Add(b + 0.5, b >= 5 && b < 10);
+  }
+  histogram.Add(15.5, true);
+  const RewardTable raw = histogram.Table(0.0, 0.0);
+  const RewardTable smoothed = histogram.Table(0.0, 1.5);
+  EXPECT_GT(smoothed(7.5), 0.9);   // the glass band stays glass
+  EXPECT_LT(smoothed(1.5), 0.1);   // and the background background
+  EXPECT_LT(smoothed(15.5), 0.1);  // the stray count does not lift its bin ...
+  EXPECT_GT(raw(15.5), 0.0);       // ... as the raw ratio lets it
+  // the prior pulls an evidence-free table to 0.5
+  EXPECT_DOUBLE_EQ(RewardHistogram(0.0, 1.0, 4).Table(0.05, 1.5)(0.5), 0.5);
 }
 
 TEST(HandSetRewardTest, HighlightIsAGaussianOfTheDistance) {

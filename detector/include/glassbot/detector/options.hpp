@@ -33,7 +33,8 @@ struct Options {
   double mask_growth = 1.5;        // factor by which the mask grows, > 1
 
   double smoothing_px = 5;     // box filter side for node Cr, Cb, saturation, > 0; suppresses noise
-  double patch_radius_px = 6;  // half side of the Michelson and NCC patches, > 0
+  double patch_radius_px = 12; // half side of the Michelson and NCC patches, > 0 (12 beat 6 and 20
+                               // on held-out renders: texture needs room to show its contrast)
   int ncc_samples = 5;         // NCC patch samples per side, [2, 15]; more = slower, finer
   double highlight_min_intensity = 215;   // highlight pixel: intensity Y at least this, [0, 255]
   double highlight_max_saturation = 70;   // and HSV saturation at most this, [0, 255]

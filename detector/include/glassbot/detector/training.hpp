@@ -18,7 +18,9 @@ struct TrainOptions {
   int table_bins = 32;               // bins per eq. (1) table, [2, 4096]; more = finer but noisier
   double chroma_range = 48.0;        // |dCr|, |dCb| tabulated over [0, this), 8-bit units, > 0
   double saturation_range = 96.0;    // S_e - S_i tabulated over [-this, this), > 0
-  double table_pseudo_count = 5.0;   // Laplace smoothing per bin, >= 0; keeps empty bins at 0.5
+  double table_prior_strength = 0.05;  // per-bin prior towards 0.5, as a share of the mean bin count,
+                                       // >= 0: bins with little evidence say "no evidence"
+  double table_smoothing_bins = 0.0;   // Gaussian smoothing of the eq. (1) histograms, in bins, >= 0
   bool search_hand_set = true;       // pick the hand-set parameters by AUC on validation data
   int max_validation_images = 80;    // cap on images used for the search and the fit, >= 1
   void Validate() const;             // throws Error naming the field
