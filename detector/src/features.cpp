@@ -1,15 +1,22 @@
-// Feature maps, once per frame (colour conversion, integral image, highlight map, a coarse
+// Feature maps, once per frame (colour conversion, top-hat highlight map, a coarse
 // distance transform), and the per-point features read from them.
 #include "features.hpp"
 
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Core>
 #include <opencv2/imgproc.hpp>
 
 #include "glassbot/error.hpp"
 
 namespace glassbot::detector::internal {
+
+namespace {
+// Cell side of the highlight-distance lattice, reference px: far below the Gaussian's sigma
+// (tens of px), so the quantisation does not show in the reward, and 4x cheaper than 4 px.
+constexpr double kHighlightLatticePx = 8.0;
+}  // namespace
 
 int ScaledLength(double reference_px, double scale, int min_px) {
   return std::max(min_px, static_cast<int>(std::lround(reference_px * scale)));
@@ -38,34 +45,34 @@ FeatureMaps ComputeFeatureMaps(const cv::Mat& bgr, const Options& options) {
   maps.patch_radius = ScaledLength(options.patch_radius_px, maps.scale);
   cv::cvtColor(bgr, maps.ycrcb, cv::COLOR_BGR2YCrCb);
 
-  // specular highlights (cf. [9]): bright, unsaturated and well above the local mean intensity,
-  // the mean taken from an integral image; most pixels fail the cheap brightness test first
-  const int half_window = ScaledLength(options.highlight_window_px, maps.scale) / 2;
-  cv::Mat integral;
-  cv::Mat luma;
+  // specular highlights (cf. [9]): small bright unsaturated spots. "Small" is the white
+  // top-hat: intensity minus its morphological opening, which keeps only bright structures
+  // narrower than the window, so a large white wall or poster is no highlight however bright.
+  const int window = ScaledLength(options.highlight_window_px, maps.scale) | 1;
+  cv::Mat luma, opened;
   cv::extractChannel(maps.ycrcb, luma, 0);
-  cv::integral(luma, integral, CV_32S);
+  cv::morphologyEx(luma, opened, cv::MORPH_OPEN,
+                   cv::getStructuringElement(cv::MORPH_RECT, cv::Size(window, window)));
   maps.highlight = cv::Mat::zeros(bgr.size(), CV_8U);
   bool any = false;
   for (int y = 0; y < bgr.rows; ++y) {
     const std::uint8_t* l = luma.ptr<std::uint8_t>(y);
-    const int y0 = std::max(0, y - half_window), y1 = std::min(bgr.rows, y + half_window + 1);
+    const std::uint8_t* o = opened.ptr<std::uint8_t>(y);
+    const cv::Vec3b* pixels = bgr.ptr<cv::Vec3b>(y);
+    std::uint8_t* h = maps.highlight.ptr<std::uint8_t>(y);
     for (int x = 0; x < bgr.cols; ++x) {
+      // most pixels fail the cheap brightness test first
       if (l[x] < options.highlight_min_intensity) continue;
-      if (Saturation(bgr.at<cv::Vec3b>(y, x)) > options.highlight_max_saturation) continue;
-      const int x0 = std::max(0, x - half_window), x1 = std::min(bgr.cols, x + half_window + 1);
-      const double sum = integral.at<int>(y1, x1) - integral.at<int>(y0, x1) -
-                         integral.at<int>(y1, x0) + integral.at<int>(y0, x0);
-      const double mean = sum / ((y1 - y0) * (x1 - x0));
-      if (l[x] - mean < options.highlight_min_excess) continue;
-      maps.highlight.at<std::uint8_t>(y, x) = 255;
+      if (l[x] - o[x] < options.highlight_min_excess) continue;
+      if (Saturation(pixels[x]) > options.highlight_max_saturation) continue;
+      h[x] = 255;
       any = true;
     }
   }
 
   // distance to the nearest highlight on a coarse lattice: a cell holds a highlight if any of
   // its pixels does
-  maps.highlight_step = ScaledLength(4.0, maps.scale);
+  maps.highlight_step = ScaledLength(kHighlightLatticePx, maps.scale);
   const cv::Size coarse((bgr.cols + maps.highlight_step - 1) / maps.highlight_step,
                         (bgr.rows + maps.highlight_step - 1) / maps.highlight_step);
   if (!any) {
@@ -161,8 +168,8 @@ bool SampleNormalizedPatch(const FeatureMaps& maps, int x, int y, int samples, f
 }
 
 double NormalizedCrossCorrelation(const float* a, const float* b, int size) {
-  float dot = 0.0f;
-  for (int i = 0; i < size; ++i) dot += a[i] * b[i];
+  // Eigen's dot product is vectorised (a plain float loop is not, without -ffast-math)
+  const float dot = Eigen::Map<const Eigen::VectorXf>(a, size).dot(Eigen::Map<const Eigen::VectorXf>(b, size));
   return std::clamp(static_cast<double>(dot), -1.0, 1.0);
 }
 
