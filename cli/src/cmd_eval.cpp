@@ -1,9 +1,11 @@
 // `glassbot eval DATASET`: node-level and region-level precision / recall / F1 of a reward model
-// on a labelled data set, printed and optionally written as JSON.
+// on a labelled data set, pixel IoU of the highlighted regions, a per-family breakdown from
+// meta.jsonl, fast and native side by side, the precision-recall curve as a PNG, and JSON.
+#include <cstdio>
 #include <iomanip>
 #include <iostream>
-
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "commands.hpp"
 #include "detector_flags.hpp"
@@ -18,34 +20,130 @@ struct EvalArgs {
   std::string dataset;
   DetectorFlags detector;
   std::string json;
+  std::string pr_curve;
+  detector::EvalOptions eval;
 };
 
 nlohmann::json ScoresJson(const detector::Scores& s) {
-  return {{"precision", s.Precision()}, {"recall", s.Recall()}, {"f1", s.F1()},
+  return {{"precision", s.Precision()}, {"recall", s.Recall()},    {"f1", s.F1()},
           {"tp", s.true_positives},     {"fp", s.false_positives}, {"fn", s.false_negatives},
           {"tn", s.true_negatives}};
 }
 
+nlohmann::json GroupJson(const detector::GroupResult& g) {
+  return {{"images", g.images},
+          {"nodes", ScoresJson(g.nodes)},
+          {"regions", ScoresJson(g.regions)},
+          {"highlighted_region_share", g.regions.PositiveRate()},
+          {"pixel_iou", g.highlighted.IoU()},
+          {"grid_oracle_pixel_iou", g.grid_oracle.IoU()}};
+}
+
+nlohmann::json PrJson(const std::vector<detector::PrPoint>& points) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& p : points)
+    out.push_back({{"threshold", p.threshold}, {"precision", p.precision}, {"recall", p.recall}});
+  return out;
+}
+
+// One line of the side-by-side table.
+void PrintRow(const std::string& label, const detector::GroupResult& g, double ms) {
+  char time[16] = "";
+  if (ms >= 0) std::snprintf(time, sizeof(time), "%8.1f", ms);
+  char line[256];
+  std::snprintf(line, sizeof(line),
+                "%-14s %5d  %6.3f %6.3f %6.3f   %6.3f %6.3f %6.3f %6.3f   %6.3f  %s", label.c_str(),
+                g.images, g.nodes.Precision(), g.nodes.Recall(), g.nodes.F1(),
+                g.regions.Precision(), g.regions.Recall(), g.regions.F1(), g.regions.PositiveRate(),
+                g.highlighted.IoU(), time);
+  std::cout << line << "\n";
+}
+
 void RunEval(const EvalArgs& args) {
-  const detector::Options options = args.detector.ToOptions();
+  if (args.detector.mode != "fast" && args.detector.mode != "native" &&
+      args.detector.mode != "both")
+    throw Error("--mode: '" + args.detector.mode + "' is not one of fast, native, both");
+  args.eval.Validate();
+  if (!args.pr_curve.empty() && !cv::haveImageWriter(args.pr_curve))
+    throw Error("--pr-curve: '" + args.pr_curve + "' has no image extension OpenCV writes (.png)");
+  const std::vector<std::string> modes = args.detector.mode == "both"
+                                             ? std::vector<std::string>{"fast", "native"}
+                                             : std::vector<std::string>{args.detector.mode};
   const detector::RewardModel model = detector::RewardModel::Load(args.detector.model);
-  const detector::EvalResult result = detector::Evaluate(args.dataset, model, options, args.detector.seed);
-  std::cout << std::fixed << std::setprecision(3) << args.dataset << ": " << result.images
-            << " images, mode " << args.detector.mode << ", model " << args.detector.model << "\n";
-  const auto print = [](const char* what, const detector::Scores& s) {
-    std::cout << what << " precision " << s.Precision() << " recall " << s.Recall() << " F1 " << s.F1()
-              << " (tp " << s.true_positives << " fp " << s.false_positives << " fn "
-              << s.false_negatives << " tn " << s.true_negatives << ")\n";
-  };
-  print("nodes:  ", result.nodes);
-  print("regions:", result.regions);
-  std::cout << "time per image: mean " << result.mean_total_ms << " ms, median " << result.median_total_ms << " ms\n";
+  std::vector<detector::EvalResult> results;
+  for (const std::string& mode : modes) {
+    DetectorFlags flags = args.detector;
+    flags.mode = mode;
+    results.push_back(
+        detector::Evaluate(args.dataset, model, flags.ToOptions(), args.detector.seed, args.eval));
+  }
+
+  std::cout << std::fixed << std::setprecision(3) << args.dataset << ": " << results[0].images
+            << " images, model " << args.detector.model << "\n";
+  for (size_t m = 0; m < modes.size(); ++m) {
+    const detector::EvalResult& r = results[m];
+    const auto print = [](const char* what, const detector::Scores& s) {
+      std::cout << what << " precision " << s.Precision() << " recall " << s.Recall() << " F1 "
+                << s.F1() << " (tp " << s.true_positives << " fp " << s.false_positives << " fn "
+                << s.false_negatives << " tn " << s.true_negatives << ")\n";
+    };
+    std::cout << "mode " << modes[m] << ":\n";
+    print("  nodes:  ", r.nodes);
+    print("  regions:", r.regions);
+    std::cout << "  pixel IoU of the highlighted regions " << r.highlighted.IoU()
+              << " (the ground truth's regions reach " << r.grid_oracle.IoU() << ")\n";
+    std::cout << "  time per image: mean " << r.mean_total_ms << " ms, median " << r.median_total_ms
+              << " ms\n";
+  }
+  // hl: share of regions highlighted (on glass-free images the false-alarm rate)
+  std::cout << "\n                      --- nodes ---------   --- regions --------------\n"
+               "                 n    prec   rec    F1      prec   rec    F1     hl       pxIoU"
+               "   ms/img\n";
+  for (size_t m = 0; m < modes.size(); ++m)
+    PrintRow(modes[m], results[m], results[m].mean_total_ms);
+  for (size_t m = 0; m < modes.size(); ++m) {
+    const detector::EvalResult& r = results[m];
+    if (r.groups.empty()) continue;
+    std::cout << "by " << r.group_key << " (" << modes[m] << "):\n";
+    for (const auto& [name, g] : r.groups) PrintRow("  " + name, g, -1.0);
+  }
+
+  if (!args.pr_curve.empty()) {
+    std::vector<detector::PrCurve> curves;
+    for (size_t m = 0; m < modes.size(); ++m) {
+      curves.push_back({"nodes, " + modes[m], results[m].node_pr, results[m].model_threshold});
+      curves.push_back({"regions, " + modes[m], results[m].region_pr, results[m].model_threshold});
+    }
+    std::vector<std::uint8_t> png;
+    cv::imencode(".png", detector::DrawPrCurves(curves), png);
+    WriteFileAtomically(args.pr_curve,
+                        std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+    std::cout << "precision-recall curves (dot: the model's threshold "
+              << results[0].model_threshold << ") in " << args.pr_curve << "\n";
+  }
   if (!args.json.empty()) {
-    const nlohmann::json json = {
-        {"dataset", args.dataset}, {"model", args.detector.model}, {"mode", args.detector.mode},
-        {"seed", args.detector.seed}, {"images", result.images},
-        {"nodes", ScoresJson(result.nodes)}, {"regions", ScoresJson(result.regions)},
-        {"time_ms", {{"mean", result.mean_total_ms}, {"median", result.median_total_ms}}}};
+    nlohmann::json json = {{"dataset", args.dataset},
+                           {"model", args.detector.model},
+                           {"seed", args.detector.seed},
+                           {"images", results[0].images}};
+    if (modes.size() == 1) json["mode"] = modes[0];
+    for (size_t m = 0; m < modes.size(); ++m) {
+      const detector::EvalResult& r = results[m];
+      nlohmann::json j = GroupJson(r);
+      j["time_ms"] = {{"mean", r.mean_total_ms}, {"median", r.median_total_ms}};
+      j["pr_curve"] = {{"model_threshold", r.model_threshold},
+                       {"nodes", PrJson(r.node_pr)},
+                       {"regions", PrJson(r.region_pr)}};
+      if (!r.groups.empty()) {
+        j["group_key"] = r.group_key;
+        for (const auto& [name, g] : r.groups) j["groups"][name] = GroupJson(g);
+      }
+      // one mode: its figures at the top level, as before; both: one object per mode
+      if (modes.size() == 1)
+        json.update(j);
+      else
+        json[modes[m]] = j;
+    }
     WriteFileAtomically(args.json, json.dump(2) + "\n");
   }
 }
@@ -54,10 +152,22 @@ void RunEval(const EvalArgs& args) {
 
 void AddEvalCommand(CLI::App& app) {
   auto args = std::make_shared<EvalArgs>();
-  CLI::App* cmd = app.add_subcommand("eval", "Precision, recall, F1 of the detector on DIR/images + DIR/masks");
-  cmd->add_option("dataset", args->dataset, "Data set directory (images/ and masks/)")->required();
+  CLI::App* cmd = app.add_subcommand(
+      "eval", "Precision, recall, F1, pixel IoU of the detector on DIR/images + DIR/masks");
+  cmd->add_option("dataset", args->dataset,
+                  "Data set directory (images/ and masks/, any size, png/jpg)")
+      ->required();
   args->detector.AddTo(*cmd);
-  cmd->add_option("--json", args->json, "Also write the figures to this JSON file")->capture_default_str();
+  cmd->get_option("--mode")->description("fast, native, or both (side by side)");
+  cmd->add_option("--json", args->json, "Also write the figures to this JSON file")
+      ->capture_default_str();
+  cmd->add_option("--pr-curve", args->pr_curve,
+                  "Draw the precision-recall curves over the ensemble threshold to this PNG");
+  cmd->add_option("--group-by", args->eval.group_key,
+                  "meta.jsonl field to break the figures down by (\"\" = none)")
+      ->capture_default_str();
+  cmd->add_option("--pr-steps", args->eval.pr_steps, "Thresholds in the precision-recall sweep")
+      ->capture_default_str();
   cmd->callback([args] { RunEval(*args); });
 }
 

@@ -1,13 +1,72 @@
-// Node- and region-level precision / recall / F1 of the detector over a data set.
+// Node- and region-level precision / recall / F1 of the detector over a data set, pixel IoU of the
+// highlighted regions, per-group breakdown from meta.jsonl and precision-recall curves.
 #include "glassbot/detector/evaluation.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "glassbot/detector/dataset.hpp"
 #include "glassbot/detector/detector.hpp"
 #include "glassbot/error.hpp"
 
 namespace glassbot::detector {
+namespace {
+
+// image name -> value of `key` in DIR/meta.jsonl; empty without the file
+std::map<std::string, std::string> GroupsFromMeta(const std::string& dir, const std::string& key,
+                                                  const std::vector<DatasetItem>& items) {
+  std::map<std::string, std::string> groups;
+  const std::filesystem::path path = std::filesystem::path(dir) / "meta.jsonl";
+  std::ifstream in(path);
+  if (key.empty() || !in) return groups;
+  std::map<long, std::string> by_index;  // stems that read as numbers
+  for (const DatasetItem& item : items) {
+    long n = 0;
+    const auto [end, ec] =
+        std::from_chars(item.name.data(), item.name.data() + item.name.size(), n);
+    if (ec == std::errc() && end == item.name.data() + item.name.size()) by_index[n] = item.name;
+  }
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    const nlohmann::json meta = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
+    if (!meta.is_object())
+      throw Error(path.string() + ":" + std::to_string(number) + ": not a JSON object");
+    std::string name;
+    if (meta.contains("name") && meta["name"].is_string()) {
+      name = meta["name"].get<std::string>();
+    } else if (meta.contains("index") && meta["index"].is_number_integer()) {
+      const auto it = by_index.find(meta["index"].get<long>());
+      if (it != by_index.end()) name = it->second;
+    }
+    if (name.empty() || !meta.contains(key)) continue;
+    const nlohmann::json& value = meta[key];
+    groups[name] = value.is_string() ? value.get<std::string>() : value.dump();
+  }
+  return groups;
+}
+
+void Add(GroupResult& into, const GroupResult& one) {
+  into.images += one.images;
+  for (auto [a, b] : {std::pair{&into.nodes, &one.nodes}, std::pair{&into.regions, &one.regions}}) {
+    a->true_positives += b->true_positives;
+    a->false_positives += b->false_positives;
+    a->false_negatives += b->false_negatives;
+    a->true_negatives += b->true_negatives;
+  }
+  for (auto [a, b] : {std::pair{&into.highlighted, &one.highlighted},
+                      std::pair{&into.grid_oracle, &one.grid_oracle}}) {
+    a->intersection_px += b->intersection_px;
+    a->union_px += b->union_px;
+  }
+}
+
+}  // namespace
 
 double Scores::Precision() const {
   const long predicted = true_positives + false_positives;
@@ -24,6 +83,11 @@ double Scores::F1() const {
   return p + r > 0.0 ? 2.0 * p * r / (p + r) : 0.0;
 }
 
+double Scores::PositiveRate() const {
+  const long all = true_positives + false_positives + false_negatives + true_negatives;
+  return all > 0 ? static_cast<double>(true_positives + false_positives) / all : 0.0;
+}
+
 void Scores::Add(bool predicted, bool truth) {
   if (predicted && truth) ++true_positives;
   if (predicted && !truth) ++false_positives;
@@ -31,37 +95,168 @@ void Scores::Add(bool predicted, bool truth) {
   if (!predicted && !truth) ++true_negatives;
 }
 
-void Accumulate(const Detection& predicted, const Detection& truth, EvalResult& result) {
+double PixelOverlap::IoU() const {
+  return union_px > 0 ? static_cast<double>(intersection_px) / union_px : 1.0;
+}
+
+void PixelOverlap::Add(const cv::Mat& predicted, const cv::Mat& mask) {
+  GLASSBOT_CHECK(predicted.size() == mask.size() && predicted.type() == CV_8UC1 &&
+                 mask.type() == CV_8UC1);
+  cv::Mat p = predicted != 0, m = mask != 0, both, either;
+  cv::bitwise_and(p, m, both);
+  cv::bitwise_or(p, m, either);
+  intersection_px += cv::countNonZero(both);
+  union_px += cv::countNonZero(either);
+}
+
+void EvalOptions::Validate() const {
+  if (pr_steps < 2 || pr_steps > 1000)
+    throw Error("eval options: pr_steps = " + std::to_string(pr_steps) + " must be in [2, 1000]");
+}
+
+cv::Mat HighlightedMap(const Detection& detection) {
+  cv::Mat map(detection.height, detection.width, CV_8UC1, cv::Scalar(0));
+  for (const Region& r : detection.regions)
+    if (r.highlighted) map(cv::Rect(r.x, r.y, r.w, r.h) & cv::Rect(0, 0, map.cols, map.rows)) = 255;
+  return map;
+}
+
+void Accumulate(const Detection& predicted, const Detection& truth, const cv::Mat& mask,
+                GroupResult& result) {
   GLASSBOT_CHECK(predicted.nodes.size() == truth.nodes.size());
   GLASSBOT_CHECK(predicted.regions.size() == truth.regions.size());
-  for (size_t n = 0; n < predicted.nodes.size(); ++n) {
+  for (size_t n = 0; n < predicted.nodes.size(); ++n)
     result.nodes.Add(predicted.nodes[n].transparent, truth.nodes[n].transparent);
-  }
-  for (size_t r = 0; r < predicted.regions.size(); ++r) {
+  for (size_t r = 0; r < predicted.regions.size(); ++r)
     result.regions.Add(predicted.regions[r].highlighted, truth.regions[r].highlighted);
-  }
+  result.highlighted.Add(HighlightedMap(predicted), mask);
+  result.grid_oracle.Add(HighlightedMap(truth), mask);
   ++result.images;
 }
 
-EvalResult Evaluate(const std::string& dataset_dir, const RewardModel& model, const Options& options,
-                    std::uint64_t seed) {
+void PrecisionRecallCurves(const std::vector<Detection>& predicted,
+                           const std::vector<Detection>& truth, double ratio_threshold, int steps,
+                           std::vector<PrPoint>& node_pr, std::vector<PrPoint>& region_pr) {
+  GLASSBOT_CHECK(predicted.size() == truth.size() && steps >= 2);
+  node_pr.clear();
+  region_pr.clear();
+  std::vector<int> above;  // per region of an image: nodes scoring above the threshold
+  for (int s = 0; s < steps; ++s) {
+    const double t = (s + 0.5) / steps;
+    Scores nodes, regions;
+    for (size_t i = 0; i < predicted.size(); ++i) {
+      const Detection& p = predicted[i];
+      const Detection& g = truth[i];
+      GLASSBOT_CHECK(p.nodes.size() == g.nodes.size() && p.regions.size() == g.regions.size());
+      above.assign(p.regions.size(), 0);
+      for (size_t n = 0; n < p.nodes.size(); ++n) {
+        const bool positive = p.nodes[n].score > t;
+        nodes.Add(positive, g.nodes[n].transparent);
+        above[p.nodes[n].region] += positive;
+      }
+      // a region is highlighted when its detection ratio exceeds the threshold, as Detect does
+      for (size_t r = 0; r < p.regions.size(); ++r) {
+        const int interior = p.regions[r].interior_nodes;
+        const bool highlighted =
+            interior > 0 && static_cast<double>(above[r]) / interior > ratio_threshold;
+        regions.Add(highlighted, g.regions[r].highlighted);
+      }
+    }
+    node_pr.push_back({t, nodes.Precision(), nodes.Recall()});
+    region_pr.push_back({t, regions.Precision(), regions.Recall()});
+  }
+}
+
+EvalResult Evaluate(const std::string& dataset_dir, const RewardModel& model,
+                    const Options& options, std::uint64_t seed, const EvalOptions& eval) {
+  eval.Validate();
   const std::vector<DatasetItem> items = ListDataset(dataset_dir);
+  const std::map<std::string, std::string> group_of =
+      GroupsFromMeta(dataset_dir, eval.group_key, items);
   const Detector detector(model, options);
   EvalResult result;
+  result.group_key = group_of.empty() ? "" : eval.group_key;
+  result.model_threshold = model.ensemble.threshold;
   std::vector<double> times;
+  std::vector<Detection> predictions, truths;
   for (size_t i = 0; i < items.size(); ++i) {
     cv::Mat bgr, mask;
     ReadItem(items[i], bgr, mask);
-    const Detection predicted = detector.Detect(bgr, seed + i);
-    Accumulate(predicted, DetectFromMask(mask, options), result);
+    Detection predicted = detector.Detect(bgr, seed + i);
+    Detection truth = DetectFromMask(mask, options);
+    GroupResult one;
+    Accumulate(predicted, truth, mask, one);
+    Add(result, one);
+    if (!group_of.empty()) {
+      const auto it = group_of.find(items[i].name);
+      Add(result.groups[it == group_of.end() ? "(no meta)" : it->second], one);
+    }
     times.push_back(predicted.timing.total_ms);
+    predictions.push_back(std::move(predicted));
+    truths.push_back(std::move(truth));
   }
+  PrecisionRecallCurves(predictions, truths, options.detection_ratio_threshold, eval.pr_steps,
+                        result.node_pr, result.region_pr);
   double sum = 0.0;
   for (double t : times) sum += t;
   result.mean_total_ms = sum / times.size();
   std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
   result.median_total_ms = times[times.size() / 2];
   return result;
+}
+
+cv::Mat DrawPrCurves(const std::vector<PrCurve>& curves, int width, int height) {
+  if (width < 200 || height < 150)
+    throw Error("precision-recall plot: " + std::to_string(width) + "x" + std::to_string(height) +
+                " is smaller than 200x150");
+  cv::Mat plot(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
+  const int left = 60, right = 20, top = 20, bottom = 50;
+  const cv::Rect area(left, top, width - left - right, height - top - bottom);
+  const auto at = [&](double recall, double precision) {
+    return cv::Point(area.x + static_cast<int>(std::lround(recall * area.width)),
+                     area.y + area.height - static_cast<int>(std::lround(precision * area.height)));
+  };
+  // grid every 0.1, labelled every 0.2
+  for (int k = 0; k <= 10; ++k) {
+    const double v = k / 10.0;
+    const cv::Scalar grey = k % 5 == 0 ? cv::Scalar(150, 150, 150) : cv::Scalar(225, 225, 225);
+    cv::line(plot, at(v, 0), at(v, 1), grey, 1);
+    cv::line(plot, at(0, v), at(1, v), grey, 1);
+    if (k % 2 == 0) {
+      char text[8];
+      std::snprintf(text, sizeof(text), "%.1f", v);
+      cv::putText(plot, text, at(v, 0) + cv::Point(-10, 18), cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                  cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
+      cv::putText(plot, text, at(0, v) + cv::Point(-32, 4), cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                  cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
+    }
+  }
+  cv::putText(plot, "recall", cv::Point(area.x + area.width / 2 - 20, height - 12),
+              cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::putText(plot, "precision", cv::Point(4, top - 6), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  static const cv::Scalar kColours[] = {{200, 80, 0},  {0, 100, 230}, {40, 160, 40},
+                                        {160, 0, 160}, {0, 170, 200}, {90, 90, 90}};
+  for (size_t c = 0; c < curves.size(); ++c) {
+    const cv::Scalar colour = kColours[c % std::size(kColours)];
+    const std::vector<PrPoint>& points = curves[c].points;
+    // points where nothing is predicted have no precision; they are left out
+    std::vector<cv::Point> line;
+    for (const PrPoint& p : points)
+      if (p.precision > 0 || p.recall > 0) line.push_back(at(p.recall, p.precision));
+    if (line.size() >= 2) cv::polylines(plot, line, false, colour, 2, cv::LINE_AA);
+    if (curves[c].marked >= 0 && !points.empty()) {
+      const auto nearest = std::min_element(points.begin(), points.end(), [&](auto& a, auto& b) {
+        return std::abs(a.threshold - curves[c].marked) < std::abs(b.threshold - curves[c].marked);
+      });
+      cv::circle(plot, at(nearest->recall, nearest->precision), 5, colour, cv::FILLED, cv::LINE_AA);
+    }
+    const cv::Point legend(area.x + area.width - 230, area.y + 20 + 20 * static_cast<int>(c));
+    cv::line(plot, legend, legend + cv::Point(25, 0), colour, 2, cv::LINE_AA);
+    cv::putText(plot, curves[c].label, legend + cv::Point(32, 5), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  }
+  return plot;
 }
 
 }  // namespace glassbot::detector

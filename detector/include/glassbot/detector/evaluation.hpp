@@ -1,9 +1,14 @@
 // Evaluation of a reward model on a labelled data set: node-level and region-level precision,
-// recall and F1 against the masks, in the detector's own grid and nodes.
+// recall and F1 against the masks, in the detector's own grid and nodes; pixel IoU of the
+// highlighted-region map; a breakdown by a meta.jsonl field (e.g. the glass family); and the
+// precision-recall curves over the ensemble threshold.
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 #include "glassbot/detector/detection.hpp"
 #include "glassbot/detector/options.hpp"
@@ -16,23 +21,83 @@ struct Scores {
   double Precision() const;  // 0 when nothing was predicted positive
   double Recall() const;     // 0 when nothing is positive
   double F1() const;
+  // share of all items predicted positive (on glass-free images: the false-alarm rate)
+  double PositiveRate() const;
   void Add(bool predicted, bool truth);
 };
 
-struct EvalResult {
+// Pixels of a predicted binary map against a mask, summed over images.
+struct PixelOverlap {
+  long intersection_px = 0, union_px = 0;
+  // |predicted and mask| / |predicted or mask|; 1 when both are empty everywhere
+  double IoU() const;
+  // Adds one image: `predicted` and `mask` CV_8UC1 of one size, nonzero = set.
+  void Add(const cv::Mat& predicted, const cv::Mat& mask);
+};
+
+// The figures of a set of images (the whole data set or one group of it).
+struct GroupResult {
   int images = 0;
   Scores nodes;    // a node is truly transparent where its mask pixel is nonzero
   Scores regions;  // a region truly holds glass when > threshold of its interior nodes are on glass
-  double mean_total_ms = 0.0;    // mean Detect time per image
-  double median_total_ms = 0.0;
+  // highlighted regions (their rectangles) against the mask; `grid_oracle` is the same for the
+  // regions the ground truth highlights: the best the region grid can do
+  PixelOverlap highlighted, grid_oracle;
 };
 
-// Adds one image's detection against its ground truth (DetectFromMask, same options).
-void Accumulate(const Detection& predicted, const Detection& truth, EvalResult& result);
+// One operating point of the ensemble threshold.
+struct PrPoint {
+  double threshold = 0.0, precision = 0.0, recall = 0.0;
+};
+
+struct EvalResult : GroupResult {
+  double mean_total_ms = 0.0;  // Detect time per image
+  double median_total_ms = 0.0;
+  std::string group_key;                      // the meta.jsonl field of `groups`
+  std::map<std::string, GroupResult> groups;  // by its value; empty without DIR/meta.jsonl
+  // precision and recall of nodes and of regions as the ensemble threshold sweeps (0, 1)
+  // (regions re-derived from the node scores with the options' detection-ratio threshold);
+  // `model_threshold` is the model's own
+  std::vector<PrPoint> node_pr, region_pr;
+  double model_threshold = 0.5;
+};
+
+struct EvalOptions {
+  // meta.jsonl field to break the figures down by ("" = none); matched to images by its
+  // `name` field, else by `index` against the image's file stem read as a number
+  std::string group_key = "family";
+  int pr_steps = 50;  // ensemble thresholds in the precision-recall sweep, [2, 1000]
+  // Throws Error naming the field and its bound.
+  void Validate() const;
+};
+
+// Adds one image's detection against its ground truth (DetectFromMask, same options): node and
+// region scores and the pixel overlaps with `mask` (CV_8UC1, nonzero = transparent, the
+// detection's size).
+void Accumulate(const Detection& predicted, const Detection& truth, const cv::Mat& mask,
+                GroupResult& result);
+
+// The image of the highlighted regions' rectangles (CV_8UC1, 255 inside), the detection's size.
+cv::Mat HighlightedMap(const Detection& detection);
+
+// Precision-recall points of nodes and regions over `steps` thresholds evenly in (0, 1), from
+// detections and their ground truths (node scores are the ensemble output).
+void PrecisionRecallCurves(const std::vector<Detection>& predicted,
+                           const std::vector<Detection>& truth, double ratio_threshold, int steps,
+                           std::vector<PrPoint>& node_pr, std::vector<PrPoint>& region_pr);
 
 // Runs the detector on every item of the data set at DIR (image i gets seed + i). Throws Error
-// for a bad data set.
-EvalResult Evaluate(const std::string& dataset_dir, const RewardModel& model, const Options& options,
-                    std::uint64_t seed);
+// for a bad data set or a meta.jsonl line that does not parse.
+EvalResult Evaluate(const std::string& dataset_dir, const RewardModel& model,
+                    const Options& options, std::uint64_t seed, const EvalOptions& eval = {});
+
+// A precision-recall plot (CV_8UC3, width x height >= 200 x 150): recall on x, precision on y,
+// one line per curve with its label, and a dot at each curve's `marked` threshold.
+struct PrCurve {
+  std::string label;
+  std::vector<PrPoint> points;
+  double marked = -1.0;  // threshold to mark (the model's); < 0 = none
+};
+cv::Mat DrawPrCurves(const std::vector<PrCurve>& curves, int width = 640, int height = 480);
 
 }  // namespace glassbot::detector
