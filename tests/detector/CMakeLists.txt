@@ -12,3 +12,7 @@ glassbot_add_test(detector_test
   LIBS glassbot::detector nlohmann_json::nlohmann_json)
 # the element tests check internal modules against the paper's definitions
 target_include_directories(detector_test PRIVATE ${PROJECT_SOURCE_DIR}/detector/src)
+
+glassbot_add_test(evaluation_test
+  SOURCES evaluation_test.cpp
+  LIBS glassbot::detector)

@@ -1,0 +1,186 @@
+// The evaluation figures on hand-made cases: pixel IoU, the highlighted-region map, the
+// precision-recall sweep over the ensemble threshold, the per-family breakdown from meta.jsonl,
+// and the plot.
+#include "glassbot/detector/evaluation.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "glassbot/detector/detector.hpp"
+#include "glassbot/error.hpp"
+#include "glassbot/file_io.hpp"
+
+namespace glassbot::detector {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(EvaluationTest, PixelIoUCountsOverlapOverUnionAcrossImages) {
+  cv::Mat predicted(10, 10, CV_8UC1, cv::Scalar(0)), mask = predicted.clone();
+  predicted(cv::Rect(0, 0, 6, 10)) = 255;  // 60 px
+  mask(cv::Rect(3, 0, 7, 10)) = 1;         // 70 px, any nonzero value counts; 30 px shared
+  PixelOverlap o;
+  o.Add(predicted, mask);
+  EXPECT_EQ(o.intersection_px, 30);
+  EXPECT_EQ(o.union_px, 100);
+  EXPECT_DOUBLE_EQ(o.IoU(), 0.3);
+  // a second image where both are empty adds nothing; one with a false alarm adds to the union
+  o.Add(cv::Mat(10, 10, CV_8UC1, cv::Scalar(0)), cv::Mat(10, 10, CV_8UC1, cv::Scalar(0)));
+  EXPECT_DOUBLE_EQ(o.IoU(), 0.3);
+  cv::Mat alarm(10, 10, CV_8UC1, cv::Scalar(0));
+  alarm(cv::Rect(0, 0, 5, 4)) = 255;
+  o.Add(alarm, cv::Mat(10, 10, CV_8UC1, cv::Scalar(0)));
+  EXPECT_DOUBLE_EQ(o.IoU(), 30.0 / 120.0);
+  EXPECT_DOUBLE_EQ(PixelOverlap{}.IoU(), 1.0);  // nothing anywhere: a perfect match
+}
+
+// A 2x2 grid over a 20x20 image, four nodes per region.
+Detection Grid() {
+  Detection d;
+  d.width = d.height = 20;
+  d.rows = d.cols = 2;
+  for (int r = 0; r < 4; ++r) {
+    Region region;
+    region.row = r / 2;
+    region.col = r % 2;
+    region.x = 10 * region.col;
+    region.y = 10 * region.row;
+    region.w = region.h = 10;
+    region.interior_nodes = 4;
+    d.regions.push_back(region);
+    for (int k = 0; k < 4; ++k) {
+      Node n;
+      n.region = r;
+      n.x = region.x + 2 + 5 * (k % 2);
+      n.y = region.y + 2 + 5 * (k / 2);
+      d.nodes.push_back(n);
+    }
+  }
+  return d;
+}
+
+TEST(EvaluationTest, TheHighlightedMapIsTheUnionOfHighlightedRegions) {
+  Detection d = Grid();
+  d.regions[1].highlighted = d.regions[2].highlighted = true;
+  const cv::Mat map = HighlightedMap(d);
+  EXPECT_EQ(cv::countNonZero(map), 200);
+  EXPECT_EQ(map.at<std::uint8_t>(5, 15), 255);  // region 1: top right
+  EXPECT_EQ(map.at<std::uint8_t>(15, 5), 255);  // region 2: bottom left
+  EXPECT_EQ(map.at<std::uint8_t>(5, 5), 0);
+}
+
+TEST(EvaluationTest, ThePrecisionRecallSweepMatchesCountsByHand) {
+  // truth: region 0 all glass, region 3 one glass node; others none
+  Detection truth = Grid();
+  for (int k = 0; k < 4; ++k) truth.nodes[k].transparent = true;
+  truth.nodes[12].transparent = true;
+  truth.regions[0].highlighted = true;  // 4/4 > 0.25; region 3: 1/4 is not > 0.25
+  // scores: region 0 nodes 0.9, 0.8, 0.3, 0.2; false alarms 0.7 and 0.6 in region 1; the
+  // rest 0.1
+  Detection predicted = Grid();
+  const double scores[16] = {0.9, 0.8, 0.3, 0.2, 0.7, 0.6, 0.1, 0.1,
+                             0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1};
+  for (int n = 0; n < 16; ++n) predicted.nodes[n].score = scores[n];
+  std::vector<PrPoint> nodes, regions;
+  PrecisionRecallCurves({predicted}, {truth}, 0.25, 4, nodes, regions);
+  ASSERT_EQ(nodes.size(), 4u);  // thresholds 0.125, 0.375, 0.625, 0.875
+  EXPECT_DOUBLE_EQ(nodes[1].threshold, 0.375);
+  // t = 0.125: 0.9, 0.8, 0.3, 0.2 right, 0.7, 0.6 wrong; regions 0 (right) and 1 (wrong)
+  EXPECT_DOUBLE_EQ(nodes[0].precision, 4.0 / 6.0);
+  EXPECT_DOUBLE_EQ(nodes[0].recall, 4.0 / 5.0);
+  EXPECT_DOUBLE_EQ(regions[0].precision, 0.5);
+  EXPECT_DOUBLE_EQ(regions[0].recall, 1.0);
+  // t = 0.375: 0.9, 0.8 right, 0.7, 0.6 wrong; region 1 still has 2/4 > 0.25
+  EXPECT_DOUBLE_EQ(nodes[1].precision, 0.5);
+  EXPECT_DOUBLE_EQ(nodes[1].recall, 2.0 / 5.0);
+  EXPECT_DOUBLE_EQ(regions[1].precision, 0.5);
+  // t = 0.625: region 1 drops to 1/4, which is not above 0.25
+  EXPECT_DOUBLE_EQ(nodes[2].precision, 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(regions[2].precision, 1.0);
+  EXPECT_DOUBLE_EQ(regions[2].recall, 1.0);
+  // t = 0.875: only 0.9: region 0 at 1/4 is no longer highlighted
+  EXPECT_DOUBLE_EQ(nodes[3].precision, 1.0);
+  EXPECT_DOUBLE_EQ(nodes[3].recall, 1.0 / 5.0);
+  EXPECT_DOUBLE_EQ(regions[3].recall, 0.0);
+  // recall never rises as the threshold does
+  for (size_t i = 1; i < nodes.size(); ++i) EXPECT_LE(nodes[i].recall, nodes[i - 1].recall);
+}
+
+TEST(EvaluationTest, BreaksTheFiguresDownByTheMetaFamilyAndTheyAddUp) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("glassbot_eval_groups_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "images");
+  fs::create_directories(dir / "masks");
+  // three images of different sizes: two "pane" (one a JPEG), one "none"
+  const std::pair<std::string, cv::Size> images[] = {
+      {"000000", {160, 120}}, {"000001", {200, 150}}, {"000002", {160, 120}}};
+  for (const auto& [name, size] : images) {
+    cv::Mat bgr(size, CV_8UC3);
+    cv::randu(bgr, 40, 200);
+    cv::Mat mask(size, CV_8UC1, cv::Scalar(0));
+    if (name != "000002") mask(cv::Rect(20, 20, 60, 60)) = 255;
+    cv::imwrite((dir / "images" / (name + (name == "000001" ? ".jpg" : ".png"))).string(), bgr);
+    cv::imwrite((dir / "masks" / (name + ".png")).string(), mask);
+  }
+  WriteFileAtomically(dir / "meta.jsonl",
+                      "{\"name\":\"000000\",\"family\":\"pane\"}\n"
+                      "{\"index\":1,\"family\":\"pane\"}\n"
+                      "{\"name\":\"000002\",\"family\":\"none\"}\n");
+  const RewardModel model = RewardModel::Load(DefaultModelPath());
+  const EvalResult r = Evaluate(dir.string(), model, Options{}, 1);
+  EXPECT_EQ(r.images, 3);
+  EXPECT_EQ(r.group_key, "family");
+  ASSERT_EQ(r.groups.size(), 2u);
+  EXPECT_EQ(r.groups.at("pane").images, 2);
+  EXPECT_EQ(r.groups.at("none").images, 1);
+  const auto nodes = [](const GroupResult& g) {
+    return g.nodes.true_positives + g.nodes.false_positives + g.nodes.false_negatives +
+           g.nodes.true_negatives;
+  };
+  EXPECT_EQ(nodes(r), nodes(r.groups.at("pane")) + nodes(r.groups.at("none")));
+  EXPECT_EQ(r.highlighted.union_px,
+            r.groups.at("pane").highlighted.union_px + r.groups.at("none").highlighted.union_px);
+  // the glass-free image has no true positive and no glass node
+  EXPECT_EQ(r.groups.at("none").nodes.true_positives + r.groups.at("none").nodes.false_negatives,
+            0);
+  EXPECT_EQ(r.node_pr.size(), 50u);
+  // the regions the mask itself highlights cover its square well
+  EXPECT_GT(r.grid_oracle.IoU(), 0.2);
+  // no breakdown when asked for none or when the field is absent
+  EvalOptions none;
+  none.group_key = "";
+  EXPECT_TRUE(Evaluate(dir.string(), model, Options{}, 1, none).groups.empty());
+  none.group_key = "texture";
+  EXPECT_TRUE(Evaluate(dir.string(), model, Options{}, 1, none).groups.empty());
+  // a broken meta line is an error naming the file and line
+  WriteFileAtomically(dir / "meta.jsonl", "{\"name\":\"000000\",\"family\":\"pane\"}\n{oops\n");
+  try {
+    Evaluate(dir.string(), model, Options{}, 1);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("meta.jsonl:2"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+TEST(EvaluationTest, ThePlotDrawsEachCurveInItsColourAndRefusesTinySizes) {
+  PrCurve curve{"nodes", {{0.25, 1.0, 0.0}, {0.5, 0.5, 0.5}, {0.75, 0.0, 1.0}}, 0.5};
+  const cv::Mat plot = DrawPrCurves({curve}, 400, 300);
+  ASSERT_EQ(plot.size(), cv::Size(400, 300));
+  // the marked point (recall 0.5, precision 0.5) sits in the middle of the axes' area
+  // (left 60, right 20, top 20, bottom 50)
+  const cv::Vec3b dot = plot.at<cv::Vec3b>(20 + 115, 60 + 160);
+  EXPECT_EQ(dot, cv::Vec3b(200, 80, 0));
+  EXPECT_THROW(DrawPrCurves({curve}, 100, 100), Error);
+  EvalOptions bad;
+  bad.pr_steps = 1;
+  EXPECT_THROW(bad.Validate(), Error);
+}
+
+}  // namespace
+}  // namespace glassbot::detector
