@@ -12,3 +12,8 @@ glassbot_add_test(datagen_cli_test
   SOURCES datagen_cli_test.cpp
   LIBS glassbot::base ${OpenCV_LIBS})
 add_dependencies(datagen_cli_test glassbot)
+
+glassbot_add_test(eval_cli_test
+  SOURCES eval_cli_test.cpp
+  LIBS glassbot::base nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+add_dependencies(eval_cli_test glassbot)
