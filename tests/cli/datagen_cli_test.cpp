@@ -10,6 +10,7 @@
 #include <map>
 #include <string>
 
+#include "../file_tree.hpp"
 #include "cli_runner.hpp"
 #include "glassbot/file_io.hpp"
 
@@ -42,13 +43,6 @@ class DatagenCliTest : public ::testing::Test {
   fs::path dir_;
   std::string spec_;
 };
-
-std::map<std::string, std::string> Files(const fs::path& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = ReadFile(e.path());
-  return files;
-}
 
 // Starts glassbot with `args` and SIGKILLs it once it has reported `lines` progress lines.
 // Returns false if it ended by itself first.
@@ -99,7 +93,7 @@ TEST_F(DatagenCliTest, AKilledRunResumedHoldsExactlyTheImagesOfAnUninterruptedOn
                                         " --count 14 --seed 3 --jobs 2 --resume");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_THAT(resumed.output, HasSubstr("already finished"));
-  EXPECT_EQ(Files(Out("cut")), Files(Out("whole")));
+  EXPECT_EQ(FileTree(Out("cut")), FileTree(Out("whole")));
 }
 
 TEST_F(DatagenCliTest, BadSpecsAndFlagsExitTwoWithOneLineAndWriteNothing) {

@@ -13,6 +13,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "../file_tree.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
 
@@ -63,12 +64,6 @@ class TempDir {
 };
 
 // Every file of a data set folder (relative path -> bytes).
-std::map<std::string, std::string> Files(const fs::path& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = ReadFile(e.path());
-  return files;
-}
 
 DatagenOptions Options(int count, int jobs = 1) {
   DatagenOptions o;
@@ -205,7 +200,7 @@ TEST(DatagenTest, ResumingAnInterruptedRunGivesExactlyTheFilesOfAnUninterruptedO
   const DatagenReport report = Generate(cut, resume, log);
   EXPECT_EQ(report.already_done, 6);
   EXPECT_EQ(report.written, 2);
-  EXPECT_EQ(Files(cut), Files(dir / "whole"));
+  EXPECT_EQ(testing::FileTree(cut), testing::FileTree(dir / "whole"));
   // another seed is refused
   resume.seed = 6;
   EXPECT_THROW(Generate(cut, resume, log), Error);
