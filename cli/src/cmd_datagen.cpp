@@ -55,7 +55,7 @@ void AddDatagenCommand(CLI::App& app) {
   cmd->add_flag("--resume", args->options.resume,
                 "Continue an interrupted run in --out (same spec and seed)");
   cmd->add_option("--png-compression", args->options.png_compression,
-                  "zlib level of the PNGs [0, 9]")
+                  "zlib level of the PNGs [0, 9]; -1: fast (SUB filter, level 1)")
       ->capture_default_str();
   cmd->add_option("--progress-interval", args->options.progress_interval_s,
                   "Seconds between progress lines")

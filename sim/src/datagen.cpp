@@ -87,8 +87,8 @@ void DatagenOptions::Validate() const {
   if (count < 1 || count > 10'000'000)
     fail("count = " + std::to_string(count) + " must be in [1, 10000000]");
   if (jobs < 1 || jobs > 64) fail("jobs = " + std::to_string(jobs) + " must be in [1, 64]");
-  if (png_compression < 0 || png_compression > 9)
-    fail("png_compression = " + std::to_string(png_compression) + " must be in [0, 9]");
+  if (png_compression < -1 || png_compression > 9)
+    fail("png_compression = " + std::to_string(png_compression) + " must be -1 or in [0, 9]");
   if (!(progress_interval_s >= 0.0))
     fail("progress_interval_s = " + std::to_string(progress_interval_s) + " must be >= 0");
 }
@@ -219,7 +219,7 @@ DatagenReport WriteDatagenDataset(const std::string& dir_name, const DatagenOpti
 }
 
 struct DatagenRenderer::Impl {
-  int png_compression = 1;
+  int png_compression = -1;
   std::unique_ptr<scenes::Scene> scene;  // the scene the renderer draws
   std::unique_ptr<render::Renderer> renderer;
   cv::Mat bgr, mask;
@@ -283,10 +283,10 @@ DatagenFiles DatagenRenderer::Render(const scenes::DatagenSample& sample) {
   meta["opaque_px"] = opaque_px;
 
   DatagenFiles files;
-  // run-length matching suits rendered images with sensor noise: about twice as fast as the
-  // default strategy and no bigger
-  const std::vector<int> png = {cv::IMWRITE_PNG_COMPRESSION, r.png_compression,
-                                cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_RLE};
+  // without a level OpenCV encodes for speed (the SUB filter, zlib level 1): about three times
+  // faster than any explicit level, which also tries every row filter
+  std::vector<int> png;
+  if (r.png_compression >= 0) png = {cv::IMWRITE_PNG_COMPRESSION, r.png_compression};
   if (!cv::imencode(".png", r.bgr, files.image, png) ||
       !cv::imencode(".png", r.mask, files.mask, png) ||
       !cv::imencode(".png", frame.labels, files.labels, png) ||

@@ -214,7 +214,7 @@ TEST(DatagenTest, OptionsAreValidatedByName) {
   o.count = 0;
   EXPECT_THROW(o.Validate(), Error);
   o = {};
-  o.png_compression = 10;
+  o.png_compression = -2;
   try {
     o.Validate();
     FAIL();

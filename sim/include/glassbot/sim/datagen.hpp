@@ -15,12 +15,13 @@
 namespace glassbot::sim {
 
 struct DatagenOptions {
-  int count = 1;                     // images 0..count-1, [1, 10^7]
-  std::uint64_t seed = 1;            // image i is a pure function of (spec, seed, i)
-  int jobs = 1;                      // worker threads, each with its own renderer, [1, 64]
-  bool resume = false;               // continue the run in the output folder (same spec and seed)
-  int png_compression = 1;           // zlib level of the PNGs (run-length strategy), [0, 9]: higher
-                                     // levels cost time and barely shrink noisy renders
+  int count = 1;           // images 0..count-1, [1, 10^7]
+  std::uint64_t seed = 1;  // image i is a pure function of (spec, seed, i)
+  int jobs = 1;            // worker threads, each with its own renderer, [1, 64]
+  bool resume = false;     // continue the run in the output folder (same spec and seed)
+  // zlib level of the PNGs, [0, 9], or -1: OpenCV's speed setting (SUB row filter, level 1),
+  // about 3x faster than an explicit level (which tries every row filter), files ~10 % bigger
+  int png_compression = -1;
   double progress_interval_s = 2.0;  // seconds between progress lines, >= 0 (0: every image)
   // Throws Error naming the field and its bound.
   void Validate() const;
@@ -64,7 +65,7 @@ DatagenReport WriteDatagenDataset(const std::string& dir, const DatagenOptions& 
 // of the most visible glass object, "none" when no glass pixel is in view).
 class DatagenRenderer {
  public:
-  explicit DatagenRenderer(int png_compression = 1);
+  explicit DatagenRenderer(int png_compression = -1);  // as DatagenOptions::png_compression
   ~DatagenRenderer();
   DatagenRenderer(DatagenRenderer&&) noexcept;
   DatagenFiles Render(const scenes::DatagenSample& sample);
