@@ -111,6 +111,9 @@ DatagenReport WriteDatagenDataset(const std::string& dir_name, const DatagenOpti
   if (existing && !options.resume)
     throw Error(dir_name + ": already holds a data set (" + kMetaFile + " or " + kManifestFile +
                 "); pass --resume to continue it, or choose another --out");
+  if (options.resume && fs::exists(dir / kMetaFile, ec) && !fs::exists(dir / kManifestFile, ec))
+    throw Error(dir_name + ": has a " + kMetaFile + " but no " + kManifestFile +
+                ": not a glassbot datagen folder, so there is nothing to resume");
   if (options.resume && fs::exists(dir / kManifestFile, ec)) {
     nlohmann::json before =
         nlohmann::json::parse(ReadFile(dir / kManifestFile), nullptr, /*allow_exceptions=*/false);
