@@ -44,9 +44,9 @@ glass:
     specular: [0.6, 1.0]
     shininess: [150, 500]
   door: {width: [0.8, 1.0], height: [1.9, 2.2], frame: [0.03, 0.08]}
-  vase: {mesh: [../meshes/vase.obj, ../meshes/vase_cylinder.obj], scale: [0.8, 1.8]}
-  cylinder: {radius: [0.04, 0.2], height: [0.1, 0.6]}
-  spill: {mesh: ../meshes/puddle.obj, length: [0.4, 1.6], width: [0.3, 1.0]}
+  vase: {mesh: [../meshes/vase.obj, ../meshes/vase_cylinder.obj], scale: [0.8, 1.8], distance: [0.4, 2.2]}
+  cylinder: {radius: [0.04, 0.2], height: [0.1, 0.6], distance: [0.4, 2.5]}
+  spill: {mesh: ../meshes/puddle.obj, length: [0.4, 1.6], width: [0.3, 1.0], distance: [0.5, 3.0]}
 
 distractors:
   count: [0, 3]

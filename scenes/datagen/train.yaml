@@ -47,7 +47,7 @@ glass:
     shininess: [150, 500]
   pane: {width: [0.5, 1.6], height: [0.5, 1.8], thickness: [0.006, 0.015], lift: [0.0, 0.4]}
   box: {x: [0.2, 0.8], y: [0.2, 0.8], z: [0.2, 0.9]}
-  bottle: {mesh: ../meshes/bottle.obj, scale: [0.8, 1.8], lying: 0.25}
+  bottle: {mesh: ../meshes/bottle.obj, scale: [0.8, 1.8], lying: 0.25, distance: [0.4, 2.0]}  # small: nearer
 
 distractors:
   count: [0, 3]

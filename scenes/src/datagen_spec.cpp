@@ -239,48 +239,62 @@ class SpecParser {
     }
     constexpr double kBig = 50.0;  // m: no glass object is larger
     if (auto p = m.Get("pane")) {
-      const Map pm(*p, {"width", "height", "thickness", "lift"});
+      const Map pm(*p, {"width", "height", "thickness", "lift", "distance"});
+      ShapeDistance(pm, GlassShape::kPane, g);
       g.pane_width = ParseRange(pm, "width", g.pane_width, 0.01, kBig);
       g.pane_height = ParseRange(pm, "height", g.pane_height, 0.01, kBig);
       g.pane_thickness = ParseRange(pm, "thickness", g.pane_thickness, 0.001, 0.5);
       g.pane_lift = ParseRange(pm, "lift", g.pane_lift, 0.0, kBig);
     }
     if (auto p = m.Get("box")) {
-      const Map pm(*p, {"x", "y", "z"});
+      const Map pm(*p, {"x", "y", "z", "distance"});
+      ShapeDistance(pm, GlassShape::kBox, g);
       g.box_x = ParseRange(pm, "x", g.box_x, 0.01, kBig);
       g.box_y = ParseRange(pm, "y", g.box_y, 0.01, kBig);
       g.box_z = ParseRange(pm, "z", g.box_z, 0.01, kBig);
     }
     if (auto p = m.Get("cylinder")) {
-      const Map pm(*p, {"radius", "height"});
+      const Map pm(*p, {"radius", "height", "distance"});
+      ShapeDistance(pm, GlassShape::kCylinder, g);
       g.cylinder_radius = ParseRange(pm, "radius", g.cylinder_radius, 0.005, kBig);
       g.cylinder_height = ParseRange(pm, "height", g.cylinder_height, 0.005, kBig);
     }
     if (auto p = m.Get("bottle")) {
-      const Map pm(*p, {"mesh", "scale", "lying"});
+      const Map pm(*p, {"mesh", "scale", "lying", "distance"});
+      ShapeDistance(pm, GlassShape::kBottle, g);
       g.bottle_meshes = ParseMeshes(pm);
       g.bottle_scale = ParseRange(pm, "scale", g.bottle_scale, 0.01, 100.0);
       g.bottle_lying = Probability(pm, "lying", g.bottle_lying);
     }
     if (auto p = m.Get("vase")) {
-      const Map pm(*p, {"mesh", "scale"});
+      const Map pm(*p, {"mesh", "scale", "distance"});
+      ShapeDistance(pm, GlassShape::kVase, g);
       g.vase_meshes = ParseMeshes(pm);
       g.vase_scale = ParseRange(pm, "scale", g.vase_scale, 0.01, 100.0);
     }
     if (auto p = m.Get("door")) {
-      const Map pm(*p, {"width", "height", "frame", "frame_color"});
+      const Map pm(*p, {"width", "height", "frame", "frame_color", "distance"});
+      ShapeDistance(pm, GlassShape::kDoor, g);
       g.door_width = ParseRange(pm, "width", g.door_width, 0.05, kBig);
       g.door_height = ParseRange(pm, "height", g.door_height, 0.05, kBig);
       g.door_frame = ParseRange(pm, "frame", g.door_frame, 0.005, 1.0);
       g.door_frame_color = ParseColorRange(pm, "frame_color", g.door_frame_color);
     }
     if (auto p = m.Get("spill")) {
-      const Map pm(*p, {"mesh", "length", "width"});
+      const Map pm(*p, {"mesh", "length", "width", "distance"});
+      ShapeDistance(pm, GlassShape::kSpill, g);
       g.spill_meshes = ParseMeshes(pm);
       g.spill_length = ParseRange(pm, "length", g.spill_length, 0.01, kBig);
       g.spill_width = ParseRange(pm, "width", g.spill_width, 0.01, kBig);
     }
     return g;
+  }
+
+  // a shape's own `distance` range, else the glass section's
+  void ShapeDistance(const Map& m, GlassShape shape, GlassSpec& g) {
+    if (m.Has("distance"))
+      g.shape_distance[static_cast<int>(shape)] =
+          ParseRange(m, "distance", g.distance, 0.05, 100.0);
   }
 
   // `shapes: [pane, box]` (equal weights) or `shapes: {pane: 2, box: 1}`
@@ -686,7 +700,7 @@ class Sampler {
           const double thickness = Uniform(g.pane_thickness);
           const double lift = door ? 0.01 : Uniform(g.pane_lift);
           const double frame = door ? Uniform(g.door_frame) : 0.0;
-          const Eigen::Vector2d xy = Place(g.distance, g.lateral, width / 2 + frame);
+          const Eigen::Vector2d xy = Place(g.DistanceOf(shape), g.lateral, width / 2 + frame);
           const Eigen::Vector3d size(thickness, width, height);
           o = NewObject(name, Shape::kPane, std::make_shared<const Mesh>(MakeBox(size)), mat);
           o.size = size;
@@ -702,7 +716,8 @@ class Sampler {
         }
         case GlassShape::kBox: {
           const Eigen::Vector3d size(Uniform(g.box_x), Uniform(g.box_y), Uniform(g.box_z));
-          const Eigen::Vector2d xy = Place(g.distance, g.lateral, size.head<2>().norm() / 2);
+          const Eigen::Vector2d xy =
+              Place(g.DistanceOf(shape), g.lateral, size.head<2>().norm() / 2);
           o = NewObject(name, Shape::kBox, std::make_shared<const Mesh>(MakeBox(size)), mat);
           o.size = size;
           o.pose.xyz = Eigen::Vector3d(xy.x(), xy.y(), size.z() / 2);
@@ -712,7 +727,7 @@ class Sampler {
         }
         case GlassShape::kCylinder: {
           const double r = Uniform(g.cylinder_radius), h = Uniform(g.cylinder_height);
-          const Eigen::Vector2d xy = Place(g.distance, g.lateral, r);
+          const Eigen::Vector2d xy = Place(g.DistanceOf(shape), g.lateral, r);
           o = NewObject(name, Shape::kCylinder, std::make_shared<const Mesh>(MakeCylinder(r, h)),
                         mat);
           o.size = Eigen::Vector3d(r, r, h);
@@ -728,7 +743,7 @@ class Sampler {
           const bool lying = bottle && Chance(g.bottle_lying, engine_);
           const Eigen::Vector3f extent = choice.bounds.sizes() * s;
           const double radius = (lying ? extent.z() : extent.head<2>().maxCoeff()) / 2;
-          const Eigen::Vector2d xy = Place(g.distance, g.lateral, radius);
+          const Eigen::Vector2d xy = Place(g.DistanceOf(shape), g.lateral, radius);
           o = NewObject(name, Shape::kMesh, Scaled(*choice.mesh, Eigen::Vector3f::Constant(s)),
                         mat);
           o.mesh_file = choice.path;
@@ -751,8 +766,8 @@ class Sampler {
           const Eigen::Vector3f extent = choice.bounds.sizes();
           const Eigen::Vector3f s(static_cast<float>(Uniform(g.spill_length) / extent.x()),
                                   static_cast<float>(Uniform(g.spill_width) / extent.y()), 1.0f);
-          const Eigen::Vector2d xy =
-              Place(g.distance, g.lateral, extent.head<2>().cwiseProduct(s.head<2>()).norm() / 2);
+          const Eigen::Vector2d xy = Place(g.DistanceOf(shape), g.lateral,
+                                           extent.head<2>().cwiseProduct(s.head<2>()).norm() / 2);
           o = NewObject(name, Shape::kMesh, Scaled(*choice.mesh, s), mat);
           o.mesh_file = choice.path;
           o.scale = s.cast<double>();

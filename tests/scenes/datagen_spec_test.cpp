@@ -106,6 +106,11 @@ TEST(DatagenSpecTest, GlassIsPlacedOnTheFloorInFrontOfTheCameraWithTheSpecsMater
       if (o.role == Role::kStructure && o.name.rfind("glass", 0) != 0)
         EXPECT_EQ(s.scene.materials[o.material].name.rfind("datagen_", 0), 0u) << o.name;
   }
+  // a shape's own distance range overrides the section's
+  const DatagenSpec near = ParseDatagenSpec(
+      Edit("scale: [1.0, 1.5]}", "scale: [1.0, 1.5], distance: [0.5, 0.6]}"), "spec.yaml");
+  EXPECT_EQ(near.glass.DistanceOf(GlassShape::kBottle).max, 0.6);
+  EXPECT_EQ(near.glass.DistanceOf(GlassShape::kPane).max, 3.0);
   // p_none 1: negatives only
   const DatagenSpec negatives = ParseDatagenSpec(Edit("p_none: 0.0", "p_none: 1.0"), "spec.yaml");
   for (int i = 0; i < 5; ++i) EXPECT_TRUE(SampleDatagen(negatives, 1, i).glass_objects.empty());

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -86,6 +88,13 @@ struct GlassSpec {
   ColorRange door_frame_color{{0.4f, 0.4f, 0.4f}, {0.75f, 0.75f, 0.75f}};
   Range spill_length{0.4, 1.5}, spill_width{0.3, 1.0};
   std::vector<MeshChoice> bottle_meshes, vase_meshes, spill_meshes;
+  // per shape (GlassShape order): its own distance range instead of `distance` (small objects
+  // nearer, so they cover more than a few pixels)
+  std::array<std::optional<Range>, 7> shape_distance;
+  const Range& DistanceOf(GlassShape shape) const {
+    const auto& own = shape_distance[static_cast<int>(shape)];
+    return own ? *own : distance;
+  }
 };
 
 enum class DistractorShape { kBox, kCylinder, kSphere };
