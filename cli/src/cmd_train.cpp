@@ -1,18 +1,23 @@
 // `glassbot train DATASET --out MODEL`: trains a reward model (eq. (1) tables, hand-set search,
 // ensemble) on a labelled data set and saves it with its provenance.
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
+
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "detector_flags.hpp"
 #include "glassbot/detector/training.hpp"
+#include "glassbot/file_io.hpp"
 
 namespace glassbot::cli {
 
 namespace {
 
 struct TrainArgs {
-  std::string dataset;
+  std::vector<std::string> datasets;
+  std::vector<std::string> without;  // cues left out of the ensemble
   std::string out;
   std::uint64_t seed = 1;
   std::string dataset_note;
@@ -20,13 +25,32 @@ struct TrainArgs {
   std::vector<std::string> overrides;  // --option NAME=VALUE
 };
 
+// "DIR (glassbot datagen SPEC --count N --seed S)" when DIR was written by datagen, else DIR.
+std::string DescribeDataset(const std::string& dir) {
+  const std::filesystem::path record = std::filesystem::path(dir) / "datagen.json";
+  if (!std::filesystem::exists(record)) return dir;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(ReadFile(record.string()));
+    return dir + " (glassbot datagen " + j.at("spec").get<std::string>() + " --count " +
+           std::to_string(j.at("count").get<long>()) + " --seed " +
+           std::to_string(j.at("seed").get<std::uint64_t>()) + ")";
+  } catch (const nlohmann::json::exception&) {
+    return dir;  // a record we cannot read only costs the provenance its detail
+  }
+}
+
 void RunTrain(const TrainArgs& args, const std::string& command_line) {
   detector::TrainOptions options;
   options.validation_fraction = args.validation_fraction;
   ApplyDetectorOptions(args.overrides, options.detector);
+  for (const std::string& cue : args.without) options.use_cue[static_cast<int>(detector::FeatureFromString(cue))] = false;
   detector::TrainReport report;
-  detector::RewardModel model = detector::Train(args.dataset, options, args.seed, &report);
-  model.provenance.dataset = args.dataset_note.empty() ? args.dataset : args.dataset + " (" + args.dataset_note + ")";
+  detector::RewardModel model = detector::Train(args.datasets, options, args.seed, &report);
+  model.provenance.dataset.clear();
+  for (const std::string& dir : args.datasets) {
+    model.provenance.dataset += (model.provenance.dataset.empty() ? "" : "; ") + DescribeDataset(dir);
+  }
+  if (!args.dataset_note.empty()) model.provenance.dataset += " (" + args.dataset_note + ")";
   model.provenance.command = command_line;
   model.Save(args.out);
   std::cout << std::fixed << std::setprecision(3) << "trained on " << report.train_images
@@ -46,7 +70,7 @@ void RunTrain(const TrainArgs& args, const std::string& command_line) {
 void AddTrainCommand(CLI::App& app) {
   auto args = std::make_shared<TrainArgs>();
   CLI::App* cmd = app.add_subcommand("train", "Train a reward model on DIR/images + DIR/masks");
-  cmd->add_option("dataset", args->dataset, "Data set directory (images/ and masks/)")->required();
+  cmd->add_option("datasets", args->datasets, "Data set directories (images/ and masks/), pooled")->required();
   cmd->add_option("--out", args->out, "Model file to write (JSON)")->required();
   cmd->add_option("--seed", args->seed, "Seed of the train/validation split and every draw")
       ->capture_default_str();
@@ -56,10 +80,15 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_option("--dataset-note", args->dataset_note,
                   "How the data set was made (e.g. the synth2d command), kept in the provenance")
       ->capture_default_str();
+  cmd->add_option("--without", args->without,
+                  "Leave a cue out of the ensemble (weight 0), repeatable: highlight, cr, cb, "
+                  "saturation, intensity, ncc");
   AddDetectorOptionFlag(*cmd, args->overrides);
   cmd->callback([args, cmd] {
-    std::string command = "glassbot train " + args->dataset + " --out " + args->out + " --seed " +
-                          std::to_string(args->seed);
+    std::string command = "glassbot train";
+    for (const std::string& dir : args->datasets) command += " " + dir;
+    command += " --out " + args->out + " --seed " + std::to_string(args->seed);
+    for (const std::string& cue : args->without) command += " --without " + cue;
     if (cmd->count("--validation-fraction")) command += " --validation-fraction " + std::to_string(args->validation_fraction);
     for (const std::string& text : args->overrides) command += " --option " + text;
     RunTrain(*args, command);

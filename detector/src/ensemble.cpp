@@ -20,7 +20,7 @@ double Ensemble::Score(const std::array<double, kFeatureCount>& rewards) const {
 namespace internal {
 
 Ensemble FitEnsemble(const std::vector<RewardVector>& samples, const std::vector<std::uint8_t>& labels,
-                     double l2) {
+                     const std::array<bool, kFeatureCount>& use_cue, double l2) {
   GLASSBOT_CHECK(samples.size() == labels.size());
   constexpr int kDim = kFeatureCount + 1;
   const double positives = std::count(labels.begin(), labels.end(), 1);
@@ -40,7 +40,8 @@ Ensemble FitEnsemble(const std::vector<RewardVector>& samples, const std::vector
     for (size_t n = 0; n < samples.size(); ++n) {
       Eigen::Matrix<double, kDim, 1> x;
       x(0) = 1.0;
-      for (int f = 0; f < kFeatureCount; ++f) x(f + 1) = samples[n][f];
+      // a left-out cue is a zero column: its weight stays at 0 under the l2 term
+      for (int f = 0; f < kFeatureCount; ++f) x(f + 1) = use_cue[f] ? samples[n][f] : 0.0;
       const double p = 1.0 / (1.0 + std::exp(-beta.dot(x)));
       const double weight = labels[n] ? w_pos : w_neg;
       gradient += weight * (p - labels[n]) * x;

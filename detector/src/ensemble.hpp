@@ -13,8 +13,10 @@ namespace glassbot::detector::internal {
 using RewardVector = std::array<double, kFeatureCount>;
 
 // Fits weights and bias (threshold left at 0.5) on samples with labels (1 = transparent).
-// Each class weighs half, so the fit does not just learn how rare glass is. `l2` regularises.
+// Each class weighs half, so the fit does not just learn how rare glass is. A cue with
+// use_cue false is left out (weight 0). `l2` regularises.
 Ensemble FitEnsemble(const std::vector<RewardVector>& samples, const std::vector<std::uint8_t>& labels,
+                     const std::array<bool, kFeatureCount>& use_cue = {true, true, true, true, true, true},
                      double l2 = 1e-3);
 
 // The score threshold that maximises region-level F1: node n votes in region groups[n]; a region

@@ -113,6 +113,7 @@ Json WriteTable(const RewardTable& table) {
 }  // namespace
 
 std::string ToString(Feature feature) { return EnumName(kFeatureNames, feature); }
+Feature FeatureFromString(const std::string& text) { return EnumFromName(kFeatureNames, text, "cue"); }
 
 double RewardTable::operator()(double d) const {
   GLASSBOT_CHECK(!values.empty());

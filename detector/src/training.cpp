@@ -128,12 +128,19 @@ void SearchHandSet(const std::vector<ValidationNode>& nodes, const std::vector<s
 
 }  // namespace
 
-RewardModel Train(const std::string& dataset_dir, const TrainOptions& options, std::uint64_t seed,
-                  TrainReport* report) {
+RewardModel Train(const std::vector<std::string>& dataset_dirs, const TrainOptions& options,
+                  std::uint64_t seed, TrainReport* report) {
   options.Validate();
   Options detector_options = options.detector;
   detector_options.mode = Mode::kFast;
-  std::vector<DatasetItem> items = ListDataset(dataset_dir);
+  if (dataset_dirs.empty()) throw Error("train: no data set given");
+  std::string dataset_dir;  // all of them, for messages and the provenance
+  std::vector<DatasetItem> items;
+  for (const std::string& dir : dataset_dirs) {
+    const std::vector<DatasetItem> part = ListDataset(dir);
+    items.insert(items.end(), part.begin(), part.end());
+    dataset_dir += (dataset_dir.empty() ? "" : " ") + dir;
+  }
   if (items.size() < 2) throw Error(dataset_dir + ": training needs at least 2 images, has " + std::to_string(items.size()));
   std::mt19937_64 rng(seed);
   std::shuffle(items.begin(), items.end(), rng);
@@ -220,7 +227,7 @@ RewardModel Train(const std::string& dataset_dir, const TrainOptions& options, s
 
   // the strong classifier over the six weak ones, and its F1-best threshold
   const std::vector<RewardVector> rewards = CollectiveRewards(nodes, model);
-  model.ensemble = internal::FitEnsemble(rewards, labels);
+  model.ensemble = internal::FitEnsemble(rewards, labels, options.use_cue);
   std::vector<double> scores;
   for (const RewardVector& r : rewards) scores.push_back(model.ensemble.Score(r));
   // the threshold that serves what the robot acts on: region-level F1 on validation data

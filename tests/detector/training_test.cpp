@@ -39,7 +39,7 @@ TEST(TrainingTest, LearnsTablesAndAnEnsembleThatFindsGlass) {
   TrainOptions options;
   options.max_validation_images = 4;
   TrainReport report;
-  const RewardModel model = Train(train.string(), options, 7, &report);
+  const RewardModel model = Train({train.string()}, options, 7, &report);
   EXPECT_EQ(report.train_images + report.validation_images, 12);
   EXPECT_GT(report.train_connections, 10000);
   for (double v : model.cr.values) {
@@ -50,7 +50,7 @@ TEST(TrainingTest, LearnsTablesAndAnEnsembleThatFindsGlass) {
   EXPECT_GT(report.validation_node_f1, 0.3);
   // reloads, and is deterministic for a seed
   EXPECT_NO_THROW(RewardModel::Parse(model.ToJson(), "trained"));
-  EXPECT_EQ(Train(train.string(), options, 7).ToJson(), model.ToJson());
+  EXPECT_EQ(Train({train.string()}, options, 7).ToJson(), model.ToJson());
 
   const fs::path test = WriteDataset("glassbot_eval_test", 4, 1000);
   const EvalResult result = Evaluate(test.string(), model, Options{}, 1);

@@ -13,6 +13,7 @@ namespace glassbot::detector {
 enum class Feature { kHighlight = 0, kCr, kCb, kSaturation, kIntensity, kCrossCorrelation };
 inline constexpr int kFeatureCount = 6;
 std::string ToString(Feature feature);  // "highlight", "cr", "cb", "saturation", "intensity", "ncc"
+Feature FeatureFromString(const std::string& text);  // throws Error naming the text and the choices
 
 // Rw(d) of eq. (1) tabulated over [lo, hi) in equal bins; d outside is clamped to the end bins.
 struct RewardTable {

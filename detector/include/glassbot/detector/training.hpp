@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "glassbot/detector/options.hpp"
 #include "glassbot/detector/reward_model.hpp"
@@ -23,6 +24,8 @@ struct TrainOptions {
   double table_smoothing_bins = 0.0;   // Gaussian smoothing of the eq. (1) histograms, in bins, >= 0
   bool search_hand_set = true;       // pick the hand-set parameters by AUC on validation data
   int max_validation_images = 80;    // cap on images used for the search and the fit, >= 1
+  std::array<bool, kFeatureCount> use_cue{true, true, true, true, true, true};  // a cue left out
+                                     // gets ensemble weight 0 (the leave-one-cue-out study)
   void Validate() const;             // throws Error naming the field
 };
 
@@ -35,9 +38,9 @@ struct TrainReport {
   std::array<double, kFeatureCount> auc{};  // validation AUC of each collective reward
 };
 
-// Trains on the data set at DIR. Images are split into train and validation parts by a
-// shuffle with `seed`. Throws Error for a bad data set or one without glass.
-RewardModel Train(const std::string& dataset_dir, const TrainOptions& options, std::uint64_t seed,
-                  TrainReport* report = nullptr);
+// Trains on the data sets at DIRS (their images pooled). Images are split into train and
+// validation parts by a shuffle with `seed`. Throws Error for a bad data set or one without glass.
+RewardModel Train(const std::vector<std::string>& dataset_dirs, const TrainOptions& options,
+                  std::uint64_t seed, TrainReport* report = nullptr);
 
 }  // namespace glassbot::detector
