@@ -8,6 +8,7 @@ target_include_directories(glassbot_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/i
 glassbot_add_library(detector
   SOURCES
     src/analysis.cpp
+    src/baselines.cpp
     src/clustering.cpp
     src/collective.cpp
     src/dataset.cpp

@@ -9,6 +9,6 @@ glassbot_add_test(detector_test
     rewards_test.cpp
     selection_test.cpp
     training_test.cpp
-  LIBS glassbot::detector nlohmann_json::nlohmann_json)
+  LIBS glassbot::detector glassbot::scenes nlohmann_json::nlohmann_json)
 # the element tests check internal modules against the paper's definitions
 target_include_directories(detector_test PRIVATE ${PROJECT_SOURCE_DIR}/detector/src)

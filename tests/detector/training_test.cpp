@@ -3,18 +3,25 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <iostream>
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "glassbot/detector/baselines.hpp"
 #include "glassbot/detector/dataset.hpp"
 #include "glassbot/detector/evaluation.hpp"
 #include "glassbot/error.hpp"
+#include "glassbot/scenes/synth2d.hpp"
 #include "synthetic_images.hpp"
 
 namespace glassbot::detector {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The margins by which the trained detector beats the saturation baseline on unseen images.
+constexpr double kNodeMargin = 0.04;
+constexpr double kRegionMargin = 0.05;
 
 // A small data set on disk: glass and opaque patches at seeded places over the four families.
 fs::path WriteDataset(const std::string& name, int count, std::uint64_t seed) {
@@ -99,6 +106,36 @@ TEST(ScoresTest, PrecisionRecallF1) {
   EXPECT_DOUBLE_EQ(s.Recall(), 0.75);
   EXPECT_DOUBLE_EQ(s.F1(), 0.75);
   EXPECT_DOUBLE_EQ(Scores{}.F1(), 0.0);
+}
+
+// Trained on a small generated set and scored on a disjoint one (other seeds and texture
+// families), the detector must beat both trivial baselines: "no glass anywhere" (F1 0) and the
+// per-pixel saturation threshold fitted on the same training set, by the margins below.
+TEST(TrainingTest, BeatsTheTrivialBaselinesOnADisjointSet) {
+  const fs::path train = fs::temp_directory_path() / "glassbot_baseline_train";
+  const fs::path test = fs::temp_directory_path() / "glassbot_baseline_test";
+  scenes::Synth2dOptions families;
+  families.families = {scenes::TextureKind::kTiles, scenes::TextureKind::kWood, scenes::TextureKind::kCarpet,
+                       scenes::TextureKind::kBrick};
+  fs::remove_all(train);
+  fs::remove_all(test);
+  scenes::WriteSynth2dDataset(train.string(), 24, 1, families);
+  families.families = {scenes::TextureKind::kStripes, scenes::TextureKind::kPoster};
+  scenes::WriteSynth2dDataset(test.string(), 16, 2, families);
+
+  TrainOptions options;
+  const RewardModel model = Train({train.string()}, options, 1);
+  const EvalResult detector = Evaluate(test.string(), model, Options{}, 1);
+  const SaturationBaseline fitted = FitSaturationBaseline({train.string()}, Options{});
+  const EvalResult saturation = EvaluateSaturationBaseline(test.string(), fitted, Options{});
+  const EvalResult nothing = EvaluateAllBackground(test.string(), Options{});
+  std::cout << "node F1: detector " << detector.nodes.F1() << ", saturation < " << fitted.threshold
+            << " " << saturation.nodes.F1() << "; region F1: detector " << detector.regions.F1()
+            << ", saturation " << saturation.regions.F1() << "\n";
+  EXPECT_EQ(nothing.nodes.F1(), 0.0);
+  EXPECT_GT(nothing.nodes.false_negatives, 0);  // the test set does hold glass
+  EXPECT_GE(detector.nodes.F1(), saturation.nodes.F1() + kNodeMargin);
+  EXPECT_GE(detector.regions.F1(), saturation.regions.F1() + kRegionMargin);
 }
 
 }  // namespace
