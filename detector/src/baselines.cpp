@@ -12,7 +12,7 @@ namespace glassbot::detector {
 
 namespace {
 
-// For every item: its ground truth and the HSV saturation at each of its nodes.
+// For every item: its ground truth, the HSV saturation at each of its nodes, and its mask.
 template <typename Visit>
 void ForEachImage(const std::string& dataset_dir, const Options& options, Visit visit) {
   for (const DatasetItem& item : ListDataset(dataset_dir)) {
@@ -22,7 +22,7 @@ void ForEachImage(const std::string& dataset_dir, const Options& options, Visit 
     const Detection truth = DetectFromMask(mask, options);
     std::vector<int> saturation;
     for (const Node& node : truth.nodes) saturation.push_back(hsv.at<cv::Vec3b>(node.y, node.x)[1]);
-    visit(truth, saturation);
+    visit(truth, saturation, mask);
   }
 }
 
@@ -51,7 +51,7 @@ SaturationBaseline FitSaturationBaseline(const std::vector<std::string>& dataset
   // per saturation value: transparent and background node counts; F1 of every threshold from them
   std::array<long, 256> glass{}, background{};
   for (const std::string& dir : dataset_dirs) {
-    ForEachImage(dir, options, [&](const Detection& truth, const std::vector<int>& saturation) {
+    ForEachImage(dir, options, [&](const Detection& truth, const std::vector<int>& saturation, const cv::Mat&) {
       for (size_t n = 0; n < truth.nodes.size(); ++n) {
         ++(truth.nodes[n].transparent ? glass : background)[saturation[n]];
       }
@@ -77,8 +77,9 @@ SaturationBaseline FitSaturationBaseline(const std::vector<std::string>& dataset
 EvalResult EvaluateSaturationBaseline(const std::string& dataset_dir, SaturationBaseline baseline,
                                       const Options& options) {
   EvalResult result;
-  ForEachImage(dataset_dir, options, [&](const Detection& truth, const std::vector<int>& saturation) {
-    Accumulate(Predict(truth, saturation, baseline.threshold, options), truth, result);
+  ForEachImage(dataset_dir, options, [&](const Detection& truth, const std::vector<int>& saturation,
+                                          const cv::Mat& mask) {
+    Accumulate(Predict(truth, saturation, baseline.threshold, options), truth, mask, result);
   });
   return result;
 }
