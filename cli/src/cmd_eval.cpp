@@ -4,11 +4,13 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "commands.hpp"
 #include "detector_flags.hpp"
+#include "glassbot/detector/baselines.hpp"
 #include "glassbot/detector/evaluation.hpp"
 #include "glassbot/file_io.hpp"
 
@@ -21,6 +23,7 @@ struct EvalArgs {
   DetectorFlags detector;
   std::string json;
   std::string pr_curve;
+  std::string baseline_from;  // fit the saturation baseline here and score it beside the model
   detector::EvalOptions eval;
 };
 
@@ -101,6 +104,14 @@ void RunEval(const EvalArgs& args) {
                "   ms/img\n";
   for (size_t m = 0; m < modes.size(); ++m)
     PrintRow(modes[m], results[m], results[m].mean_total_ms);
+  std::optional<detector::EvalResult> baseline;
+  detector::SaturationBaseline fitted;
+  if (!args.baseline_from.empty()) {
+    const detector::Options options = args.detector.ToOptions();
+    fitted = detector::FitSaturationBaseline({args.baseline_from}, options);
+    baseline = detector::EvaluateSaturationBaseline(args.dataset, fitted, options);
+    PrintRow("saturation<" + std::to_string(fitted.threshold), *baseline, -1.0);
+  }
   for (size_t m = 0; m < modes.size(); ++m) {
     const detector::EvalResult& r = results[m];
     if (r.groups.empty()) continue;
@@ -144,6 +155,11 @@ void RunEval(const EvalArgs& args) {
       else
         json[modes[m]] = j;
     }
+    if (baseline) {
+      json["saturation_baseline"] = GroupJson(*baseline);
+      json["saturation_baseline"]["threshold"] = fitted.threshold;
+      json["saturation_baseline"]["fitted_on"] = args.baseline_from;
+    }
     WriteFileAtomically(args.json, json.dump(2) + "\n");
   }
 }
@@ -168,6 +184,9 @@ void AddEvalCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--pr-steps", args->eval.pr_steps, "Thresholds in the precision-recall sweep")
       ->capture_default_str();
+  cmd->add_option("--baseline-from", args->baseline_from,
+                  "Also score the trivial baseline 'saturation below a threshold', the threshold "
+                  "fitted (best node F1) on this data set");
   cmd->callback([args] { RunEval(*args); });
 }
 
