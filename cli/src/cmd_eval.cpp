@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -23,6 +24,7 @@ struct EvalArgs {
   DetectorFlags detector;
   std::string json;
   std::string pr_curve;
+  std::string per_image;      // CSV of each image's figures (first mode)
   std::string baseline_from;  // fit the saturation baseline here and score it beside the model
   detector::EvalOptions eval;
 };
@@ -132,6 +134,18 @@ void RunEval(const EvalArgs& args) {
     std::cout << "precision-recall curves (dot: the model's threshold "
               << results[0].model_threshold << ") in " << args.pr_curve << "\n";
   }
+  if (!args.per_image.empty()) {
+    std::ostringstream csv;
+    csv << "image,node_precision,node_recall,node_f1,region_fp,region_fn,regions\n";
+    for (const detector::ImageResult& r : results[0].per_image) {
+      csv << r.name << "," << r.nodes.Precision() << "," << r.nodes.Recall() << "," << r.nodes.F1()
+          << "," << r.regions.false_positives << "," << r.regions.false_negatives << ","
+          << r.regions.true_positives + r.regions.false_positives + r.regions.false_negatives +
+                 r.regions.true_negatives
+          << "\n";
+    }
+    WriteFileAtomically(args.per_image, csv.str());
+  }
   if (!args.json.empty()) {
     nlohmann::json json = {{"dataset", args.dataset},
                            {"model", args.detector.model},
@@ -184,6 +198,8 @@ void AddEvalCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--pr-steps", args->eval.pr_steps, "Thresholds in the precision-recall sweep")
       ->capture_default_str();
+  cmd->add_option("--per-image", args->per_image,
+                  "Write each image's node P/R/F1 and region errors to this CSV (first mode)");
   cmd->add_option("--baseline-from", args->baseline_from,
                   "Also score the trivial baseline 'saturation below a threshold', the threshold "
                   "fitted (best node F1) on this data set");

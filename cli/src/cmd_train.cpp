@@ -22,6 +22,7 @@ struct TrainArgs {
   std::uint64_t seed = 1;
   std::string dataset_note;
   double validation_fraction = detector::TrainOptions{}.validation_fraction;
+  double threshold_beta = detector::TrainOptions{}.threshold_beta;
   std::vector<std::string> overrides;  // --option NAME=VALUE
 };
 
@@ -42,6 +43,7 @@ std::string DescribeDataset(const std::string& dir) {
 void RunTrain(const TrainArgs& args, const std::string& command_line) {
   detector::TrainOptions options;
   options.validation_fraction = args.validation_fraction;
+  options.threshold_beta = args.threshold_beta;
   ApplyDetectorOptions(args.overrides, options.detector);
   for (const std::string& cue : args.without) options.use_cue[static_cast<int>(detector::FeatureFromString(cue))] = false;
   detector::TrainReport report;
@@ -60,7 +62,7 @@ void RunTrain(const TrainArgs& args, const std::string& command_line) {
   for (int f = 0; f < detector::kFeatureCount; ++f) {
     std::cout << " " << detector::ToString(static_cast<detector::Feature>(f)) << "=" << report.auc[f];
   }
-  std::cout << "\nvalidation region F1 " << report.validation_region_f1 << ", node F1 "
+  std::cout << "\nvalidation region F_" << options.threshold_beta << " " << report.validation_region_fbeta << ", node F1 "
             << report.validation_node_f1 << " at threshold "
             << model.ensemble.threshold << "\nwrote " << args.out << "\n";
 }
@@ -73,6 +75,10 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_option("datasets", args->datasets, "Data set directories (images/ and masks/), pooled")->required();
   cmd->add_option("--out", args->out, "Model file to write (JSON)")->required();
   cmd->add_option("--seed", args->seed, "Seed of the train/validation split and every draw")
+      ->capture_default_str();
+  cmd->add_option("--threshold-beta", args->threshold_beta,
+                  "The ensemble threshold maximises region F_beta on validation data; < 1 favours "
+                  "precision (a false region turns the robot away from a free path)")
       ->capture_default_str();
   cmd->add_option("--validation-fraction", args->validation_fraction,
                   "Share of images held out to fit the ensemble and the hand-set parameters, (0, 1)")
@@ -89,6 +95,7 @@ void AddTrainCommand(CLI::App& app) {
     for (const std::string& dir : args->datasets) command += " " + dir;
     command += " --out " + args->out + " --seed " + std::to_string(args->seed);
     for (const std::string& cue : args->without) command += " --without " + cue;
+    if (cmd->count("--threshold-beta")) command += " --threshold-beta " + std::to_string(args->threshold_beta);
     if (cmd->count("--validation-fraction")) command += " --validation-fraction " + std::to_string(args->validation_fraction);
     for (const std::string& text : args->overrides) command += " --option " + text;
     RunTrain(*args, command);

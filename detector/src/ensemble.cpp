@@ -58,8 +58,9 @@ Ensemble FitEnsemble(const std::vector<RewardVector>& samples, const std::vector
   return ensemble;
 }
 
-double BestRegionF1Threshold(const std::vector<double>& scores, const std::vector<std::uint8_t>& labels,
-                             const std::vector<int>& groups, double ratio_threshold, double* best_f1) {
+double BestRegionThreshold(const std::vector<double>& scores, const std::vector<std::uint8_t>& labels,
+                           const std::vector<int>& groups, double ratio_threshold, double beta,
+                           double* best_score) {
   GLASSBOT_CHECK(scores.size() == labels.size() && scores.size() == groups.size());
   std::map<int, std::vector<size_t>> regions;
   for (size_t n = 0; n < groups.size(); ++n) regions[groups[n]].push_back(n);
@@ -86,13 +87,14 @@ double BestRegionF1Threshold(const std::vector<double>& scores, const std::vecto
       fn += !predicted && truth[r];
       ++r;
     }
-    const double f1 = tp > 0 ? 2.0 * tp / (2.0 * tp + fp + fn) : 0.0;
+    const double b2 = beta * beta;
+    const double f1 = tp > 0 ? (1 + b2) * tp / ((1 + b2) * tp + b2 * fn + fp) : 0.0;
     if (f1 > best) {
       best = f1;
       best_threshold = threshold;
     }
   }
-  if (best_f1 != nullptr) *best_f1 = std::max(best, 0.0);
+  if (best_score != nullptr) *best_score = std::max(best, 0.0);
   return best_threshold;
 }
 

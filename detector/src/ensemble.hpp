@@ -19,10 +19,12 @@ Ensemble FitEnsemble(const std::vector<RewardVector>& samples, const std::vector
                      const std::array<bool, kFeatureCount>& use_cue = {true, true, true, true, true, true},
                      double l2 = 1e-3);
 
-// The score threshold that maximises region-level F1: node n votes in region groups[n]; a region
-// is predicted when more than ratio_threshold of its nodes score above the threshold, and truly
-// holds glass when more than ratio_threshold of its labels are 1. Writes the F1 reached.
-double BestRegionF1Threshold(const std::vector<double>& scores, const std::vector<std::uint8_t>& labels,
-                             const std::vector<int>& groups, double ratio_threshold, double* best_f1);
+// The score threshold that maximises region-level F_beta: node n votes in region groups[n]; a
+// region is predicted when more than ratio_threshold of its nodes score above the threshold, and
+// truly holds glass when more than ratio_threshold of its labels are 1. beta < 1 weighs
+// precision above recall. Writes the F_beta reached.
+double BestRegionThreshold(const std::vector<double>& scores, const std::vector<std::uint8_t>& labels,
+                           const std::vector<int>& groups, double ratio_threshold, double beta,
+                           double* best_score);
 
 }  // namespace glassbot::detector::internal

@@ -187,6 +187,7 @@ EvalResult Evaluate(const std::string& dataset_dir, const RewardModel& model,
     GroupResult one;
     Accumulate(predicted, truth, mask, one);
     Add(result, one);
+    result.per_image.push_back({items[i].name, one.nodes, one.regions});
     if (!group_of.empty()) {
       const auto it = group_of.find(items[i].name);
       Add(result.groups[it == group_of.end() ? "(no meta)" : it->second], one);

@@ -28,6 +28,7 @@ void TrainOptions::Validate() const {
   if (!(table_prior_strength >= 0.0)) fail("table_prior_strength", table_prior_strength, ">= 0");
   if (!(table_smoothing_bins >= 0.0)) fail("table_smoothing_bins", table_smoothing_bins, ">= 0");
   if (max_validation_images < 1) fail("max_validation_images", max_validation_images, ">= 1");
+  if (!(threshold_beta > 0.0 && threshold_beta <= 10.0)) fail("threshold_beta", threshold_beta, "(0, 10]");
 }
 
 namespace {
@@ -234,8 +235,8 @@ RewardModel Train(const std::vector<std::string>& dataset_dirs, const TrainOptio
   std::vector<int> groups;
   for (const ValidationNode& node : nodes) groups.push_back(node.group);
   model.ensemble.threshold = std::clamp(
-      internal::BestRegionF1Threshold(scores, labels, groups, options.detector.detection_ratio_threshold,
-                                      &out.validation_region_f1),
+      internal::BestRegionThreshold(scores, labels, groups, options.detector.detection_ratio_threshold,
+                                    options.threshold_beta, &out.validation_region_fbeta),
       0.0, 1.0);
   long tp = 0, fp = 0, fn = 0;
   for (size_t n = 0; n < scores.size(); ++n) {

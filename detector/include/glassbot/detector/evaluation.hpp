@@ -50,7 +50,14 @@ struct PrPoint {
   double threshold = 0.0, precision = 0.0, recall = 0.0;
 };
 
+// One image's figures, to find where the detector fails.
+struct ImageResult {
+  std::string name;  // the item's file stem
+  Scores nodes, regions;
+};
+
 struct EvalResult : GroupResult {
+  std::vector<ImageResult> per_image;  // in data-set order
   double mean_total_ms = 0.0;  // Detect time per image
   double median_total_ms = 0.0;
   std::string group_key;                      // the meta.jsonl field of `groups`

@@ -24,6 +24,10 @@ struct TrainOptions {
   double table_smoothing_bins = 0.0;   // Gaussian smoothing of the eq. (1) histograms, in bins, >= 0
   bool search_hand_set = true;       // pick the hand-set parameters by AUC on validation data
   int max_validation_images = 80;    // cap on images used for the search and the fit, >= 1
+  // The ensemble threshold maximises region-level F_beta on validation data, (0, 10]. The robot
+  // acts on regions, and a false bottom-row region turns it away from a free path, so precision
+  // can be made to weigh more with beta < 1 (0.5 did not raise test precision on renders).
+  double threshold_beta = 1.0;
   std::array<bool, kFeatureCount> use_cue{true, true, true, true, true, true};  // a cue left out
                                      // gets ensemble weight 0 (the leave-one-cue-out study)
   void Validate() const;             // throws Error naming the field
@@ -34,7 +38,7 @@ struct TrainReport {
   long train_connections = 0;        // connections histogrammed for eq. (1)
   long validation_nodes = 0;
   double validation_node_f1 = 0.0;   // of the fitted ensemble at its threshold
-  double validation_region_f1 = 0.0; // region level, which the threshold maximises
+  double validation_region_fbeta = 0.0;  // region-level F_beta, which the threshold maximises
   std::array<double, kFeatureCount> auc{};  // validation AUC of each collective reward
 };
 
