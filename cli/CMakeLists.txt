@@ -7,7 +7,8 @@ add_executable(glassbot
   src/cmd_train.cpp
   src/cmd_eval.cpp
   src/cmd_run.cpp
-  src/cmd_render.cpp)
+  src/cmd_render.cpp
+  src/cmd_sweep.cpp)
 target_compile_options(glassbot PRIVATE ${GLASSBOT_WARNINGS})
 target_compile_definitions(glassbot PRIVATE GLASSBOT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(glassbot PRIVATE

@@ -9,8 +9,8 @@ glassbot_add_library(scenes
     src/image_ops.cpp
     src/texture.cpp
     src/synth2d.cpp
-  PUBLIC_DEPS Eigen3::Eigen glassbot::base ${OpenCV_LIBS}
-  PRIVATE_DEPS yaml-cpp assimp::assimp nlohmann_json::nlohmann_json)
+  PUBLIC_DEPS Eigen3::Eigen glassbot::base ${OpenCV_LIBS} yaml-cpp
+  PRIVATE_DEPS assimp::assimp nlohmann_json::nlohmann_json)
 
 # Regenerates the lathed meshes in scenes/meshes/ (see scenes/README.md).
 add_executable(glassbot_make_meshes tools/make_meshes.cpp)

@@ -11,6 +11,7 @@
 #include "glassbot/error.hpp"
 #include "glassbot/scenes/loader.hpp"
 #include "glassbot/sim/episode.hpp"
+#include "glassbot/sim/sweep.hpp"
 #include "glassbot/sim/video.hpp"
 
 namespace glassbot::cli {
@@ -28,13 +29,35 @@ struct RunArgs {
   bool continue_after_collision = false;
   double latency = 0.0;
   std::string model;
+  std::string sweep;   // replay an episode of a sweep: its varied scene, controller and seed
+  int episode = -1;
+  bool controller_given = false, seed_given = false;
 };
 
 void Run(const RunArgs& args) {
-  const scenes::Scene scene = scenes::LoadScene(args.scene);
-  const controller::Kind kind = controller::KindFromString(args.controller);
+  scenes::Scene scene;
+  controller::Kind kind = controller::Kind::kCrba;
+  std::uint64_t seed = args.seed;
   sim::EpisodeOptions options;
-  options.max_time_s = args.max_time;
+  if (!args.sweep.empty()) {
+    if (!args.scene.empty()) throw Error("run: give a scene file or --sweep, not both");
+    if (args.episode < 0) throw Error("run: --sweep needs --episode ID");
+    if (args.controller_given || args.seed_given)
+      throw Error("run: --sweep --episode fixes the controller and the seed; drop --controller "
+                  "and --seed");
+    const sim::Sweep sweep = sim::LoadSweep(args.sweep);
+    sim::SweepEpisode episode = sim::MakeSweepEpisode(sweep, args.episode);
+    scene = std::move(episode.scene);
+    kind = episode.controller;
+    seed = episode.seed;
+    options = sweep.episode;
+  } else {
+    if (args.scene.empty()) throw Error("run: give a scene file (or --sweep FILE --episode ID)");
+    if (args.episode >= 0) throw Error("run: --episode needs --sweep FILE");
+    scene = scenes::LoadScene(args.scene);
+    kind = controller::KindFromString(args.controller);
+  }
+  if (args.max_time > 0) options.max_time_s = args.max_time;
   options.threads = args.threads;
   options.continue_after_collision = args.continue_after_collision;
   options.latency_s = args.latency;
@@ -61,7 +84,7 @@ void Run(const RunArgs& args) {
       if (args.frames) sim::WriteFrameImages((out / "frames").string(), view);
     };
   }
-  const sim::EpisodeResult result = sim::RunEpisode(scene, kind, args.seed, options, on_frame);
+  const sim::EpisodeResult result = sim::RunEpisode(scene, kind, seed, options, on_frame);
   sim::WriteEpisode(out.string(), result);
   if (video) {
     video->Close();
@@ -82,11 +105,17 @@ void Run(const RunArgs& args) {
 void AddRunCommand(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "Run one closed-loop episode in a scene");
-  cmd->add_option("scene", args->scene, "Scene file (YAML)")->required();
-  cmd->add_option("--controller", args->controller, "crba (the detector), oracle (ground truth) or blind")
-      ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Seed of the episode (renderer noise, detector, odometry)")
-      ->capture_default_str();
+  cmd->add_option("scene", args->scene, "Scene file (YAML)");
+  CLI::Option* controller =
+      cmd->add_option("--controller", args->controller,
+                      "crba (the detector), oracle (ground truth) or blind")
+          ->capture_default_str();
+  CLI::Option* seed =
+      cmd->add_option("--seed", args->seed, "Seed of the episode (renderer noise, detector, odometry)")
+          ->capture_default_str();
+  cmd->add_option("--sweep", args->sweep,
+                  "Replay an episode of this sweep file (its scene, controller and seed)");
+  cmd->add_option("--episode", args->episode, "Episode id in the sweep (see its report)");
   cmd->add_option("--max-time", args->max_time,
                   "Simulated time limit in seconds (0 = the scene's time_limit_s)")
       ->check(CLI::NonNegativeNumber);
@@ -102,7 +131,11 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--latency", args->latency, "Capture-to-actuation delay of commands (s)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--model", args->model, "Reward model file for crba (default: the shipped one)");
-  cmd->callback([args] { Run(*args); });
+  cmd->callback([args, controller, seed] {
+    args->controller_given = controller->count() > 0;
+    args->seed_given = seed->count() > 0;
+    Run(*args);
+  });
 }
 
 }  // namespace glassbot::cli

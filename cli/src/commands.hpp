@@ -14,5 +14,6 @@ void AddSynth2dCommand(CLI::App& app);
 void AddDetectCommand(CLI::App& app);
 void AddTrainCommand(CLI::App& app);
 void AddEvalCommand(CLI::App& app);
+void AddSweepCommand(CLI::App& app);
 
 }  // namespace glassbot::cli

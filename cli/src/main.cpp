@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   glassbot::cli::AddDetectCommand(app);
   glassbot::cli::AddTrainCommand(app);
   glassbot::cli::AddEvalCommand(app);
+  glassbot::cli::AddSweepCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <sstream>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
@@ -51,15 +52,19 @@ struct DrawRange {
 }  // namespace
 
 struct Renderer::Impl {
-  const scenes::Scene& scene;
+  const scenes::Scene* scene = nullptr;
   Options options;
   internal::GlContext context;
   internal::SensorModel sensor;
 
-  GLuint plain_program = 0, textured_program = 0, glass_program = 0;
+  // the lights and sky are compiled into the shaders: a program is rebuilt only when the
+  // generated source of the new scene differs from the loaded one
+  GLuint plain_program = 0, textured_program = 0, glass_program = 0, flat_program = 0;
+  std::string plain_source, textured_source, glass_source;
   GLuint vao = 0, vbo = 0, ibo = 0;
   std::vector<DrawRange> ranges;        // per object
   std::vector<GLuint> material_textures;  // 0 for untextured materials
+  std::map<std::string, GLuint> texture_cache;  // texture parameters -> tile texture
   std::vector<std::uint8_t> label_of_instance;  // instance value -> Label
   std::vector<int> opaque_objects, glass_objects;
 
@@ -75,9 +80,13 @@ struct Renderer::Impl {
   std::vector<double> distance;                // per-frame sort keys, per object
   std::vector<Eigen::Isometry3d> poses;  // per-frame X_WO
 
-  Impl(const scenes::Scene& s, const Options& o) : scene(s), options(o), sensor(o) {}
+  explicit Impl(const Options& o) : options(o), sensor(o) {}
   ~Impl();
-  void Upload();
+  // Checks the scene, then loads it: programs and textures where they changed, all meshes.
+  void Load(const scenes::Scene& s);
+  void BuildPrograms(const scenes::Scene& s);
+  void UploadMeshes(const scenes::Scene& s);
+  void UploadTextures(const scenes::Scene& s);
   void Resize(int w, int h);
   void SetCameraUniforms(GLuint program, const Eigen::Matrix4d& P_CW,
                          const Eigen::Isometry3d& X_CW, const Eigen::Vector3d& eye_W);
@@ -86,7 +95,7 @@ struct Renderer::Impl {
   // structure when front to back
   void SortByDistance(const std::vector<int>& objects, std::vector<int>& order,
                       const Eigen::Vector3d& eye_W, bool front_to_back);
-  void Draw(int object);
+  void Draw(int object, GLuint program);
 };
 
 Renderer::Impl::~Impl() {
@@ -97,31 +106,22 @@ Renderer::Impl::~Impl() {
   const GLuint textures[] = {color_tex, background_tex, instance_tex, depth_tex, depth_opaque_tex};
   glDeleteTextures(5, textures);
   glDeleteRenderbuffers(1, &depth_rb);
-  glDeleteTextures(static_cast<GLsizei>(material_textures.size()), material_textures.data());
+  for (const auto& [key, tex] : texture_cache) glDeleteTextures(1, &tex);
   glDeleteBuffers(1, &vbo);
   glDeleteBuffers(1, &ibo);
   glDeleteVertexArrays(1, &vao);
-  for (GLuint program : {plain_program, textured_program, glass_program}) glDeleteProgram(program);
+  for (GLuint program : {plain_program, textured_program, glass_program, flat_program})
+    glDeleteProgram(program);
 }
 
-void Renderer::Impl::Upload() {
-  const std::string vertex = VertexShader();
-  plain_program = BuildProgram(
-      "opaque", vertex.c_str(),
-      OpaqueFragmentShader(scene, false, kPointLightRange_m, kMaxLights).c_str());
-  textured_program = BuildProgram(
-      "textured", vertex.c_str(),
-      OpaqueFragmentShader(scene, true, kPointLightRange_m, kMaxLights).c_str());
-  glass_program = BuildProgram("glass", vertex.c_str(),
-                               GlassFragmentShader(scene, kPointLightRange_m, kMaxLights).c_str());
+namespace {
 
-  // meshes: one interleaved buffer (position, normal, uv), shared meshes uploaded once
-  std::vector<float> vertices;
-  std::vector<std::uint32_t> indices;
-  std::map<const scenes::Mesh*, DrawRange> uploaded;
-  label_of_instance.assign(scene.objects.size() + 1, kLabelBackground);
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const scenes::Object& object = scene.objects[i];
+// Throws Error (bad input) for what the renderer cannot draw, before any GL state changes.
+void CheckScene(const scenes::Scene& scene) {
+  if (scene.objects.size() >= 65535)
+    throw Error("render: scene has " + std::to_string(scene.objects.size()) +
+                " objects; instance ids allow at most 65534");
+  for (const scenes::Object& object : scene.objects) {
     if (object.material < 0 || object.material >= static_cast<int>(scene.materials.size()))
       throw Error("render: object '" + object.name + "' has material index " +
                   std::to_string(object.material) + " but the scene has " +
@@ -137,6 +137,63 @@ void Renderer::Impl::Upload() {
         throw Error("render: mesh of object '" + object.name + "' has index " +
                     std::to_string(index) + " past its " + std::to_string(mesh.positions.size()) +
                     " positions");
+  }
+}
+
+// Every parameter the tile of a texture depends on, as a cache key.
+std::string TextureKey(const scenes::Texture& t, int size_px) {
+  std::ostringstream key;
+  key.precision(9);
+  key << static_cast<int>(t.kind) << ' ' << t.color_a.transpose() << ' ' << t.color_b.transpose()
+      << ' ' << t.scale_m << ' ' << t.seed << ' ' << size_px << ' ' << t.image;
+  return key.str();
+}
+
+}  // namespace
+
+void Renderer::Impl::Load(const scenes::Scene& s) {
+  CheckScene(s);
+  context.MakeCurrent();
+  scene = &s;
+  BuildPrograms(s);
+  UploadMeshes(s);
+  UploadTextures(s);
+  CheckGl("scene upload");
+}
+
+void Renderer::Impl::BuildPrograms(const scenes::Scene& s) {
+  const std::string vertex = VertexShader();
+  const auto rebuild = [&](const char* name, std::string source, std::string& loaded,
+                           GLuint& program) {
+    if (program != 0 && source == loaded) return;
+    const GLuint built = BuildProgram(name, vertex.c_str(), source.c_str());
+    glDeleteProgram(program);
+    program = built;
+    loaded = std::move(source);
+  };
+  rebuild("opaque", OpaqueFragmentShader(s, false, kPointLightRange_m, kMaxLights), plain_source,
+          plain_program);
+  rebuild("textured", OpaqueFragmentShader(s, true, kPointLightRange_m, kMaxLights),
+          textured_source, textured_program);
+  rebuild("glass", GlassFragmentShader(s, kPointLightRange_m, kMaxLights), glass_source,
+          glass_program);
+  if (flat_program == 0)
+    flat_program = BuildProgram("flat", vertex.c_str(), FlatFragmentShader().c_str());
+}
+
+void Renderer::Impl::UploadMeshes(const scenes::Scene& s) {
+  // meshes: one interleaved buffer (position, normal, uv), shared meshes uploaded once
+  std::vector<float> vertices;
+  std::vector<std::uint32_t> indices;
+  std::map<const scenes::Mesh*, DrawRange> uploaded;
+  ranges.clear();
+  closed.clear();
+  opaque_objects.clear();
+  glass_objects.clear();
+  label_of_instance.assign(s.objects.size() + 1, kLabelBackground);
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    const scenes::Object& object = s.objects[i];
+    const scenes::Mesh& mesh = *object.mesh;
     auto [it, inserted] = uploaded.try_emplace(&mesh);
     if (inserted) {
       DrawRange& range = it->second;
@@ -157,16 +214,18 @@ void Renderer::Impl::Upload() {
     ranges.push_back(it->second);
     // mesh files may wind inconsistently and a plane has one side: draw both faces of those
     closed.push_back(object.shape != scenes::Shape::kMesh && object.shape != scenes::Shape::kPlane);
-    const bool glass = scene.IsTransparent(object);
+    const bool glass = s.IsTransparent(object);
     (glass ? glass_objects : opaque_objects).push_back(static_cast<int>(i));
     label_of_instance[i + 1] = glass                                    ? kLabelTransparent
                                : object.role == scenes::Role::kObstacle ? kLabelOpaque
                                                                         : kLabelBackground;
   }
   // classic bind-to-edit calls: libOSMesa exports GL <= 4.3 entry points, not the 4.5 DSA ones
-  glGenVertexArrays(1, &vao);
-  glGenBuffers(1, &vbo);
-  glGenBuffers(1, &ibo);
+  if (vao == 0) {
+    glGenVertexArrays(1, &vao);
+    glGenBuffers(1, &vbo);
+    glGenBuffers(1, &ibo);
+  }
   glBindVertexArray(vao);
   glBindBuffer(GL_ARRAY_BUFFER, vbo);
   glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(float), vertices.data(), GL_STATIC_DRAW);
@@ -180,31 +239,36 @@ void Renderer::Impl::Upload() {
                           reinterpret_cast<const void*>(offset * sizeof(float)));
   }
   glBindVertexArray(0);
+}
 
-  // one mipmapped, repeating texture per textured material (gamma-2 decoded in the shader)
-  material_textures.assign(scene.materials.size(), 0);
-  for (std::size_t m = 0; m < scene.materials.size(); ++m) {
-    if (scene.materials[m].transparent ||
-        scene.materials[m].opaque.texture.kind == scenes::TextureKind::kNone)
+void Renderer::Impl::UploadTextures(const scenes::Scene& s) {
+  // one mipmapped, repeating texture per textured material (gamma-2 decoded in the shader),
+  // kept across scenes: generating a procedural tile costs more than the rest of a load
+  material_textures.assign(s.materials.size(), 0);
+  for (std::size_t m = 0; m < s.materials.size(); ++m) {
+    if (s.materials[m].transparent ||
+        s.materials[m].opaque.texture.kind == scenes::TextureKind::kNone)
       continue;
-    const cv::Mat tile = TextureTile(scene.materials[m], options.texture_size_px);
-    GLuint& tex = material_textures[m];
-    glGenTextures(1, &tex);
-    glBindTexture(GL_TEXTURE_2D, tex);
-    const int levels = 1 + static_cast<int>(std::log2(std::max(tile.cols, tile.rows)));
-    glTexStorage2D(GL_TEXTURE_2D, levels, GL_RGB8, tile.cols, tile.rows);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, static_cast<GLint>(tile.step / tile.elemSize()));
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, tile.cols, tile.rows, GL_BGR, GL_UNSIGNED_BYTE,
-                    tile.data);
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-    glGenerateMipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    GLuint& tex = texture_cache[TextureKey(s.materials[m].opaque.texture, options.texture_size_px)];
+    if (tex == 0) {
+      const cv::Mat tile = TextureTile(s.materials[m], options.texture_size_px);
+      glGenTextures(1, &tex);
+      glBindTexture(GL_TEXTURE_2D, tex);
+      const int levels = 1 + static_cast<int>(std::log2(std::max(tile.cols, tile.rows)));
+      glTexStorage2D(GL_TEXTURE_2D, levels, GL_RGB8, tile.cols, tile.rows);
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      glPixelStorei(GL_UNPACK_ROW_LENGTH, static_cast<GLint>(tile.step / tile.elemSize()));
+      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, tile.cols, tile.rows, GL_BGR, GL_UNSIGNED_BYTE,
+                      tile.data);
+      glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+      glGenerateMipmap(GL_TEXTURE_2D);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    }
+    material_textures[m] = tex;
   }
-  CheckGl("scene upload");
 }
 
 void Renderer::Impl::Resize(int w, int h) {
@@ -263,11 +327,6 @@ void Renderer::Impl::Resize(int w, int h) {
   glBindFramebuffer(GL_FRAMEBUFFER, readback_fbo);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, depth_opaque_tex, 0);
 
-  frame.bgr.create(h, w, CV_8UC3);
-  frame.labels.create(h, w, CV_8UC1);
-  frame.instance.create(h, w, CV_16UC1);
-  frame.depth.create(h, w, CV_32FC1);
-  frame.depth_opaque.create(h, w, CV_32FC1);
   rgba.create(h, w, CV_8UC4);
   CheckGl("framebuffer setup");
 }
@@ -280,16 +339,16 @@ void Renderer::Impl::SetCameraUniforms(GLuint program, const Eigen::Matrix4d& P_
   const Eigen::Vector3f eye = eye_W.cast<float>();
   glProgramUniformMatrix4fv(program, kLocPCW, 1, GL_FALSE, P.data());
   glProgramUniform4fv(program, kLocZRow, 1, z_row.data());
-  glProgramUniform3fv(program, kLocEye, 1, eye.data());
+  if (program != flat_program) glProgramUniform3fv(program, kLocEye, 1, eye.data());  // unlit: none
 }
 
 void Renderer::Impl::SortByDistance(const std::vector<int>& objects, std::vector<int>& order,
                                     const Eigen::Vector3d& eye_W, bool front_to_back) {
   order = objects;
-  distance.resize(scene.objects.size());
+  distance.resize(scene->objects.size());
   for (int object : order) {
     distance[object] = (poses[object] * ranges[object].centre_O - eye_W).norm();
-    if (front_to_back && scene.objects[object].role == scenes::Role::kStructure)
+    if (front_to_back && scene->objects[object].role == scenes::Role::kStructure)
       distance[object] += 1e6;
   }
   std::sort(order.begin(), order.end(), [&](int a, int b) {
@@ -300,15 +359,14 @@ void Renderer::Impl::SortByDistance(const std::vector<int>& objects, std::vector
 }
 
 GLuint Renderer::Impl::ProgramOf(int object) const {
-  const scenes::Object& o = scene.objects[object];
-  if (scene.IsTransparent(o)) return glass_program;
+  const scenes::Object& o = scene->objects[object];
+  if (scene->IsTransparent(o)) return glass_program;
   return material_textures[o.material] != 0 ? textured_program : plain_program;
 }
 
-void Renderer::Impl::Draw(int object) {
+void Renderer::Impl::Draw(int object, GLuint program) {
   const Eigen::Matrix4f X_WO = poses[object].matrix().cast<float>();
   const DrawRange& range = ranges[object];
-  const GLuint program = ProgramOf(object);
   glProgramUniformMatrix4fv(program, kLocXWO, 1, GL_FALSE, X_WO.data());
   glProgramUniform1ui(program, kLocInstance, static_cast<GLuint>(object + 1));
   glDrawElementsBaseVertex(GL_TRIANGLES, range.index_count, GL_UNSIGNED_INT,
@@ -318,22 +376,23 @@ void Renderer::Impl::Draw(int object) {
 
 Renderer::Renderer(const scenes::Scene& scene, Options options) {
   options.Validate();
-  if (scene.objects.size() >= 65535)
-    throw Error("render: scene has " + std::to_string(scene.objects.size()) +
-                " objects; instance ids allow at most 65534");
-  impl_ = std::make_unique<Impl>(scene, options);
-  impl_->Upload();
+  impl_ = std::make_unique<Impl>(options);
+  impl_->Load(scene);
 }
+
+void Renderer::SetScene(const scenes::Scene& scene) { impl_->Load(scene); }
 
 Renderer::~Renderer() = default;
 
 std::string Renderer::GlVersion() const { return impl_->context.version(); }
 
 const Frame& Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d& X_WC,
-                              std::span<const Eigen::Isometry3d> X_WO, std::uint64_t seed) {
+                              std::span<const Eigen::Isometry3d> X_WO, std::uint64_t seed,
+                              Outputs outputs) {
   Impl& r = *impl_;
-  const scenes::Scene& scene = r.scene;
+  const scenes::Scene& scene = *r.scene;
   camera.Validate();
+  if (!outputs.Any()) throw Error("render: no output asked for (colour, labels or depth)");
   if (!X_WO.empty() && X_WO.size() != scene.objects.size())
     throw Error("render: X_WO has " + std::to_string(X_WO.size()) + " poses but the scene has " +
                 std::to_string(scene.objects.size()) + " objects");
@@ -341,6 +400,8 @@ const Frame& Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d
   const Clock::time_point t0 = Clock::now();
   r.context.MakeCurrent();
   r.Resize(camera.width, camera.height);
+  // without colour, both passes draw flat: no lighting, textures or refraction
+  const bool shaded = outputs.color;
 
   r.poses.resize(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
@@ -363,13 +424,17 @@ const Frame& Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d
                             std::sqrt(scene.sky.z()), 1.0f);  // gamma-2 encoded
   const GLuint no_instance[4] = {0, 0, 0, 0};
   const GLfloat no_depth[4] = {0, 0, 0, 0};
-  glClearBufferfv(GL_COLOR, 0, sky.data());
+  if (shaded) glClearBufferfv(GL_COLOR, 0, sky.data());
   glClearBufferuiv(GL_COLOR, 1, no_instance);
   glClearBufferfv(GL_COLOR, 2, no_depth);
   glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
-  for (GLuint program : {r.plain_program, r.textured_program}) {
-    r.SetCameraUniforms(program, P_CW, X_CW, eye_W);
-    glProgramUniform1i(program, kLocTexture, 0);
+  if (shaded) {
+    for (GLuint program : {r.plain_program, r.textured_program}) {
+      r.SetCameraUniforms(program, P_CW, X_CW, eye_W);
+      glProgramUniform1i(program, kLocTexture, 0);
+    }
+  } else {
+    r.SetCameraUniforms(r.flat_program, P_CW, X_CW, eye_W);
   }
   glActiveTexture(GL_TEXTURE0);
   // obstacles before structure and near before far, so the depth test rejects hidden pixels
@@ -381,14 +446,14 @@ const Frame& Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d
   int bound_material = -1;
   bool culling = false;
   for (int object : r.opaque_order) {
-    const GLuint program = r.ProgramOf(object);
+    const GLuint program = shaded ? r.ProgramOf(object) : r.flat_program;
     if (program != bound_program) {
       glUseProgram(program);
       bound_program = program;
       bound_material = -1;
     }
     const int m = scene.objects[object].material;
-    if (m != bound_material) {
+    if (shaded && m != bound_material) {
       const scenes::OpaqueMaterial& mat = scene.materials[m].opaque;
       glBindTexture(GL_TEXTURE_2D, r.material_textures[m]);
       glProgramUniform3fv(program, kLocAlbedo, 1, mat.color.data());
@@ -401,80 +466,112 @@ const Frame& Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d
       culling = r.closed[object];
       culling ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
     }
-    r.Draw(object);
+    r.Draw(object, program);
   }
   if (r.options.sync_passes) glFinish();
   const Clock::time_point t1 = Clock::now();
 
   // glass pass, back to front, over a copy of the opaque image that it refracts
   if (!r.glass_objects.empty()) {
-    glCopyImageSubData(r.color_tex, GL_TEXTURE_2D, 0, 0, 0, 0, r.background_tex, GL_TEXTURE_2D, 0,
-                       0, 0, 0, camera.width, camera.height, 1);
-    glCopyImageSubData(r.depth_tex, GL_TEXTURE_2D, 0, 0, 0, 0, r.depth_opaque_tex, GL_TEXTURE_2D,
-                       0, 0, 0, 0, camera.width, camera.height, 1);
+    if (shaded)
+      glCopyImageSubData(r.color_tex, GL_TEXTURE_2D, 0, 0, 0, 0, r.background_tex, GL_TEXTURE_2D,
+                         0, 0, 0, 0, camera.width, camera.height, 1);
+    if (shaded || outputs.depth)
+      glCopyImageSubData(r.depth_tex, GL_TEXTURE_2D, 0, 0, 0, 0, r.depth_opaque_tex,
+                         GL_TEXTURE_2D, 0, 0, 0, 0, camera.width, camera.height, 1);
     r.SortByDistance(r.glass_objects, r.glass_order, eye_W, /*front_to_back=*/false);
     glBindFramebuffer(GL_FRAMEBUFFER, r.glass_fbo);
-    glEnablei(GL_BLEND, 0);
-    glBlendFunci(0, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     // glass writes depth so the instance and first-surface depth hold the nearest glass; back
     // faces are dropped so a closed glass body blends its front surface once
     glEnable(GL_CULL_FACE);
-    glUseProgram(r.glass_program);
-    const GLuint p = r.glass_program;
-    r.SetCameraUniforms(p, P_CW, X_CW, eye_W);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, r.depth_opaque_tex);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, r.background_tex);
-    glProgramUniform1i(p, kLocBackground, 0);
-    glProgramUniform1i(p, kLocDepthOpaque, 1);
-    const Eigen::Matrix3f R_CW = X_CW.linear().cast<float>();
-    glProgramUniformMatrix3fv(p, kLocRCW, 1, GL_FALSE, R_CW.data());
-    glProgramUniform2f(p, kLocInvSize, 1.0f / camera.width, 1.0f / camera.height);
-    glProgramUniform2f(p, kLocBlend, r.options.refraction_alpha, r.options.ripple);
-    const float px_scale = camera.width / 640.0f;  // material pixel sizes are given at 640 px
-    for (int object : r.glass_order) {
-      const scenes::GlassMaterial& g = scene.MaterialOf(scene.objects[object]).glass;
-      const float f0 = ((g.ior - 1.0f) / (g.ior + 1.0f)) * ((g.ior - 1.0f) / (g.ior + 1.0f));
-      glProgramUniform3fv(p, kLocTint, 1, g.tint.data());
-      glProgramUniform4f(p, kLocGlass, g.opacity, f0, g.refraction_px * px_scale,
-                         g.blur_px * px_scale);
-      glProgramUniform2f(p, kLocHighlight, g.specular * r.options.highlight_gain, g.shininess);
-      r.Draw(object);
+    if (shaded) {
+      glEnablei(GL_BLEND, 0);
+      glBlendFunci(0, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      glUseProgram(r.glass_program);
+      const GLuint p = r.glass_program;
+      r.SetCameraUniforms(p, P_CW, X_CW, eye_W);
+      glActiveTexture(GL_TEXTURE1);
+      glBindTexture(GL_TEXTURE_2D, r.depth_opaque_tex);
+      glActiveTexture(GL_TEXTURE0);
+      glBindTexture(GL_TEXTURE_2D, r.background_tex);
+      glProgramUniform1i(p, kLocBackground, 0);
+      glProgramUniform1i(p, kLocDepthOpaque, 1);
+      const Eigen::Matrix3f R_CW = X_CW.linear().cast<float>();
+      glProgramUniformMatrix3fv(p, kLocRCW, 1, GL_FALSE, R_CW.data());
+      glProgramUniform2f(p, kLocInvSize, 1.0f / camera.width, 1.0f / camera.height);
+      glProgramUniform2f(p, kLocBlend, r.options.refraction_alpha, r.options.ripple);
+      const float px_scale = camera.width / 640.0f;  // material pixel sizes are given at 640 px
+      for (int object : r.glass_order) {
+        const scenes::GlassMaterial& g = scene.MaterialOf(scene.objects[object]).glass;
+        const float f0 = ((g.ior - 1.0f) / (g.ior + 1.0f)) * ((g.ior - 1.0f) / (g.ior + 1.0f));
+        glProgramUniform3fv(p, kLocTint, 1, g.tint.data());
+        glProgramUniform4f(p, kLocGlass, g.opacity, f0, g.refraction_px * px_scale,
+                           g.blur_px * px_scale);
+        glProgramUniform2f(p, kLocHighlight, g.specular * r.options.highlight_gain, g.shininess);
+        r.Draw(object, p);
+      }
+      glDisablei(GL_BLEND, 0);
+    } else {
+      glUseProgram(r.flat_program);
+      for (int object : r.glass_order) r.Draw(object, r.flat_program);
     }
-    glDisablei(GL_BLEND, 0);
     glDisable(GL_CULL_FACE);
     if (r.options.sync_passes) glFinish();
   }
   const Clock::time_point t2 = Clock::now();
 
-  // readback: straight into the frame's buffers (image row 0 is window row 0)
+  // readback of what was asked for, straight into the frame's buffers (image row 0 is window
+  // row 0); the rest is released so a stale buffer cannot pass for this frame's
   glBindFramebuffer(GL_READ_FRAMEBUFFER, r.opaque_fbo);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, camera.width, camera.height, GL_RGBA, GL_UNSIGNED_BYTE, r.rgba.data);
-  glReadBuffer(GL_COLOR_ATTACHMENT1);
-  glReadPixels(0, 0, camera.width, camera.height, GL_RED_INTEGER, GL_UNSIGNED_SHORT,
-               r.frame.instance.data);
-  glReadBuffer(GL_COLOR_ATTACHMENT2);
-  glReadPixels(0, 0, camera.width, camera.height, GL_RED, GL_FLOAT, r.frame.depth.data);
-  if (r.glass_objects.empty()) {
-    r.frame.depth.copyTo(r.frame.depth_opaque);
-  } else {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, r.readback_fbo);
+  const int w = camera.width, h = camera.height;
+  Frame& f = r.frame;
+  if (outputs.color) {
     glReadBuffer(GL_COLOR_ATTACHMENT0);
-    glReadPixels(0, 0, camera.width, camera.height, GL_RED, GL_FLOAT, r.frame.depth_opaque.data);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, r.rgba.data);
+  }
+  if (outputs.labels) {
+    f.instance.create(h, w, CV_16UC1);
+    glReadBuffer(GL_COLOR_ATTACHMENT1);
+    glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_SHORT, f.instance.data);
+  } else {
+    f.instance.release();
+  }
+  if (outputs.depth) {
+    f.depth.create(h, w, CV_32FC1);
+    f.depth_opaque.create(h, w, CV_32FC1);
+    glReadBuffer(GL_COLOR_ATTACHMENT2);
+    glReadPixels(0, 0, w, h, GL_RED, GL_FLOAT, f.depth.data);
+    if (r.glass_objects.empty()) {
+      f.depth.copyTo(f.depth_opaque);
+    } else {
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, r.readback_fbo);
+      glReadBuffer(GL_COLOR_ATTACHMENT0);
+      glReadPixels(0, 0, w, h, GL_RED, GL_FLOAT, f.depth_opaque.data);
+    }
+  } else {
+    f.depth.release();
+    f.depth_opaque.release();
   }
   CheckGl("render");
-  cv::cvtColor(r.rgba, r.frame.bgr, cv::COLOR_RGBA2BGR);
-  const std::uint16_t* instance = r.frame.instance.ptr<std::uint16_t>();
-  std::uint8_t* labels = r.frame.labels.ptr<std::uint8_t>();
-  for (std::size_t i = 0, n = r.frame.labels.total(); i < n; ++i)
-    labels[i] = r.label_of_instance[instance[i]];
-  r.sensor.Apply(r.frame.bgr, seed);
+  if (outputs.color) {
+    cv::cvtColor(r.rgba, f.bgr, cv::COLOR_RGBA2BGR);
+    r.sensor.Apply(f.bgr, seed);
+  } else {
+    f.bgr.release();
+  }
+  if (outputs.labels) {
+    f.labels.create(h, w, CV_8UC1);
+    const std::uint16_t* instance = f.instance.ptr<std::uint16_t>();
+    std::uint8_t* labels = f.labels.ptr<std::uint8_t>();
+    for (std::size_t i = 0, n = f.labels.total(); i < n; ++i)
+      labels[i] = r.label_of_instance[instance[i]];
+  } else {
+    f.labels.release();
+  }
   const Clock::time_point t3 = Clock::now();
-  r.frame.timing = {Ms(t0, t1), Ms(t1, t2), Ms(t2, t3), Ms(t0, t3)};
-  return r.frame;
+  f.timing = {Ms(t0, t1), Ms(t1, t2), Ms(t2, t3), Ms(t0, t3)};
+  return f;
 }
 
 }  // namespace glassbot::render

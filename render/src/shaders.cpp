@@ -171,4 +171,19 @@ void main() {
   return out.str();
 }
 
+std::string FlatFragmentShader() {
+  std::ostringstream out;
+  out << "#version 450 core\n"
+         "in vec3 v_p_W;\nin vec3 v_n_W;\nin vec2 v_uv;\nin float v_z;\n"
+         "layout(location = " << kLocInstance << ") uniform uint u_instance;\n"
+      << R"glsl(layout(location = 1) out uint o_instance;
+layout(location = 2) out float o_depth;
+void main() {
+  o_instance = u_instance;
+  o_depth = v_z;
+}
+)glsl";
+  return out.str();
+}
+
 }  // namespace glassbot::render::internal

@@ -32,5 +32,8 @@ std::string OpaqueFragmentShader(const scenes::Scene& scene, bool textured, doub
 // Glass pass: refraction of the opaque image through the surface normal, blur, tint, Fresnel
 // reflection of a sky/floor environment, sharp highlights; writes colour, instance, depth.
 std::string GlassFragmentShader(const scenes::Scene& scene, double point_range_m, int max_lights);
+// Ground truth only (both passes): writes instance and first-surface depth, no shading, so a
+// frame that needs only labels or depth costs a fraction of a shaded one.
+std::string FlatFragmentShader();
 
 }  // namespace glassbot::render::internal

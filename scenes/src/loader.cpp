@@ -13,11 +13,14 @@
 #include "glassbot/file_io.hpp"
 #include "glassbot/scenes/mesh_io.hpp"
 #include "glassbot/scenes/primitives.hpp"
-#include "yaml_reader.hpp"
+#include "glassbot/scenes/yaml_reader.hpp"
 
 namespace glassbot::scenes {
 namespace internal {
 namespace {
+
+using yaml::Map;
+using yaml::Value;
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
@@ -28,17 +31,6 @@ constexpr double kFloorThickness = 0.1;
 constexpr double kPaneThickness = 0.012;
 constexpr int kCylinderSegments = 32;
 constexpr int kSphereSegments = 24;
-
-// One of `choices` (an enum written as text), with a suggestion for a near miss.
-int Choice(const Value& v, const std::vector<std::string>& choices) {
-  const std::string text = v.String();
-  for (std::size_t i = 0; i < choices.size(); ++i)
-    if (text == choices[i]) return static_cast<int>(i);
-  std::string list;
-  for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
-  const std::string guess = ClosestMatch(text, choices);
-  v.Fail("expected one of " + list + (guess.empty() ? "" : " (did you mean '" + guess + "'?)"));
-}
 
 // Paths in a scene file are relative to the file's folder.
 std::string Resolve(const std::string& base_dir, const std::string& path) {
@@ -64,9 +56,8 @@ class SceneParser {
   SceneParser(const std::string& source, const std::string& base_dir)
       : source_(source), base_dir_(base_dir) {}
 
-  Scene Parse(const YAML::Node& root) {
-    const Value top(&source_, root, "", YAML::Mark());
-    if (!root.IsDefined() || root.IsNull())
+  Scene Parse(const Value& top) {
+    if (!top.node().IsDefined() || top.node().IsNull())
       top.FailWithoutValue("the scene file is empty; expected a mapping with objects, robot, ...");
     const Map map(top, {"description", "materials", "floor", "room", "walls", "objects", "lights",
                         "robot", "goal", "time_limit", "ambient", "sky"});
@@ -109,7 +100,7 @@ class SceneParser {
                 ")");
     material_lines_[material.name] = name.mark().line + 1;
     material_index_[material.name] = static_cast<int>(material_index_.size());
-    if (auto t = m.Get("type")) material.transparent = Choice(*t, {"opaque", "glass"}) == 1;
+    if (auto t = m.Get("type")) material.transparent = t->Choice({"opaque", "glass"}) == 1;
 
     if (material.transparent) {
       for (const char* key : {"color", "texture"})
@@ -144,13 +135,13 @@ class SceneParser {
                                                      "brick",   "stripes", "poster", "image"};
     Texture texture;
     if (v.IsScalar()) {
-      texture.kind = TextureKindFromString(kKinds[Choice(v, kKinds)]);
+      texture.kind = TextureKindFromString(kKinds[v.Choice(kKinds)]);
       if (texture.kind == TextureKind::kImage)
         v.Fail("an image texture needs its file: texture: {kind: image, image: FILE}");
       return texture;
     }
     const Map m(v, {"kind", "scale", "color_a", "color_b", "seed", "image"});
-    texture.kind = TextureKindFromString(kKinds[Choice(m.Required("kind"), kKinds)]);
+    texture.kind = TextureKindFromString(kKinds[m.Required("kind").Choice(kKinds)]);
     texture.scale_m = m.Positive("scale", texture.scale_m);
     texture.color_a = m.Color("color_a", texture.color_a);
     texture.color_b = m.Color("color_b", texture.color_b);
@@ -172,7 +163,7 @@ class SceneParser {
     if (const auto it = material_index_.find(name); it != material_index_.end()) return it->second;
     std::vector<std::string> names;
     for (const auto& [n, i] : material_index_) names.push_back(n);
-    const std::string guess = ClosestMatch(name, names);
+    const std::string guess = yaml::ClosestMatch(name, names);
     if (names.empty()) v.Fail("unknown material: the scene defines no materials");
     std::string list;
     for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
@@ -199,7 +190,7 @@ class SceneParser {
     static const std::vector<std::string> kShapes = {"mesh",  "box",   "cylinder",
                                                       "sphere", "plane", "pane"};
     if (auto s = m.Get("shape"))
-      object.shape = ShapeFromString(kShapes[Choice(*s, kShapes)]);
+      object.shape = ShapeFromString(kShapes[s->Choice(kShapes)]);
     else if (m.Has("mesh"))
       object.shape = Shape::kMesh;
     else
@@ -282,13 +273,13 @@ class SceneParser {
     object.material = MaterialRef(m.Required("material"));
     static const std::vector<std::string> kPhysicsNames = {"static", "dynamic", "hazard", "none"};
     if (auto p = m.Get("physics"))
-      object.physics = PhysicsFromString(kPhysicsNames[Choice(*p, kPhysicsNames)]);
+      object.physics = PhysicsFromString(kPhysicsNames[p->Choice(kPhysicsNames)]);
     if (object.physics == Physics::kDynamic)
       object.mass_kg = m.Required("mass").Positive();
     else
       m.Forbid("mass", "only 'physics: dynamic' bodies have a mass");
     if (auto r = m.Get("role"))
-      object.role = Choice(*r, {"obstacle", "structure"}) == 0 ? Role::kObstacle : Role::kStructure;
+      object.role = r->Choice({"obstacle", "structure"}) == 0 ? Role::kObstacle : Role::kStructure;
     return object;
   }
 
@@ -390,7 +381,7 @@ class SceneParser {
     const Map m(v, {"type", "direction", "position", "color", "intensity"});
     Light light;
     if (auto t = m.Get("type"))
-      light.type = Choice(*t, {"directional", "point"}) == 0 ? Light::Type::kDirectional
+      light.type = t->Choice({"directional", "point"}) == 0 ? Light::Type::kDirectional
                                                              : Light::Type::kPoint;
     if (light.type == Light::Type::kDirectional) {
       m.Forbid("position", "a directional light has a direction; use 'type: point' for a position");
@@ -487,16 +478,8 @@ class SceneParser {
 
 Scene ParseScene(const std::string& yaml_text, const std::string& source_name,
                  const std::string& base_dir) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    std::string message = source_name;
-    if (!e.mark.is_null())
-      message += ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1);
-    throw Error(message + ": malformed YAML: " + e.msg);
-  }
-  Scene scene = internal::SceneParser(source_name, base_dir).Parse(root);
+  Scene scene =
+      internal::SceneParser(source_name, base_dir).Parse(yaml::ParseYaml(yaml_text, &source_name));
   scene.name = std::filesystem::path(source_name).stem().string();
   scene.source_path = source_name;
   return scene;

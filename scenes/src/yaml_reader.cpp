@@ -1,5 +1,5 @@
 // Validating access to yaml-cpp nodes, with messages a user can act on.
-#include "yaml_reader.hpp"
+#include "glassbot/scenes/yaml_reader.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -10,7 +10,7 @@
 
 #include "glassbot/error.hpp"
 
-namespace glassbot::scenes::internal {
+namespace glassbot::scenes::yaml {
 namespace {
 
 // YAML 1.2 spellings of infinity and not-a-number, which strtod does not know
@@ -54,6 +54,17 @@ std::string ClosestMatch(const std::string& word, const std::vector<std::string>
   // a typo changes a few letters; beyond that the suggestion would only confuse
   const int limit = std::max(2, static_cast<int>(word.size()) / 3);
   return best_distance <= limit ? best : "";
+}
+
+Value ParseYaml(const std::string& text, const std::string* source) {
+  try {
+    return Value(source, YAML::Load(text), "", YAML::Mark());
+  } catch (const YAML::Exception& e) {
+    std::string message = *source;
+    if (!e.mark.is_null())
+      message += ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1);
+    throw Error(message + ": malformed YAML: " + e.msg);
+  }
 }
 
 Value::Value(const std::string* source, YAML::Node node, std::string path, YAML::Mark fallback)
@@ -182,6 +193,15 @@ Eigen::Vector3f Value::Color() const {
   return c;
 }
 
+int Value::Choice(const std::vector<std::string>& choices) const {
+  const std::string text = String();
+  for (std::size_t i = 0; i < choices.size(); ++i)
+    if (text == choices[i]) return static_cast<int>(i);
+  const std::string guess = ClosestMatch(text, choices);
+  Fail("expected one of " + Join(choices) +
+       (guess.empty() ? "" : " (did you mean '" + guess + "'?)"));
+}
+
 Map::Map(const Value& value, std::initializer_list<const char*> allowed) : value_(value) {
   if (!value.IsMap()) value.Fail("expected a mapping (key: value)");
   const std::vector<std::string> keys(allowed.begin(), allowed.end());
@@ -245,4 +265,4 @@ Eigen::Vector3f Map::Color(const std::string& key, const Eigen::Vector3f& fallba
   return v ? v->Color() : fallback;
 }
 
-}  // namespace glassbot::scenes::internal
+}  // namespace glassbot::scenes::yaml

@@ -9,6 +9,7 @@
 #include <deque>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -23,6 +24,7 @@
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
 #include "glassbot/render/camera.hpp"
+#include "summary_json.hpp"
 
 namespace glassbot::sim {
 namespace {
@@ -48,12 +50,40 @@ void Require(bool ok, const char* field, const std::string& bound, double value)
   throw Error(out.str());
 }
 
+// What a runner keeps from one episode to the next.
+struct Shared {
+  std::unique_ptr<render::Renderer> renderer;
+  render::Options render_options;  // of `renderer`
+  std::map<std::string, detector::RewardModel> models;  // loaded reward models by path
+  cv::Mat mask;                    // oracle: the transparent pixels of the frame
+
+  // The renderer switched to `scene`; a new one only for other render options.
+  render::Renderer& RendererFor(const scenes::Scene& scene, const render::Options& options) {
+    if (renderer && render_options == options) {
+      renderer->SetScene(scene);
+    } else {
+      renderer.reset();
+      renderer = std::make_unique<render::Renderer>(scene, options);
+      render_options = options;
+    }
+    return *renderer;
+  }
+
+  const detector::RewardModel& Model(const std::string& path) {
+    auto it = models.find(path);
+    if (it == models.end()) it = models.emplace(path, detector::RewardModel::Load(path)).first;
+    return it->second;
+  }
+};
+
 // The camera and the perception that turns its frames into detections, per controller kind.
+// Renders only the buffers its kind needs: colour for crba, labels for oracle, nothing for
+// blind; colour and labels for everything when a frame callback wants to see the frames.
 class Perception {
  public:
   Perception(const scenes::Scene& scene, controller::Kind kind, const EpisodeOptions& options,
-             bool render_always)
-      : kind_(kind) {
+             bool render_always, Shared& shared)
+      : kind_(kind), shared_(shared) {
     const scenes::CameraSpec& spec = scene.robot.camera;
     camera_ = render::CameraModel::FromFov(options.width > 0 ? options.width : spec.width,
                                            options.height > 0 ? options.height : spec.height,
@@ -61,12 +91,14 @@ class Perception {
     detector_options_ = options.detector;
     detector_options_.threads = options.threads;
     detector_options_.Validate();
-    if (kind != controller::Kind::kBlind || render_always)
-      renderer_ = std::make_unique<render::Renderer>(scene, options.render);
+    outputs_.color = kind == controller::Kind::kCrba || render_always;
+    outputs_.labels = kind == controller::Kind::kOracle || render_always;
+    outputs_.depth = false;
+    if (outputs_.Any()) renderer_ = &shared.RendererFor(scene, options.render);
     if (kind == controller::Kind::kCrba) {
       const std::string path =
           options.model_path.empty() ? detector::DefaultModelPath() : options.model_path;
-      detector_.emplace(detector::RewardModel::Load(path), detector_options_);
+      detector_.emplace(shared.Model(path), detector_options_);
     }
   }
 
@@ -77,19 +109,22 @@ class Perception {
     if (!renderer_) return nullptr;
     auto start = Clock::now();
     const Eigen::Isometry3d X_WC = X_WR * spec.X_RC();
-    const render::Frame& frame = renderer_->Render(camera_, X_WC, state.X_WO, Mix(frame_seed, 0));
+    const render::Frame& frame =
+        renderer_->Render(camera_, X_WC, state.X_WO, Mix(frame_seed, 0), outputs_);
     render_ms += MsSince(start);
-    view.bgr = &frame.bgr;
-    view.labels = &frame.labels;
-    view.instance = &frame.instance;
+    if (outputs_.color) view.bgr = &frame.bgr;
+    if (outputs_.labels) {
+      view.labels = &frame.labels;
+      view.instance = &frame.instance;
+    }
     start = Clock::now();
     const detector::Detection* result = nullptr;
     if (kind_ == controller::Kind::kCrba) {
       detection_ = detector_->Detect(frame.bgr, Mix(frame_seed, 1));
       result = &detection_;
     } else if (kind_ == controller::Kind::kOracle) {
-      const cv::Mat mask = frame.labels == render::kLabelTransparent;
-      detection_ = detector::DetectFromMask(mask, detector_options_);
+      cv::compare(frame.labels, render::kLabelTransparent, shared_.mask, cv::CMP_EQ);
+      detection_ = detector::DetectFromMask(shared_.mask, detector_options_);
       result = &detection_;
     }
     detect_ms += MsSince(start);
@@ -98,9 +133,11 @@ class Perception {
 
  private:
   controller::Kind kind_;
+  Shared& shared_;
   render::CameraModel camera_;
+  render::Outputs outputs_;
   detector::Options detector_options_;
-  std::unique_ptr<render::Renderer> renderer_;
+  render::Renderer* renderer_ = nullptr;
   std::optional<detector::Detector> detector_;
   detector::Detection detection_;
 };
@@ -141,6 +178,21 @@ void EpisodeOptions::Validate() const {
 
 EpisodeResult RunEpisode(const scenes::Scene& scene, controller::Kind kind, std::uint64_t seed,
                          const EpisodeOptions& options, const FrameCallback& on_frame) {
+  return EpisodeRunner().Run(scene, kind, seed, options, on_frame);
+}
+
+struct EpisodeRunner::Impl {
+  Shared shared;
+  double setup_ms = 0.0;
+};
+
+EpisodeRunner::EpisodeRunner() : impl_(std::make_unique<Impl>()) {}
+EpisodeRunner::~EpisodeRunner() = default;
+double EpisodeRunner::last_setup_ms() const { return impl_->setup_ms; }
+
+EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, controller::Kind kind,
+                                 std::uint64_t seed, const EpisodeOptions& options,
+                                 const FrameCallback& on_frame) {
   options.Validate();
   const auto wall_start = Clock::now();
   const scenes::CameraSpec& camera = scene.robot.camera;
@@ -154,7 +206,8 @@ EpisodeResult RunEpisode(const scenes::Scene& scene, controller::Kind kind, std:
 
   World world(scene, options.world, Mix(seed, 100));
   controller::Controller control(options.controller);
-  Perception perception(scene, kind, options, static_cast<bool>(on_frame));
+  Perception perception(scene, kind, options, static_cast<bool>(on_frame), impl_->shared);
+  impl_->setup_ms = MsSince(wall_start);
 
   const double dt = world.dt();
   const long steps_per_frame = std::max(1L, std::lround(1.0 / (rate * dt)));
@@ -162,6 +215,7 @@ EpisodeResult RunEpisode(const scenes::Scene& scene, controller::Kind kind, std:
   const long max_steps = std::max(1L, std::lround(t_max / dt));
 
   EpisodeResult result;
+  result.trajectory.reserve(static_cast<std::size_t>(max_steps / steps_per_frame + 2));
   EpisodeSummary& summary = result.summary;
   summary.scene = scene.name;
   summary.controller = controller::ToString(kind);
@@ -276,7 +330,7 @@ EpisodeResult RunEpisode(const scenes::Scene& scene, controller::Kind kind, std:
   return result;
 }
 
-std::string SummaryToJson(const EpisodeSummary& s) {
+nlohmann::ordered_json internal::SummaryJson(const EpisodeSummary& s) {
   using json = nlohmann::ordered_json;
   json collisions = json::array();
   for (const CollisionEvent& e : s.collisions)
@@ -309,8 +363,10 @@ std::string SummaryToJson(const EpisodeSummary& s) {
             {"real_time_factor", s.real_time_factor},
             {"anomalies", {{"left_world", s.anomalies.left_world},
                            {"nan_state", s.anomalies.nan_state}}}};
-  return j.dump(2) + "\n";
+  return j;
 }
+
+std::string SummaryToJson(const EpisodeSummary& s) { return internal::SummaryJson(s).dump(2) + "\n"; }
 
 std::string TrajectoryToCsv(const std::vector<TrajectoryRow>& trajectory) {
   std::string out = "t,x,y,yaw,v,omega,state,highlighted\n";

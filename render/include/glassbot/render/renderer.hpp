@@ -57,6 +57,21 @@ struct Options {
   static Options Webcam();
   // Throws Error naming the field and its bound.
   void Validate() const;
+  bool operator==(const Options&) const = default;
+};
+
+// Which buffers a Render call produces. What is not asked for is not read back (and colour not
+// even shaded: a labels-only frame draws with flat shaders) and stays empty in the Frame, so a
+// caller that needs only the ground truth, or only the image, pays for that alone.
+struct Outputs {
+  bool color = true;   // Frame::bgr (with the sensor model)
+  bool labels = true;  // Frame::labels and Frame::instance
+  bool depth = true;   // Frame::depth and Frame::depth_opaque
+
+  static Outputs All() { return {}; }
+  static Outputs ColorOnly() { return {true, false, false}; }
+  static Outputs LabelsOnly() { return {false, true, false}; }
+  bool Any() const { return color || labels || depth; }
 };
 
 // Point lights fall off as intensity / (1 + (d / kPointLightRange_m)^2).
@@ -75,13 +90,22 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
+  // Switches to another scene in the same GL context (the new scene must outlive the renderer):
+  // re-uploads the meshes, and rebuilds shader programs and textures only where they differ from
+  // what is loaded (the lights and sky are compiled into the shaders; textures are cached by
+  // their parameters). Much cheaper than a new Renderer when a sweep varies poses, sizes or
+  // glass parameters of one base scene. Throws as the constructor does.
+  void SetScene(const scenes::Scene& scene);
+
   // Renders the scene from camera pose X_WC (OpenCV camera frame). `X_WO` optionally overrides the pose of
   // every scene object (one per Scene::objects, e.g. dynamic bodies moved by physics); empty = as loaded.
-  // `seed` drives the sensor noise only. The returned frame's buffers are reused: valid until
-  // the next Render call (clone to keep). Throws Error on a bad camera or X_WO size, Error(kInternal)
-  // on a GL error.
+  // `seed` drives the sensor noise only. `outputs` selects the buffers filled; the others are
+  // empty. The returned frame's buffers are reused: valid until the next Render call (clone to
+  // keep). Throws Error on a bad camera, X_WO size or no output asked for, Error(kInternal) on a
+  // GL error.
   const Frame& Render(const CameraModel& camera, const Eigen::Isometry3d& X_WC,
-                      std::span<const Eigen::Isometry3d> X_WO = {}, std::uint64_t seed = 0);
+                      std::span<const Eigen::Isometry3d> X_WO = {}, std::uint64_t seed = 0,
+                      Outputs outputs = Outputs::All());
 
   // The GL version string of the context (e.g. "4.5 (Core Profile) Mesa 22.3.6").
   std::string GlVersion() const;

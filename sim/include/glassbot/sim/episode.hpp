@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -105,8 +106,33 @@ using FrameCallback = std::function<void(const FrameView&)>;
 // summary field except the timings are the same on every call. With `on_frame`, every frame is
 // rendered (also for blind) and handed to it; it does not change the result.
 // Throws Error for invalid options or a scene the world cannot build.
+// Makes a fresh EpisodeRunner: for many episodes in a row, keep one runner instead.
 EpisodeResult RunEpisode(const scenes::Scene& scene, controller::Kind kind, std::uint64_t seed,
                          const EpisodeOptions& options = {}, const FrameCallback& on_frame = {});
+
+// Runs episodes one after another on what they can share: the renderer's GL context, shaders,
+// textures and framebuffers (switched to each episode's scene with Renderer::SetScene) and the
+// loaded reward models. Each Run gives exactly what RunEpisode gives for the same arguments.
+// A runner is used from one thread at a time; one per worker thread.
+class EpisodeRunner {
+ public:
+  EpisodeRunner();
+  ~EpisodeRunner();
+  EpisodeRunner(const EpisodeRunner&) = delete;
+  EpisodeRunner& operator=(const EpisodeRunner&) = delete;
+
+  // As RunEpisode. The scene must stay alive until the next Run (the renderer refers to it).
+  EpisodeResult Run(const scenes::Scene& scene, controller::Kind kind, std::uint64_t seed,
+                    const EpisodeOptions& options = {}, const FrameCallback& on_frame = {});
+
+  // Wall-clock milliseconds the last Run spent before its first frame (world, renderer and
+  // detector set-up): what reuse saves shows here.
+  double last_setup_ms() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // summary.json as issue 4 lists it (plus message, anomalies, highlighted_frames, wall_s).
 std::string SummaryToJson(const EpisodeSummary& summary);

@@ -1,5 +1,6 @@
 // Typed, validating access to a yaml-cpp tree: every failure is one Error naming the file,
-// the 1-based line and column, the key path (e.g. `objects[2].pose.yaw`) and the value.
+// the 1-based line and column, the key path (e.g. `objects[2].pose.yaw`) and the value. Shared
+// by the scene loader and every other YAML file format (sweep files).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -11,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace glassbot::scenes::internal {
+namespace glassbot::scenes::yaml {
 
 // Edit distance, for "did you mean" suggestions.
 int EditDistance(const std::string& a, const std::string& b);
@@ -50,6 +51,9 @@ class Value {
   std::vector<Value> Items() const;               // a sequence (empty allowed)
   Eigen::VectorXd Numbers(int count) const;       // a sequence of `count` finite numbers
   Eigen::Vector3f Color() const;                  // [r, g, b], each in [0, 1]
+  // The index of the value (a text) in `choices`; fails listing them, with a suggestion for a
+  // near miss.
+  int Choice(const std::vector<std::string>& choices) const;
 
   // A short rendering of the value for messages.
   std::string Describe() const;
@@ -60,6 +64,11 @@ class Value {
   std::string path_;
   YAML::Mark fallback_;
 };
+
+// Parses YAML text into the root value (path ""); malformed YAML fails as
+// "SOURCE:LINE:COL: what is wrong". `source` names the text in messages and must outlive the
+// returned values.
+Value ParseYaml(const std::string& text, const std::string* source);
 
 // A mapping whose keys are checked against the allowed set on construction: an unknown key
 // (a typo) fails at that key's line with the closest allowed key suggested; a repeated key
@@ -86,4 +95,4 @@ class Map {
   Value value_;
 };
 
-}  // namespace glassbot::scenes::internal
+}  // namespace glassbot::scenes::yaml

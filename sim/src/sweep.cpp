@@ -1,0 +1,477 @@
+// Sweep files: parsing and validation (with the scene loader's YAML helpers), grid and Latin
+// hypercube sampling, and applying one sample's parameters to the base scene.
+#include "glassbot/sim/sweep.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <numeric>
+#include <random>
+#include <set>
+
+#include "footprint.hpp"
+#include "glassbot/enum_names.hpp"
+#include "glassbot/error.hpp"
+#include "glassbot/file_io.hpp"
+#include "glassbot/scenes/loader.hpp"
+#include "glassbot/scenes/primitives.hpp"
+#include "glassbot/scenes/yaml_reader.hpp"
+
+namespace glassbot::sim {
+namespace {
+
+using scenes::yaml::Map;
+using scenes::yaml::Value;
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+constexpr EnumNames<SweepSampling, 2> kSamplings{{
+    {SweepSampling::kGrid, "grid"},
+    {SweepSampling::kLatinHypercube, "latin_hypercube"},
+}};
+
+const std::vector<std::string> kObjectFields = {"x", "y", "yaw_deg", "size_x", "size_y", "size_z"};
+const std::vector<std::string> kMaterialFields = {"opacity", "ior",      "refraction",
+                                                  "blur",    "specular", "shininess"};
+const std::vector<std::string> kRobotFields = {"x", "y", "yaw_deg"};
+// columns of summary.csv that a parameter name must not shadow
+const std::set<std::string> kReservedNames = {
+    "id",     "sample",  "scene",         "controller", "seed",   "outcome", "message",
+    "time_s", "frames",  "glass_in_path", "collisions", "params", "wall_s"};
+
+std::uint64_t Fnv1a(const std::string& text, std::uint64_t hash = 0xcbf29ce484222325ULL) {
+  for (unsigned char c : text) hash = (hash ^ c) * 0x100000001b3ULL;
+  return hash;
+}
+
+std::string Hex(std::uint64_t value) {
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(value));
+  return buffer;
+}
+
+// The valid interval of a glass field (scene-file units), for messages and checks.
+struct Bounds {
+  double lo, hi;
+  bool open_lo;  // lo itself excluded
+};
+Bounds FieldBounds(const std::string& field) {
+  if (field == "opacity" || field == "specular") return {0.0, 1.0, false};
+  if (field == "ior") return {1.0, 5.0, false};
+  if (field == "refraction" || field == "blur") return {0.0, 200.0, false};
+  if (field == "shininess") return {0.0, 1e5, true};
+  if (field.rfind("size_", 0) == 0) return {0.0, 100.0, true};
+  return {-1e6, 1e6, false};  // offsets
+}
+
+// A number for `field`, checked against its bounds.
+double FieldNumber(const Value& v, const std::string& field) {
+  const Bounds b = FieldBounds(field);
+  return b.open_lo ? v.OpenRange(b.lo, b.hi + 1e-12) : v.InRange(b.lo, b.hi);
+}
+
+std::vector<std::string> Names(const Value& v) {
+  std::vector<std::string> names;
+  if (v.IsSequence()) {
+    for (const Value& item : v.Items()) names.push_back(item.String());
+    if (names.empty()) v.Fail("expected a name or a non-empty list of names");
+  } else {
+    names.push_back(v.String());
+  }
+  return names;
+}
+
+GlassVariant ParseVariant(const Value& v) {
+  const Map m(v, {"label", "tint", "opacity", "ior", "refraction", "blur", "specular", "shininess"});
+  GlassVariant g;
+  g.label = m.Required("label").String();
+  if (auto t = m.Get("tint")) g.tint = t->Color();
+  const auto number = [&](const char* key, std::optional<float>& out) {
+    if (auto x = m.Get(key)) out = static_cast<float>(FieldNumber(*x, key));
+  };
+  number("opacity", g.opacity);
+  number("ior", g.ior);
+  number("refraction", g.refraction_px);
+  number("blur", g.blur_px);
+  number("specular", g.specular);
+  number("shininess", g.shininess);
+  return g;
+}
+
+SweepParameter ParseParameter(const Value& v, const Sweep& sweep, SweepSampling sampling) {
+  const Map m(v, {"name", "object", "material", "robot", "field", "range", "steps", "values",
+                  "variants"});
+  SweepParameter p;
+  p.name = m.Required("name").String();
+  if (kReservedNames.count(p.name))
+    m.Required("name").Fail("is a column of every episode; choose another parameter name");
+  const int targets = m.Has("object") + m.Has("material") + m.Has("robot");
+  if (targets != 1)
+    v.FailWithoutValue("parameter '" + p.name +
+                       "' needs exactly one of 'object', 'material' or 'robot'");
+  const scenes::Scene& scene = sweep.base;
+  if (auto o = m.Get("object")) {
+    p.target = SweepTarget::kObject;
+    p.targets = Names(*o);
+    for (const std::string& name : p.targets) {
+      const auto it = std::find_if(scene.objects.begin(), scene.objects.end(),
+                                   [&](const scenes::Object& x) { return x.name == name; });
+      if (it == scene.objects.end()) {
+        std::vector<std::string> known;
+        for (const scenes::Object& x : scene.objects) known.push_back(x.name);
+        const std::string guess = scenes::yaml::ClosestMatch(name, known);
+        o->Fail("no object '" + name + "' in " + sweep.scene_path +
+                (guess.empty() ? "" : " (did you mean '" + guess + "'?)"));
+      }
+    }
+  } else if (auto mat = m.Get("material")) {
+    p.target = SweepTarget::kMaterial;
+    p.targets = Names(*mat);
+    for (const std::string& name : p.targets) {
+      const auto it = std::find_if(scene.materials.begin(), scene.materials.end(),
+                                   [&](const scenes::Material& x) { return x.name == name; });
+      if (it == scene.materials.end()) {
+        std::vector<std::string> known;
+        for (const scenes::Material& x : scene.materials) known.push_back(x.name);
+        const std::string guess = scenes::yaml::ClosestMatch(name, known);
+        mat->Fail("no material '" + name + "' in " + sweep.scene_path +
+                  (guess.empty() ? "" : " (did you mean '" + guess + "'?)"));
+      }
+      if (!it->transparent)
+        mat->Fail("material '" + name + "' is opaque; sweeps vary glass materials only");
+    }
+  } else {
+    p.target = SweepTarget::kRobot;
+    m.Required("robot").Choice({"start"});
+  }
+
+  // the field, then exactly one of range / values / variants
+  const int kinds = m.Has("range") + m.Has("values") + m.Has("variants");
+  if (kinds != 1)
+    v.FailWithoutValue("parameter '" + p.name + "' needs exactly one of 'range', 'values' or "
+                       "'variants'");
+  if (auto variants = m.Get("variants")) {
+    if (p.target != SweepTarget::kMaterial)
+      variants->FailWithoutValue("'variants' apply to a material parameter");
+    m.Forbid("field", "variants set the fields they list");
+    p.field = "variant";
+    std::set<std::string> labels;
+    for (const Value& item : variants->Items()) {
+      p.variants.push_back(ParseVariant(item));
+      if (!labels.insert(p.variants.back().label).second)
+        item.Fail("label '" + p.variants.back().label + "' given twice");
+    }
+    if (p.variants.empty()) variants->Fail("expected at least one variant");
+  } else {
+    const Value field = m.Required("field");
+    const std::vector<std::string>& fields = p.target == SweepTarget::kObject   ? kObjectFields
+                                             : p.target == SweepTarget::kMaterial ? kMaterialFields
+                                                                                  : kRobotFields;
+    p.field = fields[field.Choice(fields)];
+    if (p.field.rfind("size_", 0) == 0)
+      for (const std::string& name : p.targets) {
+        const auto& o = *std::find_if(scene.objects.begin(), scene.objects.end(),
+                                      [&](const scenes::Object& x) { return x.name == name; });
+        if (o.shape != scenes::Shape::kBox && o.shape != scenes::Shape::kPane)
+          field.Fail("sizes can be swept for box and pane objects; '" + name + "' is a " +
+                     scenes::ToString(o.shape));
+      }
+    if (auto r = m.Get("range")) {
+      const std::vector<Value> ends = r->Items();
+      if (ends.size() != 2) r->Fail("expected [low, high]");
+      const double lo = FieldNumber(ends[0], p.field), hi = FieldNumber(ends[1], p.field);
+      if (!(lo <= hi)) r->Fail("low must not exceed high");
+      p.range = {lo, hi};
+      if (sampling == SweepSampling::kGrid) {
+        p.steps = m.Required("steps").PositiveInt();
+      } else {
+        m.Forbid("steps", "a Latin hypercube draws anywhere in the range; give samples instead");
+      }
+    } else {
+      m.Forbid("steps", "steps divide a range");
+      const Value list = m.Required("values");
+      for (const Value& item : list.Items()) p.values.push_back(FieldNumber(item, p.field));
+      if (p.values.empty()) list.Fail("expected at least one value");
+    }
+  }
+  return p;
+}
+
+// Latin hypercube: per parameter, a seeded permutation of the strata plus a jitter inside each.
+std::vector<double> LatinHypercube(int samples, int dims, std::uint64_t seed) {
+  std::vector<double> u(static_cast<std::size_t>(samples) * dims);
+  for (int d = 0; d < dims; ++d) {
+    std::mt19937_64 rng(Fnv1a(std::to_string(d), seed * 0x9e3779b97f4a7c15ULL + 1));
+    std::vector<int> strata(samples);
+    std::iota(strata.begin(), strata.end(), 0);
+    for (int i = samples - 1; i > 0; --i)  // Fisher-Yates with our own draw: portable results
+      std::swap(strata[i], strata[rng() % static_cast<std::uint64_t>(i + 1)]);
+    for (int i = 0; i < samples; ++i) {
+      const double jitter = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+      u[static_cast<std::size_t>(i) * dims + d] = (strata[i] + jitter) / samples;
+    }
+  }
+  return u;
+}
+
+// The value of parameter `p` at grid level `level` or unit coordinate `u`.
+ParameterValue ValueAt(const SweepParameter& p, std::optional<int> level, double u) {
+  ParameterValue value;
+  value.name = p.name;
+  const int levels = p.Levels();
+  const int index =
+      level ? *level : std::min(levels - 1, static_cast<int>(std::floor(u * levels)));
+  if (p.range) {
+    const auto [lo, hi] = *p.range;
+    if (level)
+      value.number = p.steps == 1 ? lo : lo + (hi - lo) * index / (p.steps - 1);
+    else
+      value.number = lo + (hi - lo) * u;
+  } else if (!p.values.empty()) {
+    value.number = p.values[index];
+  } else {
+    value.number = index;
+    value.label = p.variants[index].label;
+  }
+  return value;
+}
+
+scenes::Object& ObjectNamed(scenes::Scene& scene, const std::string& name) {
+  for (scenes::Object& o : scene.objects)
+    if (o.name == name) return o;
+  throw Error("sweep: object " + name + " vanished from the scene", Error::Kind::kInternal);
+}
+
+scenes::Material& MaterialNamed(scenes::Scene& scene, const std::string& name) {
+  for (scenes::Material& m : scene.materials)
+    if (m.name == name) return m;
+  throw Error("sweep: material " + name + " vanished from the scene", Error::Kind::kInternal);
+}
+
+void Apply(const SweepParameter& p, const ParameterValue& value, scenes::Scene& scene) {
+  const double v = value.number;
+  if (p.target == SweepTarget::kRobot) {
+    scenes::Pose2& start = scene.robot.start;
+    if (p.field == "x") start.x += v;
+    if (p.field == "y") start.y += v;
+    if (p.field == "yaw_deg") start.yaw += v * kDegToRad;
+    return;
+  }
+  for (const std::string& name : p.targets) {
+    if (p.target == SweepTarget::kObject) {
+      scenes::Object& o = ObjectNamed(scene, name);
+      if (p.field == "x") o.pose.xyz.x() += v;
+      if (p.field == "y") o.pose.xyz.y() += v;
+      if (p.field == "yaw_deg") o.pose.yaw += v * kDegToRad;
+      if (p.field.rfind("size_", 0) == 0) {
+        const int axis = p.field.back() - 'x';
+        // the bottom stays where it was, so a pane keeps standing on the floor
+        if (axis == 2) o.pose.xyz.z() += (v - o.size.z()) / 2;
+        o.size[axis] = v;
+        o.mesh = std::make_shared<const scenes::Mesh>(scenes::MakeBox(o.size));
+      }
+      continue;
+    }
+    scenes::GlassMaterial& g = MaterialNamed(scene, name).glass;
+    if (p.field == "variant") {
+      const GlassVariant& variant = p.variants[static_cast<int>(v)];
+      if (variant.tint) g.tint = *variant.tint;
+      g.opacity = variant.opacity.value_or(g.opacity);
+      g.ior = variant.ior.value_or(g.ior);
+      g.refraction_px = variant.refraction_px.value_or(g.refraction_px);
+      g.blur_px = variant.blur_px.value_or(g.blur_px);
+      g.specular = variant.specular.value_or(g.specular);
+      g.shininess = variant.shininess.value_or(g.shininess);
+    } else {
+      const float f = static_cast<float>(v);
+      if (p.field == "opacity") g.opacity = f;
+      if (p.field == "ior") g.ior = f;
+      if (p.field == "refraction") g.refraction_px = f;
+      if (p.field == "blur") g.blur_px = f;
+      if (p.field == "specular") g.specular = f;
+      if (p.field == "shininess") g.shininess = f;
+    }
+  }
+}
+
+// A transparent obstacle's footprint meets the lane, as wide as the robot, from start to goal.
+bool GlassInPath(const scenes::Scene& scene) {
+  const scenes::RobotSpec& robot = scene.robot;
+  const double half_w =
+      0.5 * std::max(robot.chassis_size.y(), robot.track_width + 0.8 * robot.wheel_radius);
+  const Eigen::Vector2d a(robot.start.x, robot.start.y), b = scene.goal.position;
+  const Eigen::Vector2d along = (b - a).norm() > 1e-9 ? Eigen::Vector2d((b - a).normalized())
+                                                       : Eigen::Vector2d(1, 0);
+  const Eigen::Vector2d side(-along.y() * half_w, along.x() * half_w);
+  const internal::Polygon lane = {a - side, b - side, b + side, a + side};
+  for (const scenes::Object& o : scene.objects) {
+    if (o.role != scenes::Role::kObstacle || !scene.IsTransparent(o) || !o.mesh) continue;
+    if (o.physics == scenes::Physics::kNone) continue;
+    const Eigen::Isometry3d X_WO = o.pose.ToIsometry();
+    std::vector<Eigen::Vector3d> points;
+    points.reserve(o.mesh->positions.size());
+    for (const Eigen::Vector3f& p : o.mesh->positions) points.push_back(X_WO * p.cast<double>());
+    if (internal::PolygonDistance(lane, internal::ConvexHull(points)) <= 0.0) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::string ToString(SweepSampling sampling) { return EnumName(kSamplings, sampling); }
+SweepSampling SweepSamplingFromString(const std::string& text) {
+  return EnumFromName(kSamplings, text, "sampling method");
+}
+
+int SweepParameter::Levels() const {
+  if (range) return std::max(1, steps);
+  if (!values.empty()) return static_cast<int>(values.size());
+  return static_cast<int>(variants.size());
+}
+
+Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
+                 const std::string& base_dir) {
+  Sweep sweep;
+  sweep.source_path = source_name;
+  const Value top = scenes::yaml::ParseYaml(yaml_text, &source_name);
+  if (!top.node().IsDefined() || top.node().IsNull())
+    top.FailWithoutValue("the sweep file is empty; expected scene, controllers, sampling, "
+                         "parameters");
+  const Map map(top, {"description", "scene", "controllers", "sampling", "episode", "parameters"});
+  sweep.description = map.String("description", "");
+
+  // the base scene, loaded now so that every object and material name can be checked
+  const Value scene_value = map.Required("scene");
+  const std::filesystem::path scene_file(scene_value.String());
+  sweep.scene_path = (scene_file.is_absolute() ? scene_file : std::filesystem::path(base_dir) / scene_file)
+                         .lexically_normal()
+                         .string();
+  std::string scene_text;
+  try {
+    scene_text = ReadFile(sweep.scene_path);
+  } catch (const Error& e) {
+    scene_value.Fail(std::string("cannot read the scene: ") + e.what());
+  }
+  const std::filesystem::path scene_dir = std::filesystem::path(sweep.scene_path).parent_path();
+  sweep.base = scenes::ParseScene(scene_text, sweep.scene_path,
+                                  scene_dir.empty() ? "." : scene_dir.string());
+  sweep.scene_path = sweep.base.source_path;
+
+  const Value controllers = map.Required("controllers");
+  const std::vector<std::string> kinds = {"crba", "oracle", "blind"};
+  for (const Value& item : controllers.Items()) {
+    const controller::Kind kind = controller::KindFromString(kinds[item.Choice(kinds)]);
+    if (std::find(sweep.controllers.begin(), sweep.controllers.end(), kind) !=
+        sweep.controllers.end())
+      item.Fail("controller given twice");
+    sweep.controllers.push_back(kind);
+  }
+  if (sweep.controllers.empty()) controllers.Fail("expected at least one controller");
+
+  const Map sampling(map.Required("sampling"), {"method", "samples", "repeats", "seed"});
+  const std::vector<std::string> methods = {"grid", "latin_hypercube"};
+  sweep.sampling = SweepSamplingFromString(methods[sampling.Required("method").Choice(methods)]);
+  if (auto s = sampling.Get("seed")) sweep.seed = s->Uint64();
+  if (sweep.sampling == SweepSampling::kGrid) {
+    sampling.Forbid("samples", "a grid runs every combination; use repeats for more seeds");
+    if (auto r = sampling.Get("repeats")) sweep.repeats = r->PositiveInt();
+  } else {
+    sampling.Forbid("repeats", "every Latin hypercube sample has its own seed");
+    sweep.samples = sampling.Required("samples").PositiveInt();
+  }
+
+  if (auto e = map.Get("episode")) {
+    const Map m(*e, {"max_time", "width", "height", "camera_rate", "latency",
+                     "continue_after_collision", "goal"});
+    EpisodeOptions& o = sweep.episode;
+    o.max_time_s = m.Positive("max_time", 0.0);
+    if (auto w = m.Get("width")) o.width = w->PositiveInt();
+    if (auto h = m.Get("height")) o.height = h->PositiveInt();
+    o.camera_rate_hz = m.Positive("camera_rate", 0.0);
+    o.latency_s = m.InRange("latency", 0.0, 1.0, 0.0);
+    if (auto c = m.Get("continue_after_collision"))
+      o.continue_after_collision = c->Choice({"false", "true"}) == 1;
+    if (auto g = m.Get("goal")) sweep.goal = g->Numbers(2);
+    try {
+      o.Validate();
+    } catch (const Error& error) {
+      e->FailWithoutValue(error.what());
+    }
+  }
+
+  const Value parameters = map.Required("parameters");
+  std::set<std::string> names;
+  for (const Value& item : parameters.Items()) {
+    sweep.parameters.push_back(ParseParameter(item, sweep, sweep.sampling));
+    if (!names.insert(sweep.parameters.back().name).second)
+      item.FailWithoutValue("parameter name '" + sweep.parameters.back().name + "' given twice");
+  }
+
+  constexpr long kMaxEpisodes = 10'000'000;
+  if (sweep.sampling == SweepSampling::kGrid) {
+    long count = sweep.repeats;
+    for (const SweepParameter& p : sweep.parameters) {
+      count *= p.Levels();
+      if (count * static_cast<long>(sweep.controllers.size()) > kMaxEpisodes)
+        parameters.FailWithoutValue("the grid has more than " + std::to_string(kMaxEpisodes) +
+                                    " episodes");
+    }
+    sweep.samples = static_cast<int>(count);
+  } else {
+    if (static_cast<long>(sweep.samples) * static_cast<long>(sweep.controllers.size()) > kMaxEpisodes)
+      sampling.Required("samples").Fail("more than " + std::to_string(kMaxEpisodes) + " episodes");
+    sweep.unit_samples = LatinHypercube(sweep.samples, static_cast<int>(sweep.parameters.size()),
+                                        sweep.seed);
+  }
+  sweep.fingerprint = Hex(Fnv1a(scene_text, Fnv1a(yaml_text)));
+  return sweep;
+}
+
+Sweep LoadSweep(const std::string& path) {
+  const std::string text = ReadFile(path);
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  return ParseSweep(text, path, parent.empty() ? "." : parent.string());
+}
+
+SweepEpisode MakeSweepEpisode(const Sweep& sweep, int id) {
+  if (id < 0 || id >= sweep.EpisodeCount())
+    throw Error(sweep.source_path + ": episode " + std::to_string(id) + " is not in [0, " +
+                std::to_string(sweep.EpisodeCount()) + ")");
+  SweepEpisode episode;
+  episode.id = id;
+  const int controllers = static_cast<int>(sweep.controllers.size());
+  episode.sample = id / controllers;
+  episode.controller = sweep.controllers[id % controllers];
+  // one seed per sample: every controller meets the same scene and the same noise
+  episode.seed = sweep.seed * 1'000'000ULL + static_cast<std::uint64_t>(episode.sample);
+
+  // grid: mixed radix over the parameters (the first varies slowest), repeats innermost
+  const int dims = static_cast<int>(sweep.parameters.size());
+  std::vector<int> levels(dims, 0);
+  if (sweep.sampling == SweepSampling::kGrid) {
+    int rest = episode.sample / sweep.repeats;
+    for (int d = dims - 1; d >= 0; --d) {
+      const int n = sweep.parameters[d].Levels();
+      levels[d] = rest % n;
+      rest /= n;
+    }
+  }
+  episode.scene = sweep.base;
+  if (sweep.goal) episode.scene.goal.position = *sweep.goal;
+  for (int d = 0; d < dims; ++d) {
+    const SweepParameter& p = sweep.parameters[d];
+    const ParameterValue value =
+        sweep.sampling == SweepSampling::kGrid
+            ? ValueAt(p, levels[d], 0.0)
+            : ValueAt(p, std::nullopt,
+                      sweep.unit_samples[static_cast<std::size_t>(episode.sample) * dims + d]);
+    Apply(p, value, episode.scene);
+    episode.parameters.push_back(value);
+  }
+  episode.glass_in_path = GlassInPath(episode.scene);
+  return episode;
+}
+
+}  // namespace glassbot::sim
