@@ -1,5 +1,5 @@
 glassbot_add_test(sim_test
-  SOURCES world_test.cpp episode_test.cpp footprint_test.cpp closed_loop_test.cpp
+  SOURCES world_test.cpp episode_test.cpp footprint_test.cpp closed_loop_test.cpp sweep_test.cpp
   LIBS glassbot::sim glassbot::scenes)
 # footprint_test exercises an internal helper of sim/src
 target_include_directories(sim_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)

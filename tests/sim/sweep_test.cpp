@@ -1,0 +1,361 @@
+// Sweep files, sampling, sharding and merging, the report: what a user of `glassbot sweep`
+// relies on. Episodes are short and small (tests/data/sweeps/tiny_grid.yaml: 3 s at 64x48).
+#include "glassbot/sim/sweep.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <set>
+#include <sstream>
+
+#include "../scenes/temp_dir.hpp"
+#include "glassbot/error.hpp"
+#include "glassbot/file_io.hpp"
+#include "glassbot/sim/sweep_report.hpp"
+#include "glassbot/sim/sweep_run.hpp"
+
+namespace glassbot::sim {
+namespace {
+
+using scenes::testing::TempDir;
+using ::testing::HasSubstr;
+using json = nlohmann::json;
+
+const char* const kTinyGrid = "tests/data/sweeps/tiny_grid.yaml";
+
+// A sweep over the corridor scene, written inline; `body` follows the scene and controllers.
+Sweep Parse(const std::string& body, const std::string& controllers = "[oracle, blind]") {
+  return ParseSweep("scene: scenes/corridor_pane.yaml\ncontrollers: " + controllers + "\n" + body,
+                    "test.yaml", ".");
+}
+
+std::string ParseError(const std::string& text) {
+  try {
+    ParseSweep(text, "bad.yaml", ".");
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), Error::Kind::kBadInput);
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return "";
+}
+
+const scenes::Object& Named(const scenes::Scene& scene, const std::string& name) {
+  for (const scenes::Object& o : scene.objects)
+    if (o.name == name) return o;
+  throw std::runtime_error("no object " + name);
+}
+
+// episodes.jsonl of a directory by id, without the wall-clock fields that differ run to run
+std::map<int, json> Episodes(const std::filesystem::path& dir) {
+  std::map<int, json> episodes;
+  std::istringstream lines(ReadFile(dir / "episodes.jsonl"));
+  for (std::string line; std::getline(lines, line);) {
+    json record = json::parse(line);
+    for (const char* key : {"timing_ms", "wall_s", "real_time_factor"}) record.erase(key);
+    const int id = record["id"];
+    EXPECT_TRUE(episodes.emplace(id, record).second) << "episode " << id << " twice";
+  }
+  return episodes;
+}
+
+SweepRunOptions Quiet() {
+  SweepRunOptions options;
+  options.progress = false;
+  return options;
+}
+
+TEST(SweepTest, AGridRunsEveryCombinationOnceForEachController) {
+  const Sweep sweep = Parse(R"(sampling: {method: grid, repeats: 2}
+parameters:
+  - {name: dx, object: glass_pane, field: x, range: [-1, 1], steps: 3}
+  - {name: yaw, object: glass_pane, field: yaw_deg, values: [0, 15, 30, 45]}
+)");
+  ASSERT_EQ(sweep.samples, 3 * 4 * 2);
+  ASSERT_EQ(sweep.EpisodeCount(), 3 * 4 * 2 * 2);
+  std::map<std::pair<double, double>, int> seen;
+  std::set<std::uint64_t> seeds;
+  for (int id = 0; id < sweep.EpisodeCount(); ++id) {
+    const SweepEpisode e = MakeSweepEpisode(sweep, id);
+    EXPECT_EQ(e.id, id);
+    EXPECT_EQ(e.sample, id / 2);
+    EXPECT_EQ(e.controller, id % 2 == 0 ? controller::Kind::kOracle : controller::Kind::kBlind);
+    ++seen[{e.parameters[0].number, e.parameters[1].number}];
+    seeds.insert(e.seed);
+  }
+  EXPECT_EQ(seen.size(), 12u);
+  for (const auto& [values, count] : seen) {
+    EXPECT_EQ(count, 2 * 2) << values.first << ", " << values.second;  // repeats x controllers
+    EXPECT_THAT((std::vector<double>{-1, 0, 1}), ::testing::Contains(values.first));
+  }
+  EXPECT_EQ(seeds.size(), 24u);  // one seed per sample, shared by its controllers
+  EXPECT_THROW(MakeSweepEpisode(sweep, sweep.EpisodeCount()), Error);
+  EXPECT_THROW(MakeSweepEpisode(sweep, -1), Error);
+}
+
+TEST(SweepTest, ALatinHypercubePutsOneSampleInEveryStratumOfEveryParameter) {
+  const int n = 40;
+  const Sweep sweep = Parse("sampling: {method: latin_hypercube, samples: " + std::to_string(n) +
+                            R"(, seed: 9}
+parameters:
+  - {name: dx, object: glass_pane, field: x, range: [-2.8, -0.8]}
+  - {name: dy, object: glass_pane, field: y, range: [-0.3, 1.0]}
+  - {name: glass, material: clear_glass, variants: [{label: a, opacity: 0.1}, {label: b, opacity: 0.5}]}
+)");
+  ASSERT_EQ(sweep.EpisodeCount(), 2 * n);
+  std::vector<std::set<int>> strata(2);
+  std::map<std::string, int> labels;
+  for (int sample = 0; sample < n; ++sample) {
+    const SweepEpisode e = MakeSweepEpisode(sweep, 2 * sample);
+    const double dx = e.parameters[0].number, dy = e.parameters[1].number;
+    ASSERT_GE(dx, -2.8);
+    ASSERT_LT(dx, -0.8);
+    ASSERT_GE(dy, -0.3);
+    ASSERT_LT(dy, 1.0);
+    strata[0].insert(static_cast<int>(std::floor((dx + 2.8) / 2.0 * n)));
+    strata[1].insert(static_cast<int>(std::floor((dy + 0.3) / 1.3 * n)));
+    ++labels[e.parameters[2].label];
+  }
+  EXPECT_EQ(strata[0].size(), static_cast<std::size_t>(n));
+  EXPECT_EQ(strata[1].size(), static_cast<std::size_t>(n));
+  EXPECT_EQ(labels["a"], n / 2);
+  EXPECT_EQ(labels["b"], n / 2);
+
+  // a pure function of (sweep, id); another seed samples elsewhere
+  const SweepEpisode again = MakeSweepEpisode(Parse(R"(sampling: {method: latin_hypercube, samples: 40, seed: 9}
+parameters:
+  - {name: dx, object: glass_pane, field: x, range: [-2.8, -0.8]}
+  - {name: dy, object: glass_pane, field: y, range: [-0.3, 1.0]}
+  - {name: glass, material: clear_glass, variants: [{label: a, opacity: 0.1}, {label: b, opacity: 0.5}]}
+)"), 17);
+  EXPECT_EQ(again.parameters[0].number, MakeSweepEpisode(sweep, 17).parameters[0].number);
+  const Sweep other = Parse(R"(sampling: {method: latin_hypercube, samples: 40, seed: 10}
+parameters:
+  - {name: dx, object: glass_pane, field: x, range: [-2.8, -0.8]}
+)");
+  EXPECT_NE(MakeSweepEpisode(other, 17).parameters[0].number, again.parameters[0].number);
+}
+
+TEST(SweepTest, TheSampledParametersChangeTheScene) {
+  const Sweep sweep = Parse(R"(sampling: {method: grid}
+episode: {goal: [5, 0.5]}
+parameters:
+  - {name: dx, object: glass_pane, field: x, values: [-1.5]}
+  - {name: yaw, object: glass_pane, field: yaw_deg, values: [30]}
+  - {name: tall, object: glass_pane, field: size_z, values: [2.0]}
+  - {name: glass, material: clear_glass, variants: [{label: frosted, opacity: 0.4, tint: [0.5, 0.6, 0.7]}]}
+  - {name: start_y, robot: start, field: y, values: [0.2]}
+)");
+  const SweepEpisode e = MakeSweepEpisode(sweep, 0);
+  const scenes::Object& base = Named(sweep.base, "glass_pane");
+  const scenes::Object& pane = Named(e.scene, "glass_pane");
+  EXPECT_NEAR(pane.pose.xyz.x(), base.pose.xyz.x() - 1.5, 1e-12);
+  EXPECT_NEAR(pane.pose.yaw, base.pose.yaw + M_PI / 6, 1e-12);
+  EXPECT_DOUBLE_EQ(pane.size.z(), 2.0);
+  // the pane still stands on the floor, and its mesh has the new height
+  EXPECT_NEAR(pane.pose.xyz.z() - pane.size.z() / 2, base.pose.xyz.z() - base.size.z() / 2, 1e-12);
+  float top = -1e9f;
+  for (const auto& p : pane.mesh->positions) top = std::max(top, p.z());
+  EXPECT_NEAR(top, 1.0f, 1e-5f);
+  const scenes::Material& glass = e.scene.materials[pane.material];
+  EXPECT_FLOAT_EQ(glass.glass.opacity, 0.4f);
+  EXPECT_FLOAT_EQ(glass.glass.tint.x(), 0.5f);
+  EXPECT_FLOAT_EQ(glass.glass.ior, sweep.base.materials[pane.material].glass.ior);  // unset: kept
+  EXPECT_DOUBLE_EQ(e.scene.robot.start.y, sweep.base.robot.start.y + 0.2);
+  EXPECT_EQ(e.scene.goal.position, Eigen::Vector2d(5, 0.5));
+  EXPECT_EQ(e.parameters[3].label, "frosted");
+  // the base scene is untouched
+  EXPECT_DOUBLE_EQ(Named(sweep.base, "glass_pane").size.z(), base.size.z());
+}
+
+TEST(SweepTest, GlassInPathTellsWhetherTheStraightLaneMeetsThePane) {
+  // the corridor pane spans y in [-0.95, 0.25] across the lane y = 0; moved by +1.3 it spans
+  // [0.35, 1.55], clear of the lane (robot half width ~0.17)
+  const Sweep sweep = Parse(R"(sampling: {method: grid}
+parameters:
+  - {name: dy, object: glass_pane, field: y, values: [0, 1.3]}
+)");
+  EXPECT_TRUE(MakeSweepEpisode(sweep, 0).glass_in_path);
+  EXPECT_FALSE(MakeSweepEpisode(sweep, 2).glass_in_path);
+}
+
+TEST(SweepTest, BadSweepFilesNameTheFileLineKeyAndValue) {
+  const std::string head = "scene: scenes/corridor_pane.yaml\ncontrollers: [oracle]\n";
+  const std::string grid = "sampling: {method: grid}\n";
+  EXPECT_THAT(ParseError(head + grid + "parameters:\n  - {name: a, object: glass_pain, field: x, "
+                                       "values: [1]}\n"),
+              HasSubstr("bad.yaml:5:"));
+  EXPECT_THAT(ParseError(head + grid + "parameters:\n  - {name: a, object: glass_pain, field: x, "
+                                       "values: [1]}\n"),
+              HasSubstr("did you mean 'glass_pane'?"));
+  EXPECT_THAT(ParseError(head + grid + "paramters: []\n"),
+              HasSubstr("bad.yaml:4:1: paramters: unknown key 'paramters'; did you mean 'parameters'?"));
+  EXPECT_THAT(ParseError(head + grid + "parameters:\n  - {name: a, object: glass_pane, field: x, "
+                                       "range: [1, -1], steps: 2}\n"),
+              HasSubstr("parameters[0].range: low must not exceed high"));
+  EXPECT_THAT(ParseError(head + grid + "parameters:\n  - {name: a, object: glass_pane, field: x, "
+                                       "range: [0, 1]}\n"),
+              HasSubstr("missing required key 'steps'"));
+  EXPECT_THAT(ParseError(head + "sampling: {method: latin_hypercube, samples: 4}\nparameters:\n"
+                                "  - {name: a, object: glass_pane, field: x, range: [0, 1], "
+                                "steps: 3}\n"),
+              HasSubstr("'steps' does not apply here"));
+  EXPECT_THAT(ParseError(head + grid + "parameters:\n  - {name: a, material: clear_glass, "
+                                       "field: opacity, values: [1.5]}\n"),
+              HasSubstr("parameters[0].values[0]: must be in [0, 1], got '1.5'"));
+  EXPECT_THAT(ParseError(head + grid + "parameters:\n  - {name: a, material: wall_brick, "
+                                       "field: opacity, values: [0.5]}\n"),
+              HasSubstr("is opaque"));
+  EXPECT_THAT(ParseError(head + grid + "parameters:\n  - {name: a, object: glass_pane, "
+                                       "field: width, values: [1]}\n"),
+              HasSubstr("expected one of x, y, yaw_deg, size_x, size_y, size_z"));
+  EXPECT_THAT(ParseError(head + grid + "parameters:\n  - {name: a, object: poster_end, "
+                                       "field: size_z, values: [0]}\n"),
+              HasSubstr("must be in (0, "));
+  EXPECT_THAT(ParseError(head + grid + "parameters:\n  - {name: a, object: glass_pane, field: x, "
+                                       "values: [1]}\n  - {name: a, object: glass_pane, field: y, "
+                                       "values: [1]}\n"),
+              HasSubstr("parameter name 'a' given twice"));
+  EXPECT_THAT(ParseError(head + grid + "parameters:\n  - {name: outcome, robot: start, field: x, "
+                                       "values: [1]}\n"),
+              HasSubstr("is a column of every episode"));
+  EXPECT_THAT(ParseError("scene: scenes/corridor_pane.yaml\ncontrollers: [orcale]\n" + grid +
+                         "parameters: []\n"),
+              HasSubstr("did you mean 'oracle'?"));
+  EXPECT_THAT(ParseError("scene: scenes/nowhere.yaml\ncontrollers: [oracle]\n" + grid +
+                         "parameters: []\n"),
+              HasSubstr("bad.yaml:1:8: scene: cannot read the scene"));
+  EXPECT_THAT(ParseError(head + "sampling: {method: grid\n"), HasSubstr("malformed YAML"));
+  EXPECT_THAT(ParseError(head + grid + "episode: {max_time: -3}\nparameters: []\n"),
+              HasSubstr("episode.max_time: must be > 0, got '-3'"));
+}
+
+TEST(SweepTest, ShardsRunApartAndMergedEqualTheUnshardedSweepEpisodeForEpisode) {
+  const TempDir dir;
+  const Sweep sweep = LoadSweep(kTinyGrid);
+  SweepRunOptions options = Quiet();
+  const SweepRunSummary whole = RunSweep(sweep, (dir.path() / "whole").string(), options);
+  EXPECT_EQ(whole.ran, sweep.EpisodeCount());
+  EXPECT_EQ(whole.errors, 0);
+  std::vector<std::string> shards;
+  for (int i = 0; i < 3; ++i) {
+    options.shard_index = i;
+    options.shard_count = 3;
+    shards.push_back((dir.path() / ("shard-" + std::to_string(i))).string());
+    const SweepRunSummary s = RunSweep(sweep, shards.back(), options);
+    EXPECT_EQ(s.ran, 4);
+    for (const auto& [id, record] : Episodes(shards.back())) EXPECT_EQ(id % 3, i);
+  }
+  // merging only two shards finds the third missing
+  try {
+    MergeSweeps({shards[0], shards[1]}, (dir.path() / "partial").string());
+    ADD_FAILURE() << "merge of two of three shards succeeded";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("4 of 12 episodes are missing (ids 2 5 8 11)"));
+  }
+  EXPECT_THROW(MergeSweeps({shards[0], shards[0], shards[1], shards[2]},
+                           (dir.path() / "doubled").string()),
+               Error);
+  EXPECT_EQ(MergeSweeps(shards, (dir.path() / "merged").string()), 12);
+  EXPECT_EQ(Episodes(dir.path() / "merged"), Episodes(dir.path() / "whole"));
+}
+
+TEST(SweepTest, ParallelJobsAndResumeGiveTheSameEpisodesExactlyOnce) {
+  const TempDir dir;
+  const Sweep sweep = LoadSweep(kTinyGrid);
+  SweepRunOptions options = Quiet();
+  RunSweep(sweep, (dir.path() / "serial").string(), options);
+
+  // a run cut short: a few lines and a torn one, as a kill in the middle of a write leaves
+  options.jobs = 2;
+  const std::filesystem::path cut = dir.path() / "cut";
+  options.shard_count = 1;
+  RunSweep(sweep, cut.string(), options);
+  {
+    std::string text = ReadFile(cut / "episodes.jsonl");
+    std::size_t keep = 0;
+    for (int i = 0; i < 5; ++i) keep = text.find('\n', keep) + 1;
+    const std::string torn = text.substr(keep, 40);  // half of the next line
+    WriteFileAtomically(cut / "episodes.jsonl", text.substr(0, keep) + torn);
+  }
+  try {
+    RunSweep(sweep, cut.string(), options);
+    ADD_FAILURE() << "a second run without --resume went on";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("pass --resume"));
+  }
+  options.resume = true;
+  const SweepRunSummary resumed = RunSweep(sweep, cut.string(), options);
+  EXPECT_EQ(resumed.skipped, 5);
+  EXPECT_EQ(resumed.ran, 7);
+  EXPECT_EQ(Episodes(cut), Episodes(dir.path() / "serial"));
+  // resuming a finished sweep runs nothing
+  EXPECT_EQ(RunSweep(sweep, cut.string(), options).ran, 0);
+  // a directory of another shard is refused
+  options.shard_count = 2;
+  EXPECT_THROW(RunSweep(sweep, cut.string(), options), Error);
+}
+
+TEST(SweepTest, AnEpisodeThatThrowsIsRecordedAsAnErrorAndTheSweepGoesOn) {
+  const TempDir dir;
+  Sweep sweep = Parse(R"(sampling: {method: grid}
+episode: {max_time: 0.5, width: 32, height: 24}
+parameters:
+  - {name: dx, object: glass_pane, field: x, values: [0, 1]}
+)", "[crba, blind]");
+  // crba cannot load its reward model: its episodes throw, blind's run
+  sweep.episode.model_path = (dir.path() / "missing_model.json").string();
+  const SweepRunSummary s = RunSweep(sweep, (dir.path() / "out").string(), Quiet());
+  EXPECT_EQ(s.ran, 4);
+  EXPECT_EQ(s.errors, 2);
+  for (const auto& [id, record] : Episodes(dir.path() / "out")) {
+    if (record["controller"] == "crba") {
+      EXPECT_EQ(record["outcome"], "error");
+      EXPECT_THAT(record["message"].get<std::string>(), HasSubstr("missing_model.json"));
+      EXPECT_TRUE(record["params"].contains("dx"));
+    } else {
+      EXPECT_EQ(record["outcome"], "timeout");
+    }
+  }
+}
+
+TEST(SweepTest, WilsonIntervalsMatchTheTextbook) {
+  const Interval none = WilsonInterval(0, 10);
+  EXPECT_NEAR(none.lo, 0.0, 1e-12);
+  EXPECT_NEAR(none.hi, 0.2775, 1e-4);
+  const Interval half = WilsonInterval(5, 10);
+  EXPECT_NEAR(half.lo, 0.2366, 1e-4);
+  EXPECT_NEAR(half.hi, 0.7634, 1e-4);
+  const Interval all = WilsonInterval(20, 20);
+  EXPECT_NEAR(all.lo, 0.8389, 1e-4);
+  EXPECT_NEAR(all.hi, 1.0, 1e-12);
+  EXPECT_EQ(WilsonInterval(0, 0).hi, 1.0);
+}
+
+TEST(SweepTest, TheReportHasATidyCsvRateTablesHeatmapsAndReplayCommands) {
+  const TempDir dir;
+  const Sweep sweep = LoadSweep(kTinyGrid);
+  const std::string out = (dir.path() / "s").string();
+  RunSweep(sweep, out, Quiet());
+  const SweepReportFiles files = WriteSweepReport(out);
+  const std::string csv = ReadFile(files.summary_csv);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + sweep.EpisodeCount());
+  EXPECT_THAT(csv, HasSubstr("id,sample,scene,controller,seed,pane_x,pane_yaw,glass_in_path,outcome"));
+  const std::string md = ReadFile(files.report_md);
+  EXPECT_THAT(md, HasSubstr("| blind | corridor_pane | 6 |"));
+  EXPECT_THAT(md, HasSubstr("| oracle | corridor_pane | 6 |"));
+  EXPECT_THAT(md, HasSubstr("glassbot run --sweep " + std::string(kTinyGrid) + " --episode "));
+  ASSERT_EQ(files.heatmaps.size(), 2u);  // one per controller, over pane_x
+  const cv::Mat heatmap = cv::imread(files.heatmaps[0]);
+  EXPECT_FALSE(heatmap.empty());
+  EXPECT_THROW(WriteSweepReport((dir.path() / "nothing").string()), Error);
+}
+
+}  // namespace
+}  // namespace glassbot::sim
