@@ -88,6 +88,58 @@ TEST(RendererTest, ThePaneMaskMatchesItsProjectedOutline) {
   EXPECT_EQ(cv::countNonZero(inner), 0);
 }
 
+TEST(RendererTest, OnlyTheOutputsAskedForAreFilledAndLabelsMatchAFullRender) {
+  const scenes::Scene scene = StripedRoom(true, true);
+  Renderer renderer(scene);
+  const CameraModel camera = CameraModel::FromFov(160, 120, 60.0);
+  const Eigen::Isometry3d X_WC = CameraLookingAlongX(0.8);
+  const Frame full = [&] {
+    const Frame& f = renderer.Render(camera, X_WC);
+    return Frame{f.bgr.clone(), f.labels.clone(), f.instance.clone(), f.depth.clone(),
+                 f.depth_opaque.clone(), f.timing};
+  }();
+  // labels alone are drawn flat, without shading, and agree pixel for pixel
+  const Frame& labels = renderer.Render(camera, X_WC, {}, 0, Outputs::LabelsOnly());
+  EXPECT_TRUE(labels.bgr.empty());
+  EXPECT_TRUE(labels.depth.empty());
+  ASSERT_FALSE(labels.labels.empty());
+  EXPECT_EQ(cv::norm(labels.labels, full.labels, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(labels.instance, full.instance, cv::NORM_INF), 0.0);
+  EXPECT_GT(CountEqual(labels.labels, kLabelTransparent), 0);
+  EXPECT_GT(CountEqual(labels.labels, kLabelOpaque), 0);
+  // colour alone is the same image
+  const Frame& color = renderer.Render(camera, X_WC, {}, 0, Outputs::ColorOnly());
+  EXPECT_TRUE(color.labels.empty());
+  EXPECT_EQ(cv::norm(color.bgr, full.bgr, cv::NORM_INF), 0.0);
+  const Frame& depth = renderer.Render(camera, X_WC, {}, 0, Outputs{false, false, true});
+  EXPECT_EQ(cv::norm(depth.depth, full.depth, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(depth.depth_opaque, full.depth_opaque, cv::NORM_INF), 0.0);
+  EXPECT_THROW(renderer.Render(camera, X_WC, {}, 0, Outputs{false, false, false}), Error);
+}
+
+TEST(RendererTest, SwitchingScenesRendersWhatANewRendererWould) {
+  const scenes::Scene first = StripedRoom(true);
+  scenes::Scene second = StripedRoom(true, true);
+  second.objects[kPaneIndex].pose.xyz.y() += 0.3;
+  second.materials[second.objects[kPaneIndex].material].glass.opacity = 0.4f;
+  second.lights.front().intensity *= 0.5f;  // other lights: the shaders are rebuilt
+  const CameraModel camera = CameraModel::FromFov(160, 120, 60.0);
+  const Eigen::Isometry3d X_WC = CameraLookingAlongX(0.8);
+  Renderer reused(first);
+  reused.Render(camera, X_WC);
+  reused.SetScene(second);
+  const Frame& a = reused.Render(camera, X_WC);
+  const cv::Mat bgr = a.bgr.clone(), instance = a.instance.clone();
+  Renderer fresh(second);
+  const Frame& b = fresh.Render(camera, X_WC);
+  EXPECT_EQ(cv::norm(bgr, b.bgr, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(instance, b.instance, cv::NORM_INF), 0.0);
+  // and back: nothing of the second scene stays behind
+  reused.SetScene(first);
+  const cv::Mat back = reused.Render(camera, X_WC).bgr.clone();
+  EXPECT_EQ(cv::norm(back, Renderer(first).Render(camera, X_WC).bgr, cv::NORM_INF), 0.0);
+}
+
 struct RegionStats {
   double cr = 0, cb = 0, saturation = 0, michelson = 0;
 };

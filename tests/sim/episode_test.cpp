@@ -107,6 +107,25 @@ TEST(EpisodeTest, SameSeedGivesAnIdenticalTrajectory) {
   EXPECT_NE(a, c);  // the seed drives the odometry noise
 }
 
+TEST(EpisodeTest, ARunnerReusedAcrossScenesGivesWhatFreshRunsGive) {
+  scenes::Scene near_box = GoalAhead(), far_box = GoalAhead();
+  AddBox(near_box, "crate", 1.0, 0.3, {0.3, 0.3, 0.4});
+  AddBox(far_box, "crate", 1.6, 0.6, {0.3, 0.3, 0.4});
+  EpisodeOptions options;
+  options.width = 48;
+  options.height = 36;
+  options.max_time_s = 2.0;
+  EpisodeRunner runner;
+  for (const scenes::Scene* scene : {&near_box, &far_box, &near_box})
+    for (Kind kind : {Kind::kOracle, Kind::kBlind}) {
+      const EpisodeResult reused = runner.Run(*scene, kind, 3, options);
+      const EpisodeResult fresh = RunEpisode(*scene, kind, 3, options);
+      EXPECT_EQ(TrajectoryToCsv(reused.trajectory), TrajectoryToCsv(fresh.trajectory));
+      EXPECT_EQ(reused.summary.outcome, fresh.summary.outcome);
+      EXPECT_GE(runner.last_setup_ms(), 0.0);
+    }
+}
+
 TEST(EpisodeTest, WritesSummaryAndTrajectoryFiles) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / "glassbot_episode_test";
