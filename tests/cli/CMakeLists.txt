@@ -7,3 +7,8 @@ glassbot_add_test(cmd_render_test
   SOURCES cmd_render_test.cpp
   LIBS glassbot::base nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 add_dependencies(cmd_render_test glassbot)
+
+glassbot_add_test(sweep_cli_test
+  SOURCES sweep_cli_test.cpp
+  LIBS glassbot::base nlohmann_json::nlohmann_json)
+add_dependencies(sweep_cli_test glassbot)
