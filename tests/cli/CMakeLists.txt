@@ -9,6 +9,6 @@ glassbot_add_test(cmd_render_test
 add_dependencies(cmd_render_test glassbot)
 
 glassbot_add_test(sweep_cli_test
-  SOURCES sweep_cli_test.cpp
+  SOURCES sweep_cli_test.cpp slurm_test.cpp
   LIBS glassbot::base nlohmann_json::nlohmann_json)
 add_dependencies(sweep_cli_test glassbot)
