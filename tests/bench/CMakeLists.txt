@@ -11,3 +11,6 @@ glassbot_add_benchmark(synth2d_bench
 glassbot_add_benchmark(render_bench
   SOURCES render_bench.cpp
   LIBS glassbot::render glassbot::scenes)
+glassbot_add_benchmark(sweep_bench
+  SOURCES sweep_bench.cpp
+  LIBS glassbot::sim glassbot::scenes nlohmann_json::nlohmann_json)
