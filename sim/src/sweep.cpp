@@ -83,6 +83,20 @@ std::vector<std::string> Names(const Value& v) {
   return names;
 }
 
+// The scene's object or material called `name`; fails at `at` naming the closest one.
+template <typename T>
+const T& FindNamed(const std::vector<T>& items, const std::string& name, const Value& at,
+                   const char* what, const Sweep& sweep) {
+  std::vector<std::string> known;
+  for (const T& item : items) {
+    if (item.name == name) return item;
+    known.push_back(item.name);
+  }
+  const std::string guess = scenes::yaml::ClosestMatch(name, known);
+  at.Fail(std::string("no ") + what + " '" + name + "' in " + sweep.scene_path +
+          (guess.empty() ? "" : " (did you mean '" + guess + "'?)"));
+}
+
 GlassVariant ParseVariant(const Value& v) {
   const Map m(v, {"label", "tint", "opacity", "ior", "refraction", "blur", "specular", "shininess"});
   GlassVariant g;
@@ -115,33 +129,13 @@ SweepParameter ParseParameter(const Value& v, const Sweep& sweep, SweepSampling 
   if (auto o = m.Get("object")) {
     p.target = SweepTarget::kObject;
     p.targets = Names(*o);
-    for (const std::string& name : p.targets) {
-      const auto it = std::find_if(scene.objects.begin(), scene.objects.end(),
-                                   [&](const scenes::Object& x) { return x.name == name; });
-      if (it == scene.objects.end()) {
-        std::vector<std::string> known;
-        for (const scenes::Object& x : scene.objects) known.push_back(x.name);
-        const std::string guess = scenes::yaml::ClosestMatch(name, known);
-        o->Fail("no object '" + name + "' in " + sweep.scene_path +
-                (guess.empty() ? "" : " (did you mean '" + guess + "'?)"));
-      }
-    }
+    for (const std::string& name : p.targets) FindNamed(scene.objects, name, *o, "object", sweep);
   } else if (auto mat = m.Get("material")) {
     p.target = SweepTarget::kMaterial;
     p.targets = Names(*mat);
-    for (const std::string& name : p.targets) {
-      const auto it = std::find_if(scene.materials.begin(), scene.materials.end(),
-                                   [&](const scenes::Material& x) { return x.name == name; });
-      if (it == scene.materials.end()) {
-        std::vector<std::string> known;
-        for (const scenes::Material& x : scene.materials) known.push_back(x.name);
-        const std::string guess = scenes::yaml::ClosestMatch(name, known);
-        mat->Fail("no material '" + name + "' in " + sweep.scene_path +
-                  (guess.empty() ? "" : " (did you mean '" + guess + "'?)"));
-      }
-      if (!it->transparent)
+    for (const std::string& name : p.targets)
+      if (!FindNamed(scene.materials, name, *mat, "material", sweep).transparent)
         mat->Fail("material '" + name + "' is opaque; sweeps vary glass materials only");
-    }
   } else {
     p.target = SweepTarget::kRobot;
     m.Required("robot").Choice({"start"});
@@ -172,8 +166,7 @@ SweepParameter ParseParameter(const Value& v, const Sweep& sweep, SweepSampling 
     p.field = fields[field.Choice(fields)];
     if (p.field.rfind("size_", 0) == 0)
       for (const std::string& name : p.targets) {
-        const auto& o = *std::find_if(scene.objects.begin(), scene.objects.end(),
-                                      [&](const scenes::Object& x) { return x.name == name; });
+        const scenes::Object& o = FindNamed(scene.objects, name, field, "object", sweep);
         if (o.shape != scenes::Shape::kBox && o.shape != scenes::Shape::kPane)
           field.Fail("sizes can be swept for box and pane objects; '" + name + "' is a " +
                      scenes::ToString(o.shape));
@@ -238,16 +231,12 @@ ParameterValue ValueAt(const SweepParameter& p, std::optional<int> level, double
   return value;
 }
 
-scenes::Object& ObjectNamed(scenes::Scene& scene, const std::string& name) {
-  for (scenes::Object& o : scene.objects)
-    if (o.name == name) return o;
-  throw Error("sweep: object " + name + " vanished from the scene", Error::Kind::kInternal);
-}
-
-scenes::Material& MaterialNamed(scenes::Scene& scene, const std::string& name) {
-  for (scenes::Material& m : scene.materials)
-    if (m.name == name) return m;
-  throw Error("sweep: material " + name + " vanished from the scene", Error::Kind::kInternal);
+// The object or material `name` of a scene the sweep file was checked against.
+template <typename T>
+T& Named(std::vector<T>& items, const std::string& name) {
+  for (T& item : items)
+    if (item.name == name) return item;
+  throw Error("sweep: " + name + " vanished from the scene", Error::Kind::kInternal);
 }
 
 void Apply(const SweepParameter& p, const ParameterValue& value, scenes::Scene& scene) {
@@ -261,7 +250,7 @@ void Apply(const SweepParameter& p, const ParameterValue& value, scenes::Scene& 
   }
   for (const std::string& name : p.targets) {
     if (p.target == SweepTarget::kObject) {
-      scenes::Object& o = ObjectNamed(scene, name);
+      scenes::Object& o = Named(scene.objects, name);
       if (p.field == "x") o.pose.xyz.x() += v;
       if (p.field == "y") o.pose.xyz.y() += v;
       if (p.field == "yaw_deg") o.pose.yaw += v * kDegToRad;
@@ -274,7 +263,7 @@ void Apply(const SweepParameter& p, const ParameterValue& value, scenes::Scene& 
       }
       continue;
     }
-    scenes::GlassMaterial& g = MaterialNamed(scene, name).glass;
+    scenes::GlassMaterial& g = Named(scene.materials, name).glass;
     if (p.field == "variant") {
       const GlassVariant& variant = p.variants[static_cast<int>(v)];
       if (variant.tint) g.tint = *variant.tint;

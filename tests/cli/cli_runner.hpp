@@ -14,9 +14,9 @@ struct CliResult {
   std::string output;  // stdout and stderr together
 };
 
-// `args` is appended to the executable's path as a shell command line.
-inline CliResult RunGlassbot(const std::string& args) {
-  std::string command = std::string(GLASSBOT_CLI) + " " + args + " 2>&1";
+// Runs a shell command line and captures what it says.
+inline CliResult RunShell(const std::string& command_line) {
+  const std::string command = command_line + " 2>&1";
   CliResult result;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
@@ -25,6 +25,11 @@ inline CliResult RunGlassbot(const std::string& args) {
   int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+// `args` is appended to the executable's path as a shell command line.
+inline CliResult RunGlassbot(const std::string& args) {
+  return RunShell(std::string(GLASSBOT_CLI) + " " + args);
 }
 
 }  // namespace glassbot::testing

@@ -5,17 +5,15 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <array>
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <thread>
 
 #include "cli_runner.hpp"
+#include "sweep_records.hpp"
 #include "glassbot/file_io.hpp"
 
 namespace glassbot {
@@ -24,35 +22,16 @@ namespace {
 using json = nlohmann::json;
 using testing::CliResult;
 using testing::RunGlassbot;
+using testing::RunShell;
+using testing::SweepEpisodes;
 
 const std::string kTiny = "tests/data/sweeps/tiny_grid.yaml";
 
-CliResult Shell(const std::string& command) {
-  CliResult result;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) result.output += buffer.data();
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
 
 bool HaveTool(const std::string& tool) {
-  return Shell("command -v " + tool + " > /dev/null").exit_code == 0;
+  return RunShell("command -v " + tool + " > /dev/null").exit_code == 0;
 }
 
-std::map<int, json> Episodes(const std::string& dir) {
-  std::map<int, json> episodes;
-  std::istringstream lines(ReadFile(dir + "/episodes.jsonl"));
-  for (std::string line; std::getline(lines, line);) {
-    json record = json::parse(line);
-    for (const char* key : {"timing_ms", "wall_s", "real_time_factor"}) record.erase(key);
-    const int id = record["id"];
-    episodes.emplace(id, record);
-  }
-  return episodes;
-}
 
 class SlurmTest : public ::testing::Test {
  protected:
@@ -64,13 +43,13 @@ class SlurmTest : public ::testing::Test {
                      << " is not installed (scripts/setup installs slurm-wlm and munge)";
     dir_ = std::filesystem::temp_directory_path() / ("glassbot_slurm_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir_);
-    const CliResult start = Shell("scripts/slurm/local-cluster start " + dir_.string());
+    const CliResult start = RunShell("scripts/slurm/local-cluster start " + dir_.string());
     ASSERT_EQ(start.exit_code, 0) << "the local Slurm cluster did not start:\n" << start.output;
     started_ = true;
     env_ = "SLURM_CONF=" + (dir_ / "slurm.conf").string() + " ";
   }
   void TearDown() override {
-    if (started_) Shell("scripts/slurm/local-cluster stop " + dir_.string());
+    if (started_) RunShell("scripts/slurm/local-cluster stop " + dir_.string());
     std::error_code ignored;
     if (!dir_.empty()) std::filesystem::remove_all(dir_, ignored);
   }
@@ -83,7 +62,7 @@ class SlurmTest : public ::testing::Test {
 TEST_F(SlurmTest, AJobArrayOfShardsMergesIntoTheLocalSweep) {
   const std::string out = (dir_ / "out").string();
   const CliResult submit =
-      Shell(env_ + "GLASSBOT=" + GLASSBOT_CLI + " sbatch --parsable --array=0-2 --cpus-per-task=1 -o " +
+      RunShell(env_ + "GLASSBOT=" + GLASSBOT_CLI + " sbatch --parsable --array=0-2 --cpus-per-task=1 -o " +
             (dir_ / "slurm-%a.out").string() + " scripts/slurm/sweep.sbatch " + kTiny + " " + out +
             " --quiet");
   ASSERT_EQ(submit.exit_code, 0) << submit.output;
@@ -93,10 +72,10 @@ TEST_F(SlurmTest, AJobArrayOfShardsMergesIntoTheLocalSweep) {
   bool finished = false;
   for (int i = 0; i < 600 && !finished; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    finished = Shell(env_ + "squeue -h -j " + job).output.empty();
+    finished = RunShell(env_ + "squeue -h -j " + job).output.empty();
   }
   ASSERT_TRUE(finished) << "the job array did not finish in 60 s";
-  const CliResult states = Shell(env_ + "scontrol show job " + job);
+  const CliResult states = RunShell(env_ + "scontrol show job " + job);
   EXPECT_EQ(states.output.find("JobState=FAILED"), std::string::npos) << states.output;
   for (int i = 0; i < 3; ++i)
     EXPECT_THAT(ReadFile((dir_ / ("slurm-" + std::to_string(i) + ".out")).string()),
@@ -108,9 +87,9 @@ TEST_F(SlurmTest, AJobArrayOfShardsMergesIntoTheLocalSweep) {
   const CliResult local =
       RunGlassbot("sweep " + kTiny + " --out " + (dir_ / "local").string() + " --quiet");
   ASSERT_EQ(local.exit_code, 0) << local.output;
-  const auto merged = Episodes(out + "/merged");
+  const auto merged = SweepEpisodes(out + "/merged");
   EXPECT_EQ(merged.size(), 12u);
-  EXPECT_EQ(merged, Episodes((dir_ / "local").string()));
+  EXPECT_EQ(merged, SweepEpisodes((dir_ / "local").string()));
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "cli_runner.hpp"
+#include "sweep_records.hpp"
 #include "glassbot/file_io.hpp"
 
 namespace glassbot {
@@ -24,6 +25,7 @@ namespace {
 using ::testing::HasSubstr;
 using json = nlohmann::json;
 using testing::RunGlassbot;
+using testing::SweepEpisodes;
 
 const std::string kTiny = "tests/data/sweeps/tiny_grid.yaml";
 
@@ -49,18 +51,6 @@ int CountLines(const std::string& path) {
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
 }
 
-// Records by id without the wall-clock fields; fails on a doubled id.
-std::map<int, json> Episodes(const std::string& dir) {
-  std::map<int, json> episodes;
-  std::istringstream lines(ReadFile(dir + "/episodes.jsonl"));
-  for (std::string line; std::getline(lines, line);) {
-    json record = json::parse(line);
-    for (const char* key : {"timing_ms", "wall_s", "real_time_factor"}) record.erase(key);
-    const int id = record["id"];
-    EXPECT_TRUE(episodes.emplace(id, record).second) << "episode " << id << " twice";
-  }
-  return episodes;
-}
 
 TEST_F(SweepCommandTest, AKilledSweepResumedHasEveryEpisodeOnceAndTheUninterruptedResults) {
   const auto whole = RunGlassbot("sweep " + kTiny + " --out " + Path("whole") + " --quiet");
@@ -93,7 +83,7 @@ TEST_F(SweepCommandTest, AKilledSweepResumedHasEveryEpisodeOnceAndTheUninterrupt
   const auto resumed = RunGlassbot("sweep " + kTiny + " --out " + out + " --resume --jobs 2");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_THAT(resumed.output, HasSubstr(std::to_string(before) + " already done"));
-  EXPECT_EQ(Episodes(out), Episodes(Path("whole")));
+  EXPECT_EQ(SweepEpisodes(out), SweepEpisodes(Path("whole")));
 }
 
 TEST_F(SweepCommandTest, BadSweepFilesFailBeforeAnyEpisodeWithExitCodeTwo) {
@@ -143,7 +133,7 @@ TEST_F(SweepCommandTest, ShardsMergeAndReportAndTheReportedCommandReplaysAnEpiso
                                   " --out " + Path("replay"));
   ASSERT_EQ(replay.exit_code, 0) << replay.output;
   json summary = json::parse(ReadFile(Path("replay") + "/summary.json"));
-  const json recorded = Episodes(Path("all")).at(id);
+  const json recorded = SweepEpisodes(Path("all")).at(id);
   for (const char* key : {"outcome", "controller", "seed", "time_s", "path_length_m", "frames"})
     EXPECT_EQ(summary[key], recorded[key]) << key;
   const auto both = RunGlassbot("run scenes/corridor_pane.yaml --sweep " + kTiny + " --episode 1");

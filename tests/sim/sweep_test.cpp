@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 
+#include "../cli/sweep_records.hpp"
 #include "../scenes/temp_dir.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
@@ -26,6 +27,7 @@ namespace {
 using scenes::testing::TempDir;
 using ::testing::HasSubstr;
 using json = nlohmann::json;
+using glassbot::testing::SweepEpisodes;
 
 const char* const kTinyGrid = "tests/data/sweeps/tiny_grid.yaml";
 
@@ -52,18 +54,6 @@ const scenes::Object& Named(const scenes::Scene& scene, const std::string& name)
   throw std::runtime_error("no object " + name);
 }
 
-// episodes.jsonl of a directory by id, without the wall-clock fields that differ run to run
-std::map<int, json> Episodes(const std::filesystem::path& dir) {
-  std::map<int, json> episodes;
-  std::istringstream lines(ReadFile(dir / "episodes.jsonl"));
-  for (std::string line; std::getline(lines, line);) {
-    json record = json::parse(line);
-    for (const char* key : {"timing_ms", "wall_s", "real_time_factor"}) record.erase(key);
-    const int id = record["id"];
-    EXPECT_TRUE(episodes.emplace(id, record).second) << "episode " << id << " twice";
-  }
-  return episodes;
-}
 
 SweepRunOptions Quiet() {
   SweepRunOptions options;
@@ -187,53 +177,44 @@ parameters:
 
 TEST(SweepTest, BadSweepFilesNameTheFileLineKeyAndValue) {
   const std::string head = "scene: scenes/corridor_pane.yaml\ncontrollers: [oracle]\n";
-  const std::string grid = "sampling: {method: grid}\n";
-  EXPECT_THAT(ParseError(head + grid + "parameters:\n  - {name: a, object: glass_pain, field: x, "
-                                       "values: [1]}\n"),
-              HasSubstr("bad.yaml:5:"));
-  EXPECT_THAT(ParseError(head + grid + "parameters:\n  - {name: a, object: glass_pain, field: x, "
-                                       "values: [1]}\n"),
-              HasSubstr("did you mean 'glass_pane'?"));
-  EXPECT_THAT(ParseError(head + grid + "paramters: []\n"),
-              HasSubstr("bad.yaml:4:1: paramters: unknown key 'paramters'; did you mean 'parameters'?"));
-  EXPECT_THAT(ParseError(head + grid + "parameters:\n  - {name: a, object: glass_pane, field: x, "
-                                       "range: [1, -1], steps: 2}\n"),
-              HasSubstr("parameters[0].range: low must not exceed high"));
-  EXPECT_THAT(ParseError(head + grid + "parameters:\n  - {name: a, object: glass_pane, field: x, "
-                                       "range: [0, 1]}\n"),
-              HasSubstr("missing required key 'steps'"));
-  EXPECT_THAT(ParseError(head + "sampling: {method: latin_hypercube, samples: 4}\nparameters:\n"
-                                "  - {name: a, object: glass_pane, field: x, range: [0, 1], "
-                                "steps: 3}\n"),
-              HasSubstr("'steps' does not apply here"));
-  EXPECT_THAT(ParseError(head + grid + "parameters:\n  - {name: a, material: clear_glass, "
-                                       "field: opacity, values: [1.5]}\n"),
-              HasSubstr("parameters[0].values[0]: must be in [0, 1], got '1.5'"));
-  EXPECT_THAT(ParseError(head + grid + "parameters:\n  - {name: a, material: wall_brick, "
-                                       "field: opacity, values: [0.5]}\n"),
-              HasSubstr("is opaque"));
-  EXPECT_THAT(ParseError(head + grid + "parameters:\n  - {name: a, object: glass_pane, "
-                                       "field: width, values: [1]}\n"),
-              HasSubstr("expected one of x, y, yaw_deg, size_x, size_y, size_z"));
-  EXPECT_THAT(ParseError(head + grid + "parameters:\n  - {name: a, object: poster_end, "
-                                       "field: size_z, values: [0]}\n"),
-              HasSubstr("must be in (0, "));
-  EXPECT_THAT(ParseError(head + grid + "parameters:\n  - {name: a, object: glass_pane, field: x, "
-                                       "values: [1]}\n  - {name: a, object: glass_pane, field: y, "
-                                       "values: [1]}\n"),
-              HasSubstr("parameter name 'a' given twice"));
-  EXPECT_THAT(ParseError(head + grid + "parameters:\n  - {name: outcome, robot: start, field: x, "
-                                       "values: [1]}\n"),
-              HasSubstr("is a column of every episode"));
-  EXPECT_THAT(ParseError("scene: scenes/corridor_pane.yaml\ncontrollers: [orcale]\n" + grid +
-                         "parameters: []\n"),
-              HasSubstr("did you mean 'oracle'?"));
-  EXPECT_THAT(ParseError("scene: scenes/nowhere.yaml\ncontrollers: [oracle]\n" + grid +
-                         "parameters: []\n"),
-              HasSubstr("bad.yaml:1:8: scene: cannot read the scene"));
-  EXPECT_THAT(ParseError(head + "sampling: {method: grid\n"), HasSubstr("malformed YAML"));
-  EXPECT_THAT(ParseError(head + grid + "episode: {max_time: -3}\nparameters: []\n"),
-              HasSubstr("episode.max_time: must be > 0, got '-3'"));
+  const std::string grid = head + "sampling: {method: grid}\n";
+  const std::string params = grid + "parameters:\n  - ";  // the first parameter is on line 5
+  const struct {
+    std::string text, expected;
+  } kCases[] = {
+      {params + "{name: a, object: glass_pain, field: x, values: [1]}\n",
+       "bad.yaml:5:23: parameters[0].object: no object 'glass_pain' in scenes/corridor_pane.yaml "
+       "(did you mean 'glass_pane'?)"},
+      {grid + "paramters: []\n",
+       "bad.yaml:4:1: paramters: unknown key 'paramters'; did you mean 'parameters'?"},
+      {params + "{name: a, object: glass_pane, field: x, range: [1, -1], steps: 2}\n",
+       "parameters[0].range: low must not exceed high"},
+      {params + "{name: a, object: glass_pane, field: x, range: [0, 1]}\n",
+       "missing required key 'steps'"},
+      {head + "sampling: {method: latin_hypercube, samples: 4}\nparameters:\n"
+              "  - {name: a, object: glass_pane, field: x, range: [0, 1], steps: 3}\n",
+       "'steps' does not apply here"},
+      {params + "{name: a, material: clear_glass, field: opacity, values: [1.5]}\n",
+       "parameters[0].values[0]: must be in [0, 1], got '1.5'"},
+      {params + "{name: a, material: wall_brick, field: opacity, values: [0.5]}\n", "is opaque"},
+      {params + "{name: a, object: glass_pane, field: width, values: [1]}\n",
+       "expected one of x, y, yaw_deg, size_x, size_y, size_z"},
+      {params + "{name: a, object: poster_end, field: size_z, values: [0]}\n", "must be in (0, "},
+      {params + "{name: a, object: glass_pane, field: x, values: [1]}\n"
+                "  - {name: a, object: glass_pane, field: y, values: [1]}\n",
+       "parameter name 'a' given twice"},
+      {params + "{name: outcome, robot: start, field: x, values: [1]}\n",
+       "is a column of every episode"},
+      {"scene: scenes/corridor_pane.yaml\ncontrollers: [orcale]\nsampling: {method: grid}\n"
+       "parameters: []\n",
+       "did you mean 'oracle'?"},
+      {"scene: scenes/nowhere.yaml\ncontrollers: [oracle]\nparameters: []\n",
+       "bad.yaml:1:8: scene: cannot read the scene"},
+      {head + "sampling: {method: grid\n", "malformed YAML"},
+      {grid + "episode: {max_time: -3}\nparameters: []\n",
+       "episode.max_time: must be > 0, got '-3'"},
+  };
+  for (const auto& c : kCases) EXPECT_THAT(ParseError(c.text), HasSubstr(c.expected)) << c.text;
 }
 
 TEST(SweepTest, ShardsRunApartAndMergedEqualTheUnshardedSweepEpisodeForEpisode) {
@@ -250,7 +231,7 @@ TEST(SweepTest, ShardsRunApartAndMergedEqualTheUnshardedSweepEpisodeForEpisode) 
     shards.push_back((dir.path() / ("shard-" + std::to_string(i))).string());
     const SweepRunSummary s = RunSweep(sweep, shards.back(), options);
     EXPECT_EQ(s.ran, 4);
-    for (const auto& [id, record] : Episodes(shards.back())) EXPECT_EQ(id % 3, i);
+    for (const auto& [id, record] : SweepEpisodes(shards.back())) EXPECT_EQ(id % 3, i);
   }
   // merging only two shards finds the third missing
   try {
@@ -263,7 +244,7 @@ TEST(SweepTest, ShardsRunApartAndMergedEqualTheUnshardedSweepEpisodeForEpisode) 
                            (dir.path() / "doubled").string()),
                Error);
   EXPECT_EQ(MergeSweeps(shards, (dir.path() / "merged").string()), 12);
-  EXPECT_EQ(Episodes(dir.path() / "merged"), Episodes(dir.path() / "whole"));
+  EXPECT_EQ(SweepEpisodes((dir.path() / "merged").string()), SweepEpisodes((dir.path() / "whole").string()));
 }
 
 TEST(SweepTest, ParallelJobsAndResumeGiveTheSameEpisodesExactlyOnce) {
@@ -294,7 +275,7 @@ TEST(SweepTest, ParallelJobsAndResumeGiveTheSameEpisodesExactlyOnce) {
   const SweepRunSummary resumed = RunSweep(sweep, cut.string(), options);
   EXPECT_EQ(resumed.skipped, 5);
   EXPECT_EQ(resumed.ran, 7);
-  EXPECT_EQ(Episodes(cut), Episodes(dir.path() / "serial"));
+  EXPECT_EQ(SweepEpisodes(cut.string()), SweepEpisodes((dir.path() / "serial").string()));
   // resuming a finished sweep runs nothing
   EXPECT_EQ(RunSweep(sweep, cut.string(), options).ran, 0);
   // a directory of another shard is refused
@@ -314,7 +295,7 @@ parameters:
   const SweepRunSummary s = RunSweep(sweep, (dir.path() / "out").string(), Quiet());
   EXPECT_EQ(s.ran, 4);
   EXPECT_EQ(s.errors, 2);
-  for (const auto& [id, record] : Episodes(dir.path() / "out")) {
+  for (const auto& [id, record] : SweepEpisodes((dir.path() / "out").string())) {
     if (record["controller"] == "crba") {
       EXPECT_EQ(record["outcome"], "error");
       EXPECT_THAT(record["message"].get<std::string>(), HasSubstr("missing_model.json"));
