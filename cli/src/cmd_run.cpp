@@ -59,9 +59,10 @@ void Run(const RunArgs& args) {
   }
   if (args.max_time > 0) options.max_time_s = args.max_time;
   options.threads = args.threads;
-  options.continue_after_collision = args.continue_after_collision;
-  options.latency_s = args.latency;
-  options.model_path = args.model;
+  // flags add to what a replayed sweep episode sets, never undo it
+  options.continue_after_collision |= args.continue_after_collision;
+  if (args.latency > 0) options.latency_s = args.latency;
+  if (!args.model.empty()) options.model_path = args.model;
   options.Validate();
 
   const std::filesystem::path out(args.out);

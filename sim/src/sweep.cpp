@@ -288,8 +288,9 @@ void Apply(const SweepParameter& p, const ParameterValue& value, scenes::Scene& 
 // A transparent obstacle's footprint meets the lane, as wide as the robot, from start to goal.
 bool GlassInPath(const scenes::Scene& scene) {
   const scenes::RobotSpec& robot = scene.robot;
+  // the world's robot footprint: the chassis, or the wheels (as wide as their diameter)
   const double half_w =
-      0.5 * std::max(robot.chassis_size.y(), robot.track_width + 0.8 * robot.wheel_radius);
+      0.5 * std::max(robot.chassis_size.y(), robot.track_width + 2.0 * robot.wheel_radius);
   const Eigen::Vector2d a(robot.start.x, robot.start.y), b = scene.goal.position;
   const Eigen::Vector2d along = (b - a).norm() > 1e-9 ? Eigen::Vector2d((b - a).normalized())
                                                        : Eigen::Vector2d(1, 0);

@@ -267,7 +267,7 @@ SweepRunSummary RunSweep(const Sweep& sweep, const std::string& out_dir,
   if (fs::exists(meta_path)) {
     const json existing = internal::ReadSweepMeta(out_dir);
     if (existing.value("fingerprint", "") != sweep.fingerprint ||
-        existing["shard"] != json::parse(meta["shard"].dump()))
+        existing["shard"] != meta["shard"])
       throw Error(out_dir + " holds another sweep or shard (" + existing.value("sweep", "?") +
                   ", shard " + existing["shard"].dump() + "); use another --out");
     const std::vector<internal::EpisodeLine> lines =

@@ -166,7 +166,7 @@ parameters:
 
 TEST(SweepTest, GlassInPathTellsWhetherTheStraightLaneMeetsThePane) {
   // the corridor pane spans y in [-0.95, 0.25] across the lane y = 0; moved by +1.3 it spans
-  // [0.35, 1.55], clear of the lane (robot half width ~0.17)
+  // [0.35, 1.55], clear of the lane (robot half width 0.2)
   const Sweep sweep = Parse(R"(sampling: {method: grid}
 parameters:
   - {name: dy, object: glass_pane, field: y, values: [0, 1.3]}
