@@ -33,8 +33,8 @@ struct SweepArgs {
 std::pair<int, int> ParseShard(const std::string& text) {
   int index = -1, count = 0;
   char extra = 0;
-  if (std::sscanf(text.c_str(), "%d/%d%c", &index, &count, &extra) != 2 || count < 1 ||
-      index < 0 || index >= count)
+  if (std::sscanf(text.c_str(), "%d/%d%c", &index, &count, &extra) != 2 || count < 1 || index < 0 ||
+      index >= count)
     throw Error("--shard: '" + text + "' is not I/N with 0 <= I < N");
   return {index, count};
 }
@@ -61,10 +61,11 @@ void RunSweepCommand(const SweepArgs& args) {
   std::string outcomes;
   for (const auto& [name, count] : s.outcomes)
     outcomes += (outcomes.empty() ? "" : ", ") + std::to_string(count) + " " + name;
-  std::printf("sweep %s shard %s: %d episode(s) run (%s), %d already done, %.0f s, %.0f "
-              "episodes/hour with %d job(s) -> %s/episodes.jsonl\n",
-              args.sweep.c_str(), args.shard.c_str(), s.ran, outcomes.empty() ? "none" : outcomes.c_str(),
-              s.skipped, s.wall_s, s.EpisodesPerHour(), args.jobs, args.out.c_str());
+  std::printf(
+      "sweep %s shard %s: %d episode(s) run (%s), %d already done, %.0f s, %.0f "
+      "episodes/hour with %d job(s) -> %s/episodes.jsonl\n",
+      args.sweep.c_str(), args.shard.c_str(), s.ran, outcomes.empty() ? "none" : outcomes.c_str(),
+      s.skipped, s.wall_s, s.EpisodesPerHour(), args.jobs, args.out.c_str());
 }
 
 }  // namespace

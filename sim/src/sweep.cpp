@@ -38,8 +38,8 @@ const std::vector<std::string> kMaterialFields = {"opacity", "ior",      "refrac
 const std::vector<std::string> kRobotFields = {"x", "y", "yaw_deg"};
 // columns of summary.csv that a parameter name must not shadow
 const std::set<std::string> kReservedNames = {
-    "id",     "sample",  "scene",         "controller", "seed",   "outcome", "message",
-    "time_s", "frames",  "glass_in_path", "collisions", "params", "wall_s"};
+    "id",     "sample", "scene",         "controller", "seed",   "outcome", "message",
+    "time_s", "frames", "glass_in_path", "collisions", "params", "wall_s"};
 
 std::uint64_t Fnv1a(const std::string& text, std::uint64_t hash = 0xcbf29ce484222325ULL) {
   for (unsigned char c : text) hash = (hash ^ c) * 0x100000001b3ULL;
@@ -98,7 +98,8 @@ const T& FindNamed(const std::vector<T>& items, const std::string& name, const V
 }
 
 GlassVariant ParseVariant(const Value& v) {
-  const Map m(v, {"label", "tint", "opacity", "ior", "refraction", "blur", "specular", "shininess"});
+  const Map m(v,
+              {"label", "tint", "opacity", "ior", "refraction", "blur", "specular", "shininess"});
   GlassVariant g;
   g.label = m.Required("label").String();
   if (auto t = m.Get("tint")) g.tint = t->Color();
@@ -115,8 +116,8 @@ GlassVariant ParseVariant(const Value& v) {
 }
 
 SweepParameter ParseParameter(const Value& v, const Sweep& sweep, SweepSampling sampling) {
-  const Map m(v, {"name", "object", "material", "robot", "field", "range", "steps", "values",
-                  "variants"});
+  const Map m(
+      v, {"name", "object", "material", "robot", "field", "range", "steps", "values", "variants"});
   SweepParameter p;
   p.name = m.Required("name").String();
   if (kReservedNames.count(p.name))
@@ -144,7 +145,8 @@ SweepParameter ParseParameter(const Value& v, const Sweep& sweep, SweepSampling 
   // the field, then exactly one of range / values / variants
   const int kinds = m.Has("range") + m.Has("values") + m.Has("variants");
   if (kinds != 1)
-    v.FailWithoutValue("parameter '" + p.name + "' needs exactly one of 'range', 'values' or "
+    v.FailWithoutValue("parameter '" + p.name +
+                       "' needs exactly one of 'range', 'values' or "
                        "'variants'");
   if (auto variants = m.Get("variants")) {
     if (p.target != SweepTarget::kMaterial)
@@ -160,7 +162,7 @@ SweepParameter ParseParameter(const Value& v, const Sweep& sweep, SweepSampling 
     if (p.variants.empty()) variants->Fail("expected at least one variant");
   } else {
     const Value field = m.Required("field");
-    const std::vector<std::string>& fields = p.target == SweepTarget::kObject   ? kObjectFields
+    const std::vector<std::string>& fields = p.target == SweepTarget::kObject     ? kObjectFields
                                              : p.target == SweepTarget::kMaterial ? kMaterialFields
                                                                                   : kRobotFields;
     p.field = fields[field.Choice(fields)];
@@ -214,8 +216,7 @@ ParameterValue ValueAt(const SweepParameter& p, std::optional<int> level, double
   ParameterValue value;
   value.name = p.name;
   const int levels = p.Levels();
-  const int index =
-      level ? *level : std::min(levels - 1, static_cast<int>(std::floor(u * levels)));
+  const int index = level ? *level : std::min(levels - 1, static_cast<int>(std::floor(u * levels)));
   if (p.range) {
     const auto [lo, hi] = *p.range;
     if (level)
@@ -292,8 +293,8 @@ bool GlassInPath(const scenes::Scene& scene) {
   const double half_w =
       0.5 * std::max(robot.chassis_size.y(), robot.track_width + 2.0 * robot.wheel_radius);
   const Eigen::Vector2d a(robot.start.x, robot.start.y), b = scene.goal.position;
-  const Eigen::Vector2d along = (b - a).norm() > 1e-9 ? Eigen::Vector2d((b - a).normalized())
-                                                       : Eigen::Vector2d(1, 0);
+  const Eigen::Vector2d along =
+      (b - a).norm() > 1e-9 ? Eigen::Vector2d((b - a).normalized()) : Eigen::Vector2d(1, 0);
   const Eigen::Vector2d side(-along.y() * half_w, along.x() * half_w);
   const internal::Polygon lane = {a - side, b - side, b + side, a + side};
   for (const scenes::Object& o : scene.objects) {
@@ -327,17 +328,19 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
   sweep.source_path = source_name;
   const Value top = scenes::yaml::ParseYaml(yaml_text, &source_name);
   if (!top.node().IsDefined() || top.node().IsNull())
-    top.FailWithoutValue("the sweep file is empty; expected scene, controllers, sampling, "
-                         "parameters");
+    top.FailWithoutValue(
+        "the sweep file is empty; expected scene, controllers, sampling, "
+        "parameters");
   const Map map(top, {"description", "scene", "controllers", "sampling", "episode", "parameters"});
   sweep.description = map.String("description", "");
 
   // the base scene, loaded now so that every object and material name can be checked
   const Value scene_value = map.Required("scene");
   const std::filesystem::path scene_file(scene_value.String());
-  sweep.scene_path = (scene_file.is_absolute() ? scene_file : std::filesystem::path(base_dir) / scene_file)
-                         .lexically_normal()
-                         .string();
+  sweep.scene_path =
+      (scene_file.is_absolute() ? scene_file : std::filesystem::path(base_dir) / scene_file)
+          .lexically_normal()
+          .string();
   std::string scene_text;
   try {
     scene_text = ReadFile(sweep.scene_path);
@@ -410,10 +413,11 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
     }
     sweep.samples = static_cast<int>(count);
   } else {
-    if (static_cast<long>(sweep.samples) * static_cast<long>(sweep.controllers.size()) > kMaxEpisodes)
+    if (static_cast<long>(sweep.samples) * static_cast<long>(sweep.controllers.size()) >
+        kMaxEpisodes)
       sampling.Required("samples").Fail("more than " + std::to_string(kMaxEpisodes) + " episodes");
-    sweep.unit_samples = LatinHypercube(sweep.samples, static_cast<int>(sweep.parameters.size()),
-                                        sweep.seed);
+    sweep.unit_samples =
+        LatinHypercube(sweep.samples, static_cast<int>(sweep.parameters.size()), sweep.seed);
   }
   sweep.fingerprint = Hex(Fnv1a(scene_text, Fnv1a(yaml_text)));
   return sweep;

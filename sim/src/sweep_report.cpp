@@ -82,8 +82,8 @@ std::string SummaryCsv(const json& meta, const std::vector<internal::EpisodeLine
         << (collisions.empty() ? "" : CsvField(collisions[0].value("obstacle", ""))) << ","
         << (std::isfinite(clearance) ? Fixed(clearance, 4) : "") << "," << r.value("frames", 0)
         << "," << r.value("highlighted_frames", 0) << ","
-        << Fixed(r.value("real_time_factor", 0.0), 2) << ","
-        << CsvField(r.value("message", "")) << "\n";
+        << Fixed(r.value("real_time_factor", 0.0), 2) << "," << CsvField(r.value("message", ""))
+        << "\n";
   }
   return out.str();
 }
@@ -116,7 +116,7 @@ struct Axis {
   std::string name;
   std::vector<double> centres;  // cell centres (parameter units)
   double lo = 0, hi = 0;
-  bool levels = false;          // grid levels or listed values: the nearest centre
+  bool levels = false;  // grid levels or listed values: the nearest centre
 
   int Cell(double v) const {
     if (levels) {
@@ -151,7 +151,8 @@ Axis MakeAxis(const json& p, const json& meta) {
       // about four samples per cell of a square map, between 2 and 10 cells a side
       const int samples = meta.value("samples", 1);
       const int n = std::clamp(static_cast<int>(std::lround(std::sqrt(samples / 4.0))), 2, 10);
-      for (int k = 0; k < n; ++k) axis.centres.push_back(axis.lo + (axis.hi - axis.lo) * (k + 0.5) / n);
+      for (int k = 0; k < n; ++k)
+        axis.centres.push_back(axis.lo + (axis.hi - axis.lo) * (k + 0.5) / n);
     }
   }
   return axis;
@@ -160,10 +161,12 @@ Axis MakeAxis(const json& p, const json& meta) {
 // Green (no collision) through yellow to red (always), BGR.
 cv::Scalar RateColour(double rate) {
   const double r = std::clamp(rate, 0.0, 1.0);
-  return r < 0.5 ? cv::Scalar(60, 190, 60 + 2 * r * 170) : cv::Scalar(60, 190 - 2 * (r - 0.5) * 150, 230);
+  return r < 0.5 ? cv::Scalar(60, 190, 60 + 2 * r * 170)
+                 : cv::Scalar(60, 190 - 2 * (r - 0.5) * 150, 230);
 }
 
-void Text(cv::Mat& image, const std::string& text, cv::Point at, double scale, bool centred = false) {
+void Text(cv::Mat& image, const std::string& text, cv::Point at, double scale,
+          bool centred = false) {
   int baseline = 0;
   const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);
   if (centred) at -= cv::Point(size.width / 2, -size.height / 2);
@@ -174,7 +177,8 @@ void Text(cv::Mat& image, const std::string& text, cv::Point at, double scale, b
 // Collision rate of one controller over the first two placement parameters.
 cv::Mat Heatmap(const std::string& controller, const Axis& x, const std::optional<Axis>& y,
                 const std::vector<internal::EpisodeLine>& lines) {
-  const int nx = static_cast<int>(x.centres.size()), ny = y ? static_cast<int>(y->centres.size()) : 1;
+  const int nx = static_cast<int>(x.centres.size()),
+            ny = y ? static_cast<int>(y->centres.size()) : 1;
   std::vector<int> hits(nx * ny, 0), trials(nx * ny, 0);
   for (const internal::EpisodeLine& line : lines) {
     const json& r = line.record;
@@ -195,7 +199,8 @@ cv::Mat Heatmap(const std::string& controller, const Axis& x, const std::optiona
       // the y axis grows upwards, as in a plot
       const cv::Rect cell(kLeft + i * kCell, kTop + (ny - 1 - j) * kCell, kCell, kCell);
       const int n = trials[j * nx + i];
-      cv::rectangle(image, cell, n ? RateColour(double(hits[j * nx + i]) / n) : cv::Scalar(210, 210, 210),
+      cv::rectangle(image, cell,
+                    n ? RateColour(double(hits[j * nx + i]) / n) : cv::Scalar(210, 210, 210),
                     cv::FILLED);
       cv::rectangle(image, cell, cv::Scalar(255, 255, 255), 1);
       const cv::Point centre(cell.x + kCell / 2, cell.y + kCell / 2);
@@ -230,8 +235,7 @@ SweepReportFiles WriteSweepReport(const std::string& dir) {
   const json meta = internal::ReadSweepMeta(dir);
   std::vector<internal::EpisodeLine> lines = internal::ReadEpisodeLines(dir, false);
   if (lines.empty()) throw Error(dir + ": the sweep has no finished episodes yet");
-  std::sort(lines.begin(), lines.end(),
-            [](const auto& a, const auto& b) { return a.id < b.id; });
+  std::sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
   SweepReportFiles files;
   const fs::path root(dir);
 
@@ -245,9 +249,9 @@ SweepReportFiles WriteSweepReport(const std::string& dir) {
   if (!axes.empty())
     for (const json& c : meta["controllers"]) {
       const std::string controller = c.get<std::string>();
-      const cv::Mat image = Heatmap(controller, axes[0],
-                                    axes.size() > 1 ? std::optional<Axis>(axes[1]) : std::nullopt,
-                                    lines);
+      const cv::Mat image =
+          Heatmap(controller, axes[0],
+                  axes.size() > 1 ? std::optional<Axis>(axes[1]) : std::nullopt, lines);
       std::vector<std::uint8_t> png;
       cv::imencode(".png", image, png);
       const std::string path = (root / ("heatmap_" + controller + ".png")).string();
@@ -259,9 +263,9 @@ SweepReportFiles WriteSweepReport(const std::string& dir) {
   const int total = meta.value("episodes", 0);
   std::ostringstream md;
   md << "# Sweep report: " << meta.value("sweep", "?") << "\n\n"
-     << lines.size() << " of " << total << " episodes finished; scene `"
-     << meta.value("scene", "?") << "`, " << meta.value("sampling", "?") << " sampling, "
-     << meta.value("samples", 0) << " samples. Rates in % with Wilson 95 % intervals.\n\n"
+     << lines.size() << " of " << total << " episodes finished; scene `" << meta.value("scene", "?")
+     << "`, " << meta.value("sampling", "?") << " sampling, " << meta.value("samples", 0)
+     << " samples. Rates in % with Wilson 95 % intervals.\n\n"
      << "## Outcomes per controller and scene\n\n"
      << RateTable(lines, false) << "\n";
   const std::string in_path = RateTable(lines, true);
@@ -291,7 +295,8 @@ SweepReportFiles WriteSweepReport(const std::string& dir) {
   if (worst.empty()) md << "None: every episode reached the goal.\n";
   // at most five per controller, so that every controller's failures show
   std::map<std::string, int> shown;
-  md << "| id | controller | parameters | outcome | message | replay |\n|---:|---|---|---|---|---|\n";
+  md << "| id | controller | parameters | outcome | message | replay "
+        "|\n|---:|---|---|---|---|---|\n";
   for (const json* r : worst) {
     const std::string controller = r->value("controller", "");
     if (++shown[controller] > 5) continue;
@@ -300,8 +305,9 @@ SweepReportFiles WriteSweepReport(const std::string& dir) {
       params += (params.empty() ? "" : ", ") + name + "=" + ParamText(value);
     const int id = (*r)["id"].get<int>();
     md << "| " << id << " | " << controller << " | " << params << " | " << r->value("outcome", "")
-       << " | " << r->value("message", "") << " | `glassbot run --sweep " << meta.value("sweep", "?")
-       << " --episode " << id << " --video --out out/replay-" << id << "` |\n";
+       << " | " << r->value("message", "") << " | `glassbot run --sweep "
+       << meta.value("sweep", "?") << " --episode " << id << " --video --out out/replay-" << id
+       << "` |\n";
   }
   files.report_md = (root / "report.md").string();
   WriteFileAtomically(files.report_md, md.str());

@@ -113,8 +113,11 @@ std::string Duration(double seconds) {
 class Progress {
  public:
   Progress(int total, bool enabled)
-      : total_(total), enabled_(enabled && total > 0), tty_(::isatty(STDERR_FILENO) != 0),
-        start_(Clock::now()), last_(start_) {}
+      : total_(total),
+        enabled_(enabled && total > 0),
+        tty_(::isatty(STDERR_FILENO) != 0),
+        start_(Clock::now()),
+        last_(start_) {}
 
   void Update(int done, int errors) {
     if (!enabled_) return;
@@ -132,14 +135,16 @@ class Progress {
     if (tty_) {
       constexpr int kWidth = 30;
       const int filled = kWidth * done / total_;
-      std::snprintf(text, sizeof text, "\rsweep [%s%s] %d/%d %3d%%  %.2f ep/s  ETA %s  %d error(s) ",
+      std::snprintf(text, sizeof text,
+                    "\rsweep [%s%s] %d/%d %3d%%  %.2f ep/s  ETA %s  %d error(s) ",
                     std::string(filled, '#').c_str(), std::string(kWidth - filled, '.').c_str(),
                     done, total_, 100 * done / total_, rate, eta.c_str(), errors);
       std::fputs(text, stderr);
       if (finished) std::fputc('\n', stderr);
     } else {
-      std::snprintf(text, sizeof text, "sweep: %d/%d episodes (%d%%), %.2f/s, ETA %s, %d error(s)\n",
-                    done, total_, 100 * done / total_, rate, eta.c_str(), errors);
+      std::snprintf(text, sizeof text,
+                    "sweep: %d/%d episodes (%d%%), %.2f/s, ETA %s, %d error(s)\n", done, total_,
+                    100 * done / total_, rate, eta.c_str(), errors);
       std::fputs(text, stderr);
     }
     std::fflush(stderr);
@@ -166,13 +171,13 @@ json SweepMeta(const Sweep& sweep, int shard_index, int shard_count) {
   json parameters = json::array();
   for (const SweepParameter& p : sweep.parameters) {
     json entry = {{"name", p.name},
-                          {"target", p.target == SweepTarget::kObject     ? "object"
-                                     : p.target == SweepTarget::kMaterial ? "material"
-                                                                          : "robot"},
-                          {"targets", p.targets},
-                          {"field", p.field},
-                          {"levels", p.Levels()},
-                          {"placement", p.IsPlacement()}};
+                  {"target", p.target == SweepTarget::kObject     ? "object"
+                             : p.target == SweepTarget::kMaterial ? "material"
+                                                                  : "robot"},
+                  {"targets", p.targets},
+                  {"field", p.field},
+                  {"levels", p.Levels()},
+                  {"placement", p.IsPlacement()}};
     if (p.range) entry["range"] = {p.range->first, p.range->second};
     if (!p.values.empty()) entry["values"] = p.values;
     if (!p.variants.empty()) {

@@ -2,12 +2,12 @@
 // crba, oracle and blind alike) with 1 and 2 jobs, with the per-frame split of each controller;
 // and what a reused EpisodeRunner saves in set-up against a fresh RunEpisode.
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <unistd.h>
 
 #include "glassbot/file_io.hpp"
 #include "glassbot/sim/episode.hpp"
@@ -26,8 +26,8 @@ void BM_CorridorSweep(benchmark::State& bench) {
   SweepRunOptions options;
   options.jobs = static_cast<int>(bench.range(0));
   options.progress = false;
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("glassbot_sweep_bench_" + std::to_string(::getpid()));
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("glassbot_sweep_bench_" + std::to_string(::getpid()));
   SweepRunSummary summary;
   for (auto _ : bench) {
     std::filesystem::remove_all(dir);

@@ -13,8 +13,8 @@
 #include <thread>
 
 #include "cli_runner.hpp"
-#include "sweep_records.hpp"
 #include "glassbot/file_io.hpp"
+#include "sweep_records.hpp"
 
 namespace glassbot {
 namespace {
@@ -27,11 +27,9 @@ using testing::SweepEpisodes;
 
 const std::string kTiny = "tests/data/sweeps/tiny_grid.yaml";
 
-
 bool HaveTool(const std::string& tool) {
   return RunShell("command -v " + tool + " > /dev/null").exit_code == 0;
 }
-
 
 class SlurmTest : public ::testing::Test {
  protected:
@@ -41,7 +39,8 @@ class SlurmTest : public ::testing::Test {
       if (!HaveTool(tool))
         GTEST_SKIP() << "Slurm test skipped: " << tool
                      << " is not installed (scripts/setup installs slurm-wlm and munge)";
-    dir_ = std::filesystem::temp_directory_path() / ("glassbot_slurm_" + std::to_string(::getpid()));
+    dir_ =
+        std::filesystem::temp_directory_path() / ("glassbot_slurm_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir_);
     const CliResult start = RunShell("scripts/slurm/local-cluster start " + dir_.string());
     ASSERT_EQ(start.exit_code, 0) << "the local Slurm cluster did not start:\n" << start.output;
@@ -61,10 +60,10 @@ class SlurmTest : public ::testing::Test {
 
 TEST_F(SlurmTest, AJobArrayOfShardsMergesIntoTheLocalSweep) {
   const std::string out = (dir_ / "out").string();
-  const CliResult submit =
-      RunShell(env_ + "GLASSBOT=" + GLASSBOT_CLI + " sbatch --parsable --array=0-2 --cpus-per-task=1 -o " +
-            (dir_ / "slurm-%a.out").string() + " scripts/slurm/sweep.sbatch " + kTiny + " " + out +
-            " --quiet");
+  const CliResult submit = RunShell(
+      env_ + "GLASSBOT=" + GLASSBOT_CLI + " sbatch --parsable --array=0-2 --cpus-per-task=1 -o " +
+      (dir_ / "slurm-%a.out").string() + " scripts/slurm/sweep.sbatch " + kTiny + " " + out +
+      " --quiet");
   ASSERT_EQ(submit.exit_code, 0) << submit.output;
   const std::string job = submit.output.substr(0, submit.output.find_first_of(";\n"));
 
@@ -81,8 +80,8 @@ TEST_F(SlurmTest, AJobArrayOfShardsMergesIntoTheLocalSweep) {
     EXPECT_THAT(ReadFile((dir_ / ("slurm-" + std::to_string(i) + ".out")).string()),
                 ::testing::HasSubstr("task " + std::to_string(i) + "/3"));
 
-  const CliResult merge = RunGlassbot("sweep merge " + out + "/shard-0 " + out + "/shard-1 " +
-                                      out + "/shard-2 --out " + out + "/merged");
+  const CliResult merge = RunGlassbot("sweep merge " + out + "/shard-0 " + out + "/shard-1 " + out +
+                                      "/shard-2 --out " + out + "/merged");
   ASSERT_EQ(merge.exit_code, 0) << merge.output;
   const CliResult local =
       RunGlassbot("sweep " + kTiny + " --out " + (dir_ / "local").string() + " --quiet");

@@ -16,8 +16,8 @@
 #include <thread>
 
 #include "cli_runner.hpp"
-#include "sweep_records.hpp"
 #include "glassbot/file_io.hpp"
+#include "sweep_records.hpp"
 
 namespace glassbot {
 namespace {
@@ -50,7 +50,6 @@ int CountLines(const std::string& path) {
   const std::string text = ReadFile(path);
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
 }
-
 
 TEST_F(SweepCommandTest, AKilledSweepResumedHasEveryEpisodeOnceAndTheUninterruptedResults) {
   const auto whole = RunGlassbot("sweep " + kTiny + " --out " + Path("whole") + " --quiet");
@@ -115,8 +114,8 @@ TEST_F(SweepCommandTest, ShardsMergeAndReportAndTheReportedCommandReplaysAnEpiso
   const auto partial = RunGlassbot("sweep merge " + Path("shard-0") + " --out " + Path("all"));
   EXPECT_EQ(partial.exit_code, 2) << partial.output;
   EXPECT_THAT(partial.output, HasSubstr("6 of 12 episodes are missing"));
-  const auto merge =
-      RunGlassbot("sweep merge " + Path("shard-0") + " " + Path("shard-1") + " --out " + Path("all"));
+  const auto merge = RunGlassbot("sweep merge " + Path("shard-0") + " " + Path("shard-1") +
+                                 " --out " + Path("all"));
   ASSERT_EQ(merge.exit_code, 0) << merge.output;
   const auto report = RunGlassbot("sweep report " + Path("all"));
   ASSERT_EQ(report.exit_code, 0) << report.output;

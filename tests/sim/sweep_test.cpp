@@ -54,7 +54,6 @@ const scenes::Object& Named(const scenes::Scene& scene, const std::string& name)
   throw std::runtime_error("no object " + name);
 }
 
-
 SweepRunOptions Quiet() {
   SweepRunOptions options;
   options.progress = false;
@@ -118,12 +117,14 @@ parameters:
   EXPECT_EQ(labels["b"], n / 2);
 
   // a pure function of (sweep, id); another seed samples elsewhere
-  const SweepEpisode again = MakeSweepEpisode(Parse(R"(sampling: {method: latin_hypercube, samples: 40, seed: 9}
+  const SweepEpisode again =
+      MakeSweepEpisode(Parse(R"(sampling: {method: latin_hypercube, samples: 40, seed: 9}
 parameters:
   - {name: dx, object: glass_pane, field: x, range: [-2.8, -0.8]}
   - {name: dy, object: glass_pane, field: y, range: [-0.3, 1.0]}
   - {name: glass, material: clear_glass, variants: [{label: a, opacity: 0.1}, {label: b, opacity: 0.5}]}
-)"), 17);
+)"),
+                       17);
   EXPECT_EQ(again.parameters[0].number, MakeSweepEpisode(sweep, 17).parameters[0].number);
   const Sweep other = Parse(R"(sampling: {method: latin_hypercube, samples: 40, seed: 10}
 parameters:
@@ -240,11 +241,12 @@ TEST(SweepTest, ShardsRunApartAndMergedEqualTheUnshardedSweepEpisodeForEpisode) 
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr("4 of 12 episodes are missing (ids 2 5 8 11)"));
   }
-  EXPECT_THROW(MergeSweeps({shards[0], shards[0], shards[1], shards[2]},
-                           (dir.path() / "doubled").string()),
-               Error);
+  EXPECT_THROW(
+      MergeSweeps({shards[0], shards[0], shards[1], shards[2]}, (dir.path() / "doubled").string()),
+      Error);
   EXPECT_EQ(MergeSweeps(shards, (dir.path() / "merged").string()), 12);
-  EXPECT_EQ(SweepEpisodes((dir.path() / "merged").string()), SweepEpisodes((dir.path() / "whole").string()));
+  EXPECT_EQ(SweepEpisodes((dir.path() / "merged").string()),
+            SweepEpisodes((dir.path() / "whole").string()));
 }
 
 TEST(SweepTest, ParallelJobsAndResumeGiveTheSameEpisodesExactlyOnce) {
@@ -289,7 +291,8 @@ TEST(SweepTest, AnEpisodeThatThrowsIsRecordedAsAnErrorAndTheSweepGoesOn) {
 episode: {max_time: 0.5, width: 32, height: 24}
 parameters:
   - {name: dx, object: glass_pane, field: x, values: [0, 1]}
-)", "[crba, blind]");
+)",
+                      "[crba, blind]");
   // crba cannot load its reward model: its episodes throw, blind's run
   sweep.episode.model_path = (dir.path() / "missing_model.json").string();
   const SweepRunSummary s = RunSweep(sweep, (dir.path() / "out").string(), Quiet());
@@ -327,7 +330,8 @@ TEST(SweepTest, TheReportHasATidyCsvRateTablesHeatmapsAndReplayCommands) {
   const SweepReportFiles files = WriteSweepReport(out);
   const std::string csv = ReadFile(files.summary_csv);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + sweep.EpisodeCount());
-  EXPECT_THAT(csv, HasSubstr("id,sample,scene,controller,seed,pane_x,pane_yaw,glass_in_path,outcome"));
+  EXPECT_THAT(csv,
+              HasSubstr("id,sample,scene,controller,seed,pane_x,pane_yaw,glass_in_path,outcome"));
   const std::string md = ReadFile(files.report_md);
   EXPECT_THAT(md, HasSubstr("| blind | corridor_pane | 6 |"));
   EXPECT_THAT(md, HasSubstr("| oracle | corridor_pane | 6 |"));

@@ -39,10 +39,11 @@ struct GlassVariant {
 
 // One dimension of a sweep.
 struct SweepParameter {
-  std::string name;                  // column name in episodes.jsonl and summary.csv
+  std::string name;  // column name in episodes.jsonl and summary.csv
   SweepTarget target = SweepTarget::kObject;
-  std::vector<std::string> targets;  // object or material names (all changed alike); empty for robot
-  std::string field;                 // see SweepTarget; "variant" for variants
+  std::vector<std::string>
+      targets;        // object or material names (all changed alike); empty for robot
+  std::string field;  // see SweepTarget; "variant" for variants
   // exactly one of: a continuous range (grid: `steps` evenly spaced levels, ends included;
   // Latin hypercube: anywhere in it), a list of numbers, a list of glass variants
   std::optional<std::pair<double, double>> range;
@@ -53,20 +54,22 @@ struct SweepParameter {
   // Number of grid levels (steps, values or variants).
   int Levels() const;
   // Whether this parameter places an object (x or y of an object): heat-map axes.
-  bool IsPlacement() const { return target == SweepTarget::kObject && (field == "x" || field == "y"); }
+  bool IsPlacement() const {
+    return target == SweepTarget::kObject && (field == "x" || field == "y");
+  }
 };
 
 struct Sweep {
-  std::string source_path;   // the sweep file, as given
+  std::string source_path;  // the sweep file, as given
   std::string description;
-  std::string scene_path;    // the base scene file (resolved against the sweep file's folder)
-  scenes::Scene base;        // the loaded base scene
+  std::string scene_path;  // the base scene file (resolved against the sweep file's folder)
+  scenes::Scene base;      // the loaded base scene
   std::vector<controller::Kind> controllers;  // every sample runs with each of them
   SweepSampling sampling = SweepSampling::kGrid;
-  int samples = 0;           // number of samples (grid: product of the levels times repeats)
-  int repeats = 1;           // grid: seeds per grid point
-  std::uint64_t seed = 1;    // of the Latin hypercube and of every episode
-  EpisodeOptions episode;    // max_time, resolution, camera rate, ... of every episode
+  int samples = 0;         // number of samples (grid: product of the levels times repeats)
+  int repeats = 1;         // grid: seeds per grid point
+  std::uint64_t seed = 1;  // of the Latin hypercube and of every episode
+  EpisodeOptions episode;  // max_time, resolution, camera rate, ... of every episode
   std::optional<Eigen::Vector2d> goal;  // replaces the base scene's goal position
   std::vector<SweepParameter> parameters;
   // Latin hypercube: unit coordinates [sample * parameters.size() + parameter] in [0, 1),
@@ -93,12 +96,12 @@ struct ParameterValue {
 };
 
 struct SweepEpisode {
-  int id = 0;                 // [0, EpisodeCount())
-  int sample = 0;             // id / controllers.size(): episodes of one sample share scene and seed
+  int id = 0;      // [0, EpisodeCount())
+  int sample = 0;  // id / controllers.size(): episodes of one sample share scene and seed
   controller::Kind controller = controller::Kind::kCrba;
   std::uint64_t seed = 0;
   std::vector<ParameterValue> parameters;  // one per Sweep::parameters
-  scenes::Scene scene;        // the base scene with the parameters applied
+  scenes::Scene scene;                     // the base scene with the parameters applied
   // Whether a transparent obstacle stands in the straight lane, as wide as the robot, from the
   // start to the goal: the episodes where a blind robot must collide.
   bool glass_in_path = false;

@@ -18,16 +18,17 @@ struct SweepRunOptions {
   int shard_index = 0;  // [0, shard_count): run only the ids with id % shard_count == shard_index
   int shard_count = 1;  // >= 1
   bool resume = false;  // skip the ids already in DIR/episodes.jsonl; without it DIR must hold none
-  bool progress = true; // progress on stderr: a bar with rate and ETA on a terminal, lines otherwise
+  bool progress =
+      true;  // progress on stderr: a bar with rate and ETA on a terminal, lines otherwise
 
   void Validate() const;  // throws Error naming the field and the bound it breaks
 };
 
 struct SweepRunSummary {
-  int episodes = 0;  // ids in this shard
-  int skipped = 0;   // already present (resume)
-  int ran = 0;       // run now, errors included
-  int errors = 0;    // episodes that threw (recorded with outcome "error")
+  int episodes = 0;                     // ids in this shard
+  int skipped = 0;                      // already present (resume)
+  int ran = 0;                          // run now, errors included
+  int errors = 0;                       // episodes that threw (recorded with outcome "error")
   std::map<std::string, int> outcomes;  // of the episodes run now
   double wall_s = 0.0;
   double EpisodesPerHour() const { return wall_s > 0 ? 3600.0 * ran / wall_s : 0.0; }
