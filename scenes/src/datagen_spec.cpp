@@ -12,14 +12,19 @@
 #include "glassbot/enum_names.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
+#include "glassbot/hash.hpp"
 #include "glassbot/scenes/loader.hpp"
 #include "glassbot/scenes/mesh_io.hpp"
 #include "glassbot/scenes/primitives.hpp"
-#include "yaml_reader.hpp"
+#include "glassbot/scenes/yaml_reader.hpp"
 
 namespace glassbot::scenes {
 namespace internal {
 namespace {
+
+using yaml::Map;
+using yaml::ResolvePath;
+using yaml::Value;
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr int kMaxPlacementTries = 12;  // per object, before it is placed overlapping
@@ -38,22 +43,15 @@ std::uint64_t SplitMix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-std::uint64_t Fnv1a(const std::string& text, std::uint64_t hash = 0xcbf29ce484222325ull) {
-  for (unsigned char c : text) hash = (hash ^ c) * 0x100000001b3ull;
-  return hash;
-}
-
 // ---------------------------------------------------------------------------------------------
 // parsing
 
 class SpecParser {
  public:
-  SpecParser(const std::string& source, const std::string& base_dir)
-      : source_(source), base_dir_(base_dir) {}
+  explicit SpecParser(const std::string& base_dir) : base_dir_(base_dir) {}
 
-  DatagenSpec Parse(const YAML::Node& root) {
-    const Value top(&source_, root, "", YAML::Mark());
-    if (!root.IsDefined() || root.IsNull())
+  DatagenSpec Parse(const Value& top) {
+    if (!top.node().IsDefined() || top.node().IsNull())
       top.FailWithoutValue("the spec is empty; expected a mapping with bases, glass, ...");
     const Map m(top, {"description", "image", "bases", "floor", "walls", "glass", "distractors",
                       "lights", "camera", "sensor"});
@@ -142,11 +140,11 @@ class SpecParser {
 
   // a name or a non-empty list of names, each one of `choices`
   std::vector<int> Choices(const Value& v, const std::vector<std::string>& choices) {
-    if (v.IsScalar()) return {Choice(v, choices)};
+    if (v.IsScalar()) return {v.Choice(choices)};
     const std::vector<Value> items = v.Items();
     if (items.empty()) v.Fail("empty list: name at least one of them");
     std::vector<int> out;
-    for (const Value& item : items) out.push_back(Choice(item, choices));
+    for (const Value& item : items) out.push_back(item.Choice(choices));
     return out;
   }
 
@@ -162,7 +160,7 @@ class SpecParser {
       scene_value = &*scene_key;
       base.path = ResolvePath(base_dir_, scene_key->String());
       base.weight = m.Positive("weight", base.weight);
-      if (auto k = m.Get("keep_obstacles")) base.keep_obstacles = Choice(*k, {"false", "true"});
+      if (auto k = m.Get("keep_obstacles")) base.keep_obstacles = k->Choice({"false", "true"});
       base.floor = m.String("floor", base.floor);
     }
     try {
@@ -407,7 +405,6 @@ class SpecParser {
     return s;
   }
 
-  std::string source_;
   std::string base_dir_;
 };
 
@@ -910,10 +907,9 @@ GlassShape GlassShapeFromString(const std::string& text) {
 
 DatagenSpec ParseDatagenSpec(const std::string& yaml_text, const std::string& source_name,
                              const std::string& base_dir) {
-  const YAML::Node root = internal::LoadYaml(yaml_text, source_name);
-  DatagenSpec spec = internal::SpecParser(source_name, base_dir).Parse(root);
+  DatagenSpec spec = internal::SpecParser(base_dir).Parse(yaml::ParseYaml(yaml_text, &source_name));
   spec.source = source_name;
-  spec.text_hash = internal::Fnv1a(yaml_text);
+  spec.text_hash = Fnv1a(yaml_text);
   return spec;
 }
 

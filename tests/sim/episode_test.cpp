@@ -6,7 +6,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <opencv2/core.hpp>
 #include <sstream>
+#include <vector>
 
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
@@ -107,6 +109,60 @@ TEST(EpisodeTest, SameSeedGivesAnIdenticalTrajectory) {
   EXPECT_NE(a, c);  // the seed drives the odometry noise
 }
 
+TEST(EpisodeTest, ARunnerReusedAcrossScenesGivesWhatFreshRunsGive) {
+  scenes::Scene near_box = GoalAhead(), far_box = GoalAhead();
+  AddBox(near_box, "crate", 1.0, 0.3, {0.3, 0.3, 0.4});
+  AddBox(far_box, "crate", 1.6, 0.6, {0.3, 0.3, 0.4});
+  EpisodeOptions options;
+  options.width = 48;
+  options.height = 36;
+  options.max_time_s = 2.0;
+  EpisodeRunner runner;
+  for (const scenes::Scene* scene : {&near_box, &far_box, &near_box})
+    for (Kind kind : {Kind::kOracle, Kind::kBlind}) {
+      const EpisodeResult reused = runner.Run(*scene, kind, 3, options);
+      const EpisodeResult fresh = RunEpisode(*scene, kind, 3, options);
+      EXPECT_EQ(TrajectoryToCsv(reused.trajectory), TrajectoryToCsv(fresh.trajectory));
+      EXPECT_EQ(reused.summary.outcome, fresh.summary.outcome);
+      EXPECT_GE(runner.last_setup_ms(), 0.0);
+    }
+}
+
+TEST(EpisodeTest, ARunnerReusedAcrossRenderOptionsShowsEachEpisodesSensorModel) {
+  // the frames a callback sees come from the runner's one renderer: each episode must get its
+  // own sensor model, not the previous episode's nor the defaults
+  scenes::Scene scene = GoalAhead();
+  AddBox(scene, "crate", 1.0, 0.3, {0.3, 0.3, 0.4});
+  EpisodeOptions clean;
+  clean.width = 48;
+  clean.height = 36;
+  clean.max_time_s = 0.3;
+  EpisodeOptions noisy = clean;
+  noisy.render = render::Options::Webcam();
+  const auto frames_of = [](auto&& run) {
+    std::vector<cv::Mat> frames;
+    run([&](const FrameView& view) { frames.push_back(view.bgr->clone()); });
+    return frames;
+  };
+  EpisodeRunner runner;
+  for (const EpisodeOptions* options : {&noisy, &clean, &noisy}) {
+    const auto reused =
+        frames_of([&](const FrameCallback& f) { runner.Run(scene, Kind::kBlind, 3, *options, f); });
+    const auto fresh =
+        frames_of([&](const FrameCallback& f) { RunEpisode(scene, Kind::kBlind, 3, *options, f); });
+    ASSERT_EQ(reused.size(), fresh.size());
+    ASSERT_FALSE(reused.empty());
+    for (std::size_t i = 0; i < fresh.size(); ++i)
+      EXPECT_EQ(cv::norm(reused[i], fresh[i], cv::NORM_INF), 0.0) << "frame " << i;
+  }
+  // and the sensor model does show: noisy frames differ from clean ones
+  const auto a =
+      frames_of([&](const FrameCallback& f) { RunEpisode(scene, Kind::kBlind, 3, clean, f); });
+  const auto b =
+      frames_of([&](const FrameCallback& f) { RunEpisode(scene, Kind::kBlind, 3, noisy, f); });
+  EXPECT_GT(cv::norm(a.front(), b.front(), cv::NORM_INF), 0.0);
+}
+
 TEST(EpisodeTest, WritesSummaryAndTrajectoryFiles) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / "glassbot_episode_test";
@@ -118,10 +174,10 @@ TEST(EpisodeTest, WritesSummaryAndTrajectoryFiles) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,x,y,yaw,v,omega,state,highlighted");
   EXPECT_NE(csv.find(",cruise,0\n"), std::string::npos);
   const std::string json = ReadFile(dir / "summary.json");
-  for (const char* key : {"\"scene\"", "\"controller\"", "\"seed\"", "\"outcome\"", "\"time_s\"",
-                          "\"path_length_m\"", "\"collisions\"", "\"min_clearance_m\"",
-                          "\"crate\"", "\"frames\"", "\"timing_ms\"", "\"physics\"",
-                          "\"render\"", "\"detect\"", "\"control\"", "\"real_time_factor\""})
+  for (const char* key :
+       {"\"scene\"", "\"controller\"", "\"seed\"", "\"outcome\"", "\"time_s\"", "\"path_length_m\"",
+        "\"collisions\"", "\"min_clearance_m\"", "\"crate\"", "\"frames\"", "\"timing_ms\"",
+        "\"physics\"", "\"render\"", "\"detect\"", "\"control\"", "\"real_time_factor\""})
     EXPECT_NE(json.find(key), std::string::npos) << key;
   EXPECT_NE(json.find("\"goal\""), std::string::npos);
   std::filesystem::remove_all(dir);
