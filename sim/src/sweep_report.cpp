@@ -253,7 +253,7 @@ SweepReportFiles WriteSweepReport(const std::string& dir) {
           Heatmap(controller, axes[0],
                   axes.size() > 1 ? std::optional<Axis>(axes[1]) : std::nullopt, lines);
       std::vector<std::uint8_t> png;
-      cv::imencode(".png", image, png);
+      cv::imencode(".png", image, png, {cv::IMWRITE_PNG_COMPRESSION, 9});
       const std::string path = (root / ("heatmap_" + controller + ".png")).string();
       WriteFileAtomically(path, std::string(png.begin(), png.end()));
       files.heatmaps.push_back(path);
