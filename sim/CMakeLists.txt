@@ -6,6 +6,7 @@ glassbot_add_library(sim
     src/world.cpp
     src/episode.cpp
     src/video.cpp
+    src/datagen.cpp
     src/sweep.cpp
     src/sweep_run.cpp
     src/sweep_report.cpp

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "detector_flags.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/scenes/loader.hpp"
 #include "glassbot/sim/episode.hpp"
@@ -32,6 +33,7 @@ struct RunArgs {
   std::string sweep;   // replay an episode of a sweep: its varied scene, controller and seed
   int episode = -1;
   bool controller_given = false, seed_given = false;
+  std::vector<std::string> overrides;  // --option NAME=VALUE
 };
 
 void Run(const RunArgs& args) {
@@ -63,6 +65,7 @@ void Run(const RunArgs& args) {
   options.continue_after_collision |= args.continue_after_collision;
   if (args.latency > 0) options.latency_s = args.latency;
   if (!args.model.empty()) options.model_path = args.model;
+  ApplyDetectorOptions(args.overrides, options.detector);
   options.Validate();
 
   const std::filesystem::path out(args.out);
@@ -132,6 +135,7 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--latency", args->latency, "Capture-to-actuation delay of commands (s)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--model", args->model, "Reward model file for crba (default: the shipped one)");
+  AddDetectorOptionFlag(*cmd, args->overrides);
   cmd->callback([args, controller, seed] {
     args->controller_given = controller->count() > 0;
     args->seed_given = seed->count() > 0;

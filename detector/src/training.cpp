@@ -25,7 +25,8 @@ void TrainOptions::Validate() const {
   if (table_bins < 2 || table_bins > 4096) fail("table_bins", table_bins, "[2, 4096]");
   if (!(chroma_range > 0.0)) fail("chroma_range", chroma_range, "> 0");
   if (!(saturation_range > 0.0)) fail("saturation_range", saturation_range, "> 0");
-  if (!(table_pseudo_count >= 0.0)) fail("table_pseudo_count", table_pseudo_count, ">= 0");
+  if (!(table_prior_strength >= 0.0)) fail("table_prior_strength", table_prior_strength, ">= 0");
+  if (!(table_smoothing_bins >= 0.0)) fail("table_smoothing_bins", table_smoothing_bins, ">= 0");
   if (max_validation_images < 1) fail("max_validation_images", max_validation_images, ">= 1");
 }
 
@@ -127,12 +128,19 @@ void SearchHandSet(const std::vector<ValidationNode>& nodes, const std::vector<s
 
 }  // namespace
 
-RewardModel Train(const std::string& dataset_dir, const TrainOptions& options, std::uint64_t seed,
-                  TrainReport* report) {
+RewardModel Train(const std::vector<std::string>& dataset_dirs, const TrainOptions& options,
+                  std::uint64_t seed, TrainReport* report) {
   options.Validate();
   Options detector_options = options.detector;
   detector_options.mode = Mode::kFast;
-  std::vector<DatasetItem> items = ListDataset(dataset_dir);
+  if (dataset_dirs.empty()) throw Error("train: no data set given");
+  std::string dataset_dir;  // all of them, for messages and the provenance
+  std::vector<DatasetItem> items;
+  for (const std::string& dir : dataset_dirs) {
+    const std::vector<DatasetItem> part = ListDataset(dir);
+    items.insert(items.end(), part.begin(), part.end());
+    dataset_dir += (dataset_dir.empty() ? "" : " ") + dir;
+  }
   if (items.size() < 2) throw Error(dataset_dir + ": training needs at least 2 images, has " + std::to_string(items.size()));
   std::mt19937_64 rng(seed);
   std::shuffle(items.begin(), items.end(), rng);
@@ -156,9 +164,9 @@ RewardModel Train(const std::string& dataset_dir, const TrainOptions& options, s
       if (MaskAt(mask, nodes.nodes[c.exterior])) return;
       const bool transparent = MaskAt(mask, nodes.nodes[node]);
       const Distortion d = internal::ComputeDistortion(nodes, node, c.exterior);
-      cr.Add(d.cr, transparent);
-      cb.Add(d.cb, transparent);
-      saturation.Add(d.saturation, transparent);
+      cr.Add(d.cr, transparent, c.weight);
+      cb.Add(d.cb, transparent, c.weight);
+      saturation.Add(d.saturation, transparent, c.weight);
       ++out.train_connections;
     });
   }
@@ -166,9 +174,9 @@ RewardModel Train(const std::string& dataset_dir, const TrainOptions& options, s
     throw Error(dataset_dir + ": no interior node of the training part lies on glass (masks all zero?)");
   }
   RewardModel model;
-  model.cr = cr.Table(options.table_pseudo_count);
-  model.cb = cb.Table(options.table_pseudo_count);
-  model.saturation = saturation.Table(options.table_pseudo_count);
+  model.cr = cr.Table(options.table_prior_strength, options.table_smoothing_bins);
+  model.cb = cb.Table(options.table_prior_strength, options.table_smoothing_bins);
+  model.saturation = saturation.Table(options.table_prior_strength, options.table_smoothing_bins);
 
   // validation part: connections of every interior node, kept for the search and the fit
   std::vector<ValidationNode> nodes;
@@ -219,7 +227,7 @@ RewardModel Train(const std::string& dataset_dir, const TrainOptions& options, s
 
   // the strong classifier over the six weak ones, and its F1-best threshold
   const std::vector<RewardVector> rewards = CollectiveRewards(nodes, model);
-  model.ensemble = internal::FitEnsemble(rewards, labels);
+  model.ensemble = internal::FitEnsemble(rewards, labels, options.use_cue);
   std::vector<double> scores;
   for (const RewardVector& r : rewards) scores.push_back(model.ensemble.Score(r));
   // the threshold that serves what the robot acts on: region-level F1 on validation data

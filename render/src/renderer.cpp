@@ -1,12 +1,13 @@
 // The renderer: scene upload (one vertex/index buffer, one texture per material), the opaque
 // and glass passes into reusable framebuffers, and readback into reusable cv::Mat buffers.
+// Programs (per light layout) and textures (per texture) are cached across SetScene calls.
 #include "glassbot/render/renderer.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <map>
-#include <sstream>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
@@ -43,6 +44,19 @@ Eigen::Matrix4d Projection(const CameraModel& c, double near_m, double far_m) {
   return P;
 }
 
+// Cached textures beyond this many are dropped (about 260 kB each at 256 px): a data generator
+// drawing thousands of scenes keeps its memory bounded.
+constexpr std::size_t kMaxCachedTextures = 128;
+
+// Everything MakeTextureTile reads, as a cache key.
+std::string TextureKey(const scenes::Texture& t, int size_px) {
+  char key[256];
+  std::snprintf(key, sizeof(key), "%d|%a,%a,%a|%a,%a,%a|%llu|%d|", static_cast<int>(t.kind),
+                t.color_a.x(), t.color_a.y(), t.color_a.z(), t.color_b.x(), t.color_b.y(),
+                t.color_b.z(), static_cast<unsigned long long>(t.seed), size_px);
+  return key + t.image;
+}
+
 struct DrawRange {
   GLint base_vertex = 0;
   GLsizei first_index = 0, index_count = 0;
@@ -52,44 +66,46 @@ struct DrawRange {
 }  // namespace
 
 struct Renderer::Impl {
-  const scenes::Scene* scene = nullptr;
+  const scenes::Scene* bound = nullptr;  // the scene drawn, set by Bind
   Options options;
   internal::GlContext context;
   internal::SensorModel sensor;
 
-  // the lights and sky are compiled into the shaders: a program is rebuilt only when the
-  // generated source of the new scene differs from the loaded one
-  GLuint plain_program = 0, textured_program = 0, glass_program = 0, flat_program = 0;
-  std::string plain_source, textured_source, glass_source;
+  // kept across scenes: programs by fragment source, textures by TextureKey
+  std::map<std::string, GLuint> program_cache;
+  std::map<std::string, GLuint> texture_cache;
+
+  GLuint plain_program = 0, textured_program = 0, glass_program = 0;
+  GLuint flat_program = 0;  // frames without colour: instance and depth only
   GLuint vao = 0, vbo = 0, ibo = 0;
-  std::vector<DrawRange> ranges;        // per object
-  std::vector<GLuint> material_textures;  // 0 for untextured materials
-  std::map<std::string, GLuint> texture_cache;  // texture parameters -> tile texture
+  std::vector<DrawRange> ranges;                // per object
+  std::vector<GLuint> material_textures;        // 0 for untextured materials
   std::vector<std::uint8_t> label_of_instance;  // instance value -> Label
   std::vector<int> opaque_objects, glass_objects;
 
   // size-dependent targets, rebuilt only when the camera size changes
   int width = 0, height = 0;
-  GLuint color_tex = 0, background_tex = 0, instance_tex = 0, depth_tex = 0,
-         depth_opaque_tex = 0, depth_rb = 0, opaque_fbo = 0, glass_fbo = 0, readback_fbo = 0;
+  GLuint color_tex = 0, background_tex = 0, instance_tex = 0, depth_tex = 0, depth_opaque_tex = 0,
+         depth_rb = 0, opaque_fbo = 0, glass_fbo = 0, readback_fbo = 0;
 
   Frame frame;
-  cv::Mat rgba;                     // readback scratch
-  std::vector<bool> closed;         // per object: a closed primitive whose back faces can be culled
+  cv::Mat rgba;              // readback scratch
+  std::vector<bool> closed;  // per object: a closed primitive whose back faces can be culled
   std::vector<int> opaque_order, glass_order;  // per-frame draw orders
   std::vector<double> distance;                // per-frame sort keys, per object
-  std::vector<Eigen::Isometry3d> poses;  // per-frame X_WO
+  std::vector<Eigen::Isometry3d> poses;        // per-frame X_WO
 
   explicit Impl(const Options& o) : options(o), sensor(o) {}
   ~Impl();
-  // Checks the scene, then loads it: programs and textures where they changed, all meshes.
-  void Load(const scenes::Scene& s);
-  void BuildPrograms(const scenes::Scene& s);
-  void UploadMeshes(const scenes::Scene& s);
-  void UploadTextures(const scenes::Scene& s);
+  const scenes::Scene& scene() const { return *bound; }
+  // Makes `s` the scene drawn: validates it, uploads its meshes, picks its programs and textures
+  // (compiling or generating only what the caches lack) and sets its light uniforms.
+  void Bind(const scenes::Scene& s, const Options& o);
+  GLuint Program(const char* name, const std::string& vertex, const std::string& fragment);
+  GLuint Texture(const scenes::Material& material, int size_px);
   void Resize(int w, int h);
-  void SetCameraUniforms(GLuint program, const Eigen::Matrix4d& P_CW,
-                         const Eigen::Isometry3d& X_CW, const Eigen::Vector3d& eye_W);
+  void SetCameraUniforms(GLuint program, const Eigen::Matrix4d& P_CW, const Eigen::Isometry3d& X_CW,
+                         const Eigen::Vector3d& eye_W);
   GLuint ProgramOf(int object) const;
   // `order` = `objects` sorted by distance of their box centres from the eye; obstacles before
   // structure when front to back
@@ -110,22 +126,56 @@ Renderer::Impl::~Impl() {
   glDeleteBuffers(1, &vbo);
   glDeleteBuffers(1, &ibo);
   glDeleteVertexArrays(1, &vao);
-  for (GLuint program : {plain_program, textured_program, glass_program, flat_program})
-    glDeleteProgram(program);
+  for (const auto& [source, program] : program_cache) glDeleteProgram(program);
 }
 
-namespace {
+GLuint Renderer::Impl::Program(const char* name, const std::string& vertex,
+                               const std::string& fragment) {
+  auto [it, inserted] = program_cache.try_emplace(fragment, 0);
+  if (inserted) {
+    try {
+      it->second = BuildProgram(name, vertex.c_str(), fragment.c_str());
+    } catch (...) {
+      program_cache.erase(it);
+      throw;
+    }
+  }
+  return it->second;
+}
 
-// Throws Error (bad input) for what the renderer cannot draw, before any GL state changes.
-void CheckScene(const scenes::Scene& scene) {
-  if (scene.objects.size() >= 65535)
-    throw Error("render: scene has " + std::to_string(scene.objects.size()) +
+GLuint Renderer::Impl::Texture(const scenes::Material& material, int size_px) {
+  const std::string key = TextureKey(material.opaque.texture, size_px);
+  if (const auto it = texture_cache.find(key); it != texture_cache.end()) return it->second;
+  const cv::Mat tile = TextureTile(material, size_px);
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  const int levels = 1 + static_cast<int>(std::log2(std::max(tile.cols, tile.rows)));
+  glTexStorage2D(GL_TEXTURE_2D, levels, GL_RGB8, tile.cols, tile.rows);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, static_cast<GLint>(tile.step / tile.elemSize()));
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, tile.cols, tile.rows, GL_BGR, GL_UNSIGNED_BYTE,
+                  tile.data);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  texture_cache.emplace(key, tex);
+  return tex;
+}
+
+void Renderer::Impl::Bind(const scenes::Scene& s, const Options& o) {
+  if (s.objects.size() >= 65535)
+    throw Error("render: scene has " + std::to_string(s.objects.size()) +
                 " objects; instance ids allow at most 65534");
-  for (const scenes::Object& object : scene.objects) {
-    if (object.material < 0 || object.material >= static_cast<int>(scene.materials.size()))
+  // validate before touching any state, so a bad scene leaves the previous one drawable
+  for (const scenes::Object& object : s.objects) {
+    if (object.material < 0 || object.material >= static_cast<int>(s.materials.size()))
       throw Error("render: object '" + object.name + "' has material index " +
                   std::to_string(object.material) + " but the scene has " +
-                  std::to_string(scene.materials.size()) + " materials");
+                  std::to_string(s.materials.size()) + " materials");
     if (!object.mesh) throw Error("render: object '" + object.name + "' has no mesh");
     const scenes::Mesh& mesh = *object.mesh;
     if (mesh.normals.size() != mesh.positions.size() || mesh.uvs.size() != mesh.positions.size() ||
@@ -138,50 +188,58 @@ void CheckScene(const scenes::Scene& scene) {
                     std::to_string(index) + " past its " + std::to_string(mesh.positions.size()) +
                     " positions");
   }
-}
-
-// Every parameter the tile of a texture depends on, as a cache key.
-std::string TextureKey(const scenes::Texture& t, int size_px) {
-  std::ostringstream key;
-  key.precision(9);
-  key << static_cast<int>(t.kind) << ' ' << t.color_a.transpose() << ' ' << t.color_b.transpose()
-      << ' ' << t.scale_m << ' ' << t.seed << ' ' << size_px << ' ' << t.image;
-  return key.str();
-}
-
-}  // namespace
-
-void Renderer::Impl::Load(const scenes::Scene& s) {
-  CheckScene(s);
   context.MakeCurrent();
-  scene = &s;
-  BuildPrograms(s);
-  UploadMeshes(s);
-  UploadTextures(s);
-  CheckGl("scene upload");
-}
-
-void Renderer::Impl::BuildPrograms(const scenes::Scene& s) {
+  if (texture_cache.size() > kMaxCachedTextures) {
+    // keep the textures of the scene drawn now: it stays drawable if this one fails
+    for (auto it = texture_cache.begin(); it != texture_cache.end();) {
+      if (std::find(material_textures.begin(), material_textures.end(), it->second) !=
+          material_textures.end()) {
+        ++it;
+        continue;
+      }
+      glDeleteTextures(1, &it->second);
+      it = texture_cache.erase(it);
+    }
+  }
+  const scenes::Scene& scene = s;
+  // what can fail (shader compilation, an unreadable image texture) comes before any state
+  // of the previous scene is replaced
+  const Lighting lighting = LightingOf(scene, kMaxLights, o.bake_lights);
   const std::string vertex = VertexShader();
-  const auto rebuild = [&](const char* name, std::string source, std::string& loaded,
-                           GLuint& program) {
-    if (program != 0 && source == loaded) return;
-    const GLuint built = BuildProgram(name, vertex.c_str(), source.c_str());
-    glDeleteProgram(program);
-    program = built;
-    loaded = std::move(source);
-  };
-  rebuild("opaque", OpaqueFragmentShader(s, false, kPointLightRange_m, kMaxLights), plain_source,
-          plain_program);
-  rebuild("textured", OpaqueFragmentShader(s, true, kPointLightRange_m, kMaxLights),
-          textured_source, textured_program);
-  rebuild("glass", GlassFragmentShader(s, kPointLightRange_m, kMaxLights), glass_source,
-          glass_program);
-  if (flat_program == 0)
-    flat_program = BuildProgram("flat", vertex.c_str(), FlatFragmentShader().c_str());
-}
+  const GLuint plain =
+      Program("opaque", vertex, OpaqueFragmentShader(lighting, false, kPointLightRange_m));
+  const GLuint textured =
+      Program("textured", vertex, OpaqueFragmentShader(lighting, true, kPointLightRange_m));
+  const GLuint glass = Program("glass", vertex, GlassFragmentShader(lighting, kPointLightRange_m));
+  const GLuint flat = Program("flat", vertex, FlatFragmentShader());
+  // one mipmapped, repeating texture per textured material (gamma-2 decoded in the shader)
+  std::vector<GLuint> textures(scene.materials.size(), 0);
+  for (std::size_t m = 0; m < scene.materials.size(); ++m)
+    if (!scene.materials[m].transparent &&
+        scene.materials[m].opaque.texture.kind != scenes::TextureKind::kNone)
+      textures[m] = Texture(scene.materials[m], o.texture_size_px);
 
-void Renderer::Impl::UploadMeshes(const scenes::Scene& s) {
+  options = o;
+  sensor = internal::SensorModel(o);
+  bound = &s;
+  plain_program = plain;
+  textured_program = textured;
+  glass_program = glass;
+  flat_program = flat;
+  material_textures = std::move(textures);
+  if (!lighting.baked) {
+    for (GLuint program : {plain_program, textured_program, glass_program}) {
+      glProgramUniform3fv(program, kLocAmbient, 1, lighting.ambient.data());
+      for (std::size_t i = 0; i < lighting.vectors.size(); ++i) {
+        glProgramUniform3fv(program, kLocLightVector + static_cast<GLint>(i), 1,
+                            lighting.vectors[i].data());
+        glProgramUniform3fv(program, kLocLightColor + static_cast<GLint>(i), 1,
+                            lighting.colors[i].data());
+      }
+    }
+    glProgramUniform3fv(glass_program, kLocEnvUp, 1, lighting.env_up.data());
+  }
+
   // meshes: one interleaved buffer (position, normal, uv), shared meshes uploaded once
   std::vector<float> vertices;
   std::vector<std::uint32_t> indices;
@@ -190,9 +248,9 @@ void Renderer::Impl::UploadMeshes(const scenes::Scene& s) {
   closed.clear();
   opaque_objects.clear();
   glass_objects.clear();
-  label_of_instance.assign(s.objects.size() + 1, kLabelBackground);
-  for (std::size_t i = 0; i < s.objects.size(); ++i) {
-    const scenes::Object& object = s.objects[i];
+  label_of_instance.assign(scene.objects.size() + 1, kLabelBackground);
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const scenes::Object& object = scene.objects[i];
     const scenes::Mesh& mesh = *object.mesh;
     auto [it, inserted] = uploaded.try_emplace(&mesh);
     if (inserted) {
@@ -214,7 +272,7 @@ void Renderer::Impl::UploadMeshes(const scenes::Scene& s) {
     ranges.push_back(it->second);
     // mesh files may wind inconsistently and a plane has one side: draw both faces of those
     closed.push_back(object.shape != scenes::Shape::kMesh && object.shape != scenes::Shape::kPlane);
-    const bool glass = s.IsTransparent(object);
+    const bool glass = scene.IsTransparent(object);
     (glass ? glass_objects : opaque_objects).push_back(static_cast<int>(i));
     label_of_instance[i + 1] = glass                                    ? kLabelTransparent
                                : object.role == scenes::Role::kObstacle ? kLabelOpaque
@@ -239,36 +297,8 @@ void Renderer::Impl::UploadMeshes(const scenes::Scene& s) {
                           reinterpret_cast<const void*>(offset * sizeof(float)));
   }
   glBindVertexArray(0);
-}
 
-void Renderer::Impl::UploadTextures(const scenes::Scene& s) {
-  // one mipmapped, repeating texture per textured material (gamma-2 decoded in the shader),
-  // kept across scenes: generating a procedural tile costs more than the rest of a load
-  material_textures.assign(s.materials.size(), 0);
-  for (std::size_t m = 0; m < s.materials.size(); ++m) {
-    if (s.materials[m].transparent ||
-        s.materials[m].opaque.texture.kind == scenes::TextureKind::kNone)
-      continue;
-    GLuint& tex = texture_cache[TextureKey(s.materials[m].opaque.texture, options.texture_size_px)];
-    if (tex == 0) {
-      const cv::Mat tile = TextureTile(s.materials[m], options.texture_size_px);
-      glGenTextures(1, &tex);
-      glBindTexture(GL_TEXTURE_2D, tex);
-      const int levels = 1 + static_cast<int>(std::log2(std::max(tile.cols, tile.rows)));
-      glTexStorage2D(GL_TEXTURE_2D, levels, GL_RGB8, tile.cols, tile.rows);
-      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-      glPixelStorei(GL_UNPACK_ROW_LENGTH, static_cast<GLint>(tile.step / tile.elemSize()));
-      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, tile.cols, tile.rows, GL_BGR, GL_UNSIGNED_BYTE,
-                      tile.data);
-      glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-      glGenerateMipmap(GL_TEXTURE_2D);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    }
-    material_textures[m] = tex;
-  }
+  CheckGl("scene upload");
 }
 
 void Renderer::Impl::Resize(int w, int h) {
@@ -316,9 +346,9 @@ void Renderer::Impl::Resize(int w, int h) {
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb);
     glDrawBuffers(attachments, buffers);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw Error("render: framebuffer incomplete at " + std::to_string(w) + "x" +
-                      std::to_string(h),
-                  Error::Kind::kInternal);
+      throw Error(
+          "render: framebuffer incomplete at " + std::to_string(w) + "x" + std::to_string(h),
+          Error::Kind::kInternal);
     return fbo;
   };
   opaque_fbo = make_fbo(3);
@@ -344,11 +374,12 @@ void Renderer::Impl::SetCameraUniforms(GLuint program, const Eigen::Matrix4d& P_
 
 void Renderer::Impl::SortByDistance(const std::vector<int>& objects, std::vector<int>& order,
                                     const Eigen::Vector3d& eye_W, bool front_to_back) {
+  const scenes::Scene& scene = *bound;
   order = objects;
-  distance.resize(scene->objects.size());
+  distance.resize(scene.objects.size());
   for (int object : order) {
     distance[object] = (poses[object] * ranges[object].centre_O - eye_W).norm();
-    if (front_to_back && scene->objects[object].role == scenes::Role::kStructure)
+    if (front_to_back && scene.objects[object].role == scenes::Role::kStructure)
       distance[object] += 1e6;
   }
   std::sort(order.begin(), order.end(), [&](int a, int b) {
@@ -359,8 +390,9 @@ void Renderer::Impl::SortByDistance(const std::vector<int>& objects, std::vector
 }
 
 GLuint Renderer::Impl::ProgramOf(int object) const {
-  const scenes::Object& o = scene->objects[object];
-  if (scene->IsTransparent(o)) return glass_program;
+  const scenes::Scene& scene = *bound;
+  const scenes::Object& o = scene.objects[object];
+  if (scene.IsTransparent(o)) return glass_program;
   return material_textures[o.material] != 0 ? textured_program : plain_program;
 }
 
@@ -377,10 +409,13 @@ void Renderer::Impl::Draw(int object, GLuint program) {
 Renderer::Renderer(const scenes::Scene& scene, Options options) {
   options.Validate();
   impl_ = std::make_unique<Impl>(options);
-  impl_->Load(scene);
+  impl_->Bind(scene, options);
 }
 
-void Renderer::SetScene(const scenes::Scene& scene) { impl_->Load(scene); }
+void Renderer::SetScene(const scenes::Scene& scene, Options options) {
+  options.Validate();
+  impl_->Bind(scene, options);
+}
 
 Renderer::~Renderer() = default;
 
@@ -390,7 +425,7 @@ const Frame& Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d
                               std::span<const Eigen::Isometry3d> X_WO, std::uint64_t seed,
                               Outputs outputs) {
   Impl& r = *impl_;
-  const scenes::Scene& scene = *r.scene;
+  const scenes::Scene& scene = r.scene();
   camera.Validate();
   if (!outputs.Any()) throw Error("render: no output asked for (colour, labels or depth)");
   if (!X_WO.empty() && X_WO.size() != scene.objects.size())

@@ -17,10 +17,16 @@
 
 namespace glassbot::scenes {
 namespace internal {
-namespace {
 
+// the YAML reader's helpers, used throughout this file
+using yaml::Choice;
+using yaml::ClosestMatch;
+using yaml::LoadYaml;
 using yaml::Map;
+using yaml::PositiveNumbers;
+using yaml::ResolvePath;
 using yaml::Value;
+namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
@@ -32,32 +38,17 @@ constexpr double kPaneThickness = 0.012;
 constexpr int kCylinderSegments = 32;
 constexpr int kSphereSegments = 24;
 
-// Paths in a scene file are relative to the file's folder.
-std::string Resolve(const std::string& base_dir, const std::string& path) {
-  const std::filesystem::path p(path);
-  if (p.is_absolute()) return p.lexically_normal().string();
-  return (std::filesystem::path(base_dir) / p).lexically_normal().string();
-}
-
 Eigen::Vector2d Vec2(const Value& v) { return v.Numbers(2); }
 Eigen::Vector3d Vec3(const Value& v) { return v.Numbers(3); }
-
-// a list of positive numbers, e.g. a box size
-Eigen::VectorXd PositiveNumbers(const Value& v, int count) {
-  const Eigen::VectorXd numbers = v.Numbers(count);
-  const std::vector<Value> items = v.Items();
-  for (int i = 0; i < count; ++i)
-    if (numbers[i] <= 0.0) items[i].Fail("must be > 0");
-  return numbers;
-}
 
 class SceneParser {
  public:
   SceneParser(const std::string& source, const std::string& base_dir)
       : source_(source), base_dir_(base_dir) {}
 
-  Scene Parse(const Value& top) {
-    if (!top.node().IsDefined() || top.node().IsNull())
+  Scene Parse(const YAML::Node& root) {
+    const Value top(&source_, root, "", YAML::Mark());
+    if (!root.IsDefined() || root.IsNull())
       top.FailWithoutValue("the scene file is empty; expected a mapping with objects, robot, ...");
     const Map map(top, {"description", "materials", "floor", "room", "walls", "objects", "lights",
                         "robot", "goal", "time_limit", "ambient", "sky"});
@@ -100,7 +91,7 @@ class SceneParser {
                 ")");
     material_lines_[material.name] = name.mark().line + 1;
     material_index_[material.name] = static_cast<int>(material_index_.size());
-    if (auto t = m.Get("type")) material.transparent = t->Choice({"opaque", "glass"}) == 1;
+    if (auto t = m.Get("type")) material.transparent = Choice(*t, {"opaque", "glass"}) == 1;
 
     if (material.transparent) {
       for (const char* key : {"color", "texture"})
@@ -131,24 +122,24 @@ class SceneParser {
 
   // `texture: brick` or `texture: {kind: brick, scale: 0.25, ...}`
   Texture ParseTexture(const Value& v) {
-    static const std::vector<std::string> kKinds = {"none",    "tiles",   "wood",   "carpet",
-                                                     "brick",   "stripes", "poster", "image"};
+    static const std::vector<std::string> kKinds = {"none",  "tiles",   "wood",   "carpet",
+                                                    "brick", "stripes", "poster", "image"};
     Texture texture;
     if (v.IsScalar()) {
-      texture.kind = TextureKindFromString(kKinds[v.Choice(kKinds)]);
+      texture.kind = TextureKindFromString(kKinds[Choice(v, kKinds)]);
       if (texture.kind == TextureKind::kImage)
         v.Fail("an image texture needs its file: texture: {kind: image, image: FILE}");
       return texture;
     }
     const Map m(v, {"kind", "scale", "color_a", "color_b", "seed", "image"});
-    texture.kind = TextureKindFromString(kKinds[m.Required("kind").Choice(kKinds)]);
+    texture.kind = TextureKindFromString(kKinds[Choice(m.Required("kind"), kKinds)]);
     texture.scale_m = m.Positive("scale", texture.scale_m);
     texture.color_a = m.Color("color_a", texture.color_a);
     texture.color_b = m.Color("color_b", texture.color_b);
     if (auto seed = m.Get("seed")) texture.seed = seed->Uint64();
     if (texture.kind == TextureKind::kImage) {
       const Value image = m.Required("image");
-      texture.image = Resolve(base_dir_, image.String());
+      texture.image = ResolvePath(base_dir_, image.String());
       std::error_code ec;
       if (!std::filesystem::is_regular_file(texture.image, ec))
         image.Fail("image file not found (looked for " + texture.image + ")");
@@ -163,7 +154,7 @@ class SceneParser {
     if (const auto it = material_index_.find(name); it != material_index_.end()) return it->second;
     std::vector<std::string> names;
     for (const auto& [n, i] : material_index_) names.push_back(n);
-    const std::string guess = yaml::ClosestMatch(name, names);
+    const std::string guess = ClosestMatch(name, names);
     if (names.empty()) v.Fail("unknown material: the scene defines no materials");
     std::string list;
     for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
@@ -187,24 +178,24 @@ class SceneParser {
     Object object;
     const Value name = m.Required("name");
     object.name = ClaimName(name, name.String());
-    static const std::vector<std::string> kShapes = {"mesh",  "box",   "cylinder",
-                                                      "sphere", "plane", "pane"};
+    static const std::vector<std::string> kShapes = {"mesh",   "box",   "cylinder",
+                                                     "sphere", "plane", "pane"};
     if (auto s = m.Get("shape"))
-      object.shape = ShapeFromString(kShapes[s->Choice(kShapes)]);
+      object.shape = ShapeFromString(kShapes[Choice(*s, kShapes)]);
     else if (m.Has("mesh"))
       object.shape = Shape::kMesh;
     else
-      v.FailWithoutValue("missing required key 'shape' (box, pane, cylinder, sphere, plane, or "
-                         "give 'mesh: FILE')");
+      v.FailWithoutValue(
+          "missing required key 'shape' (box, pane, cylinder, sphere, plane, or "
+          "give 'mesh: FILE')");
 
     // each shape reads its own dimension keys and refuses the others
     const std::string shape_name = ToString(object.shape);
     auto forbid_all_but = [&](std::initializer_list<const char*> own, const char* takes) {
-      for (const char* key : {"size", "width", "height", "thickness", "radius", "segments", "mesh",
-                              "scale"}) {
-        if (std::find_if(own.begin(), own.end(), [&](const char* k) {
-              return std::string(k) == key;
-            }) == own.end())
+      for (const char* key :
+           {"size", "width", "height", "thickness", "radius", "segments", "mesh", "scale"}) {
+        if (std::find_if(own.begin(), own.end(),
+                         [&](const char* k) { return std::string(k) == key; }) == own.end())
           m.Forbid(key, "shape " + shape_name + " takes " + takes);
       }
     };
@@ -261,7 +252,7 @@ class SceneParser {
         if (auto s = m.Get("scale"))
           object.scale = s->IsScalar() ? Eigen::Vector3d::Constant(s->Positive())
                                        : Eigen::Vector3d(PositiveNumbers(*s, 3));
-        object.mesh_file = Resolve(base_dir_, file.String());
+        object.mesh_file = ResolvePath(base_dir_, file.String());
         object.mesh = LoadCached(file, object.mesh_file, object.scale);
         object.size = Bounds(*object.mesh).sizes().cast<double>();
         break;
@@ -273,13 +264,13 @@ class SceneParser {
     object.material = MaterialRef(m.Required("material"));
     static const std::vector<std::string> kPhysicsNames = {"static", "dynamic", "hazard", "none"};
     if (auto p = m.Get("physics"))
-      object.physics = PhysicsFromString(kPhysicsNames[p->Choice(kPhysicsNames)]);
+      object.physics = PhysicsFromString(kPhysicsNames[Choice(*p, kPhysicsNames)]);
     if (object.physics == Physics::kDynamic)
       object.mass_kg = m.Required("mass").Positive();
     else
       m.Forbid("mass", "only 'physics: dynamic' bodies have a mass");
     if (auto r = m.Get("role"))
-      object.role = r->Choice({"obstacle", "structure"}) == 0 ? Role::kObstacle : Role::kStructure;
+      object.role = Choice(*r, {"obstacle", "structure"}) == 0 ? Role::kObstacle : Role::kStructure;
     return object;
   }
 
@@ -381,7 +372,7 @@ class SceneParser {
     const Map m(v, {"type", "direction", "position", "color", "intensity"});
     Light light;
     if (auto t = m.Get("type"))
-      light.type = t->Choice({"directional", "point"}) == 0 ? Light::Type::kDirectional
+      light.type = Choice(*t, {"directional", "point"}) == 0 ? Light::Type::kDirectional
                                                              : Light::Type::kPoint;
     if (light.type == Light::Type::kDirectional) {
       m.Forbid("position", "a directional light has a direction; use 'type: point' for a position");
@@ -400,9 +391,9 @@ class SceneParser {
   }
 
   RobotSpec ParseRobot(const Value& v) {
-    const Map m(v, {"start", "camera", "wheel_radius", "track_width", "chassis_size",
-                    "chassis_mass", "wheel_mass", "max_wheel_speed", "max_wheel_torque",
-                    "max_speed"});
+    const Map m(v,
+                {"start", "camera", "wheel_radius", "track_width", "chassis_size", "chassis_mass",
+                 "wheel_mass", "max_wheel_speed", "max_wheel_torque", "max_speed"});
     RobotSpec robot;
     if (auto s = m.Get("start")) {
       const Map start(*s, {"x", "y", "yaw"});
@@ -478,8 +469,8 @@ class SceneParser {
 
 Scene ParseScene(const std::string& yaml_text, const std::string& source_name,
                  const std::string& base_dir) {
-  Scene scene =
-      internal::SceneParser(source_name, base_dir).Parse(yaml::ParseYaml(yaml_text, &source_name));
+  const YAML::Node root = internal::LoadYaml(yaml_text, source_name);
+  Scene scene = internal::SceneParser(source_name, base_dir).Parse(root);
   scene.name = std::filesystem::path(source_name).stem().string();
   scene.source_path = source_name;
   return scene;

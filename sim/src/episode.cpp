@@ -53,19 +53,15 @@ void Require(bool ok, const char* field, const std::string& bound, double value)
 // What a runner keeps from one episode to the next.
 struct Shared {
   std::unique_ptr<render::Renderer> renderer;
-  render::Options render_options;  // of `renderer`
   std::map<std::string, detector::RewardModel> models;  // loaded reward models by path
   cv::Mat mask;                    // oracle: the transparent pixels of the frame
 
-  // The renderer switched to `scene`; a new one only for other render options.
+  // The renderer switched to `scene` (one GL context for the runner's lifetime).
   render::Renderer& RendererFor(const scenes::Scene& scene, const render::Options& options) {
-    if (renderer && render_options == options) {
-      renderer->SetScene(scene);
-    } else {
-      renderer.reset();
+    if (renderer)
+      renderer->SetScene(scene, options);
+    else
       renderer = std::make_unique<render::Renderer>(scene, options);
-      render_options = options;
-    }
     return *renderer;
   }
 

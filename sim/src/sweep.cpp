@@ -22,6 +22,7 @@
 namespace glassbot::sim {
 namespace {
 
+using scenes::yaml::Choice;
 using scenes::yaml::Map;
 using scenes::yaml::Value;
 
@@ -139,7 +140,7 @@ SweepParameter ParseParameter(const Value& v, const Sweep& sweep, SweepSampling 
         mat->Fail("material '" + name + "' is opaque; sweeps vary glass materials only");
   } else {
     p.target = SweepTarget::kRobot;
-    m.Required("robot").Choice({"start"});
+    Choice(m.Required("robot"), {"start"});
   }
 
   // the field, then exactly one of range / values / variants
@@ -165,7 +166,7 @@ SweepParameter ParseParameter(const Value& v, const Sweep& sweep, SweepSampling 
     const std::vector<std::string>& fields = p.target == SweepTarget::kObject     ? kObjectFields
                                              : p.target == SweepTarget::kMaterial ? kMaterialFields
                                                                                   : kRobotFields;
-    p.field = fields[field.Choice(fields)];
+    p.field = fields[Choice(field, fields)];
     if (p.field.rfind("size_", 0) == 0)
       for (const std::string& name : p.targets) {
         const scenes::Object& o = FindNamed(scene.objects, name, field, "object", sweep);
@@ -326,7 +327,7 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
                  const std::string& base_dir) {
   Sweep sweep;
   sweep.source_path = source_name;
-  const Value top = scenes::yaml::ParseYaml(yaml_text, &source_name);
+  const Value top(&source_name, scenes::yaml::LoadYaml(yaml_text, source_name), "", YAML::Mark());
   if (!top.node().IsDefined() || top.node().IsNull())
     top.FailWithoutValue(
         "the sweep file is empty; expected scene, controllers, sampling, "
@@ -355,7 +356,7 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
   const Value controllers = map.Required("controllers");
   const std::vector<std::string> kinds = {"crba", "oracle", "blind"};
   for (const Value& item : controllers.Items()) {
-    const controller::Kind kind = controller::KindFromString(kinds[item.Choice(kinds)]);
+    const controller::Kind kind = controller::KindFromString(kinds[Choice(item, kinds)]);
     if (std::find(sweep.controllers.begin(), sweep.controllers.end(), kind) !=
         sweep.controllers.end())
       item.Fail("controller given twice");
@@ -365,7 +366,7 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
 
   const Map sampling(map.Required("sampling"), {"method", "samples", "repeats", "seed"});
   const std::vector<std::string> methods = {"grid", "latin_hypercube"};
-  sweep.sampling = SweepSamplingFromString(methods[sampling.Required("method").Choice(methods)]);
+  sweep.sampling = SweepSamplingFromString(methods[Choice(sampling.Required("method"), methods)]);
   if (auto s = sampling.Get("seed")) sweep.seed = s->Uint64();
   if (sweep.sampling == SweepSampling::kGrid) {
     sampling.Forbid("samples", "a grid runs every combination; use repeats for more seeds");
@@ -385,7 +386,7 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
     o.camera_rate_hz = m.Positive("camera_rate", 0.0);
     o.latency_s = m.InRange("latency", 0.0, 1.0, 0.0);
     if (auto c = m.Get("continue_after_collision"))
-      o.continue_after_collision = c->Choice({"false", "true"}) == 1;
+      o.continue_after_collision = Choice(*c, {"false", "true"}) == 1;
     if (auto g = m.Get("goal")) sweep.goal = g->Numbers(2);
     try {
       o.Validate();

@@ -3,6 +3,9 @@
 // scale with the image width, so one set of options serves any resolution.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "glassbot/detector/detection.hpp"
 
 namespace glassbot::detector {
@@ -20,6 +23,7 @@ struct Options {
 
   int clusters = 8;            // coarse k-means clusters in Cr-Cb, [1, 64]
   int kmeans_iterations = 10;  // k-means iterations, [1, 1000]; coarse clustering needs few
+  int kmeans_subsample = 2;    // centres fitted on every n-th lattice node per axis, [1, 8]; 1 = all
   int k = 32;                  // suitably-fit exterior points per interior point, [1, 1024]
   double sigma_c = 1.5;        // eq. (2) std of the cluster-rank difference, > 0
   double sigma_d = 24.0;       // eq. (2) std of the Cr-Cb centre distance, 8-bit units, > 0
@@ -29,15 +33,24 @@ struct Options {
   double mask_growth = 1.5;        // factor by which the mask grows, > 1
 
   double smoothing_px = 5;     // box filter side for node Cr, Cb, saturation, > 0; suppresses noise
-  double patch_radius_px = 6;  // half side of the Michelson and NCC patches, > 0
+  double patch_radius_px = 12; // half side of the Michelson and NCC patches, > 0 (12 beat 6 and 20
+                               // on held-out renders: texture needs room to show its contrast)
   int ncc_samples = 5;         // NCC patch samples per side, [2, 15]; more = slower, finer
   double highlight_min_intensity = 215;   // highlight pixel: intensity Y at least this, [0, 255]
   double highlight_max_saturation = 70;   // and HSV saturation at most this, [0, 255]
-  double highlight_min_excess = 35;       // and Y above its local mean by this, [0, 255]
-  double highlight_window_px = 31;        // side of the local-mean window for the excess, > 0
+  double highlight_min_excess = 35;       // and Y above its opening (white top-hat) by this, [0, 255]
+  double highlight_window_px = 31;        // side of the opening: brighter spots narrower than this
+                                          // are highlights, wider ones (a white wall) are not, > 0
 
   // Throws glassbot::Error naming the field and the broken bound.
   void Validate() const;
+
+  // Sets the numeric field called `name` (as spelled above, e.g. "sigma_d") from `value`; throws
+  // Error naming both when the name is unknown or the value is not a number of the field's type.
+  // The result is not validated (call Validate once all overrides are in).
+  void Set(const std::string& name, const std::string& value);
+  // The names Set accepts, in declaration order.
+  static std::vector<std::string> FieldNames();
 };
 
 }  // namespace glassbot::detector
