@@ -22,10 +22,8 @@ namespace internal {
 
 // the YAML reader's helpers, used throughout this file
 using yaml::Choice;
-using yaml::ClosestMatch;
 using yaml::LoadYaml;
 using yaml::Map;
-using yaml::PositiveNumbers;
 using yaml::ResolvePath;
 using yaml::Value;
 namespace {
