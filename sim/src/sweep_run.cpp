@@ -275,11 +275,12 @@ SweepRunSummary RunSweep(const Sweep& sweep, const std::string& out_dir,
         existing["shard"] != meta["shard"])
       throw Error(out_dir + " holds another sweep or shard (" + existing.value("sweep", "?") +
                   ", shard " + existing["shard"].dump() + "); use another --out");
-    const std::vector<internal::EpisodeLine> lines =
-        internal::ReadEpisodeLines(out_dir, options.resume);
-    if (!lines.empty() && !options.resume)
-      throw Error(out_dir + " already holds " + std::to_string(lines.size()) +
-                  " episode(s) of this sweep; pass --resume to continue it, or use another --out");
+    const fs::path episodes = fs::path(out_dir) / kEpisodesFile;
+    if (!options.resume && fs::exists(episodes) && fs::file_size(episodes) > 0)
+      throw Error(out_dir +
+                  " already holds episodes of this sweep; pass --resume to continue it, "
+                  "or use another --out");
+    const std::vector<internal::EpisodeLine> lines = internal::ReadEpisodeLines(out_dir, true);
     for (const internal::EpisodeLine& line : lines) done.insert(line.id);
   } else {
     if (fs::exists(fs::path(out_dir) / kEpisodesFile))
