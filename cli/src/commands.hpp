@@ -15,5 +15,6 @@ void AddDetectCommand(CLI::App& app);
 void AddTrainCommand(CLI::App& app);
 void AddEvalCommand(CLI::App& app);
 void AddDatagenCommand(CLI::App& app);
+void AddSweepCommand(CLI::App& app);
 
 }  // namespace glassbot::cli

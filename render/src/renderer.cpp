@@ -1,6 +1,8 @@
 // The renderer: scene upload (one vertex/index buffer, one texture per material), the opaque
 // and glass passes into reusable framebuffers, and readback into reusable cv::Mat buffers.
 // Programs (per light layout) and textures (per texture) are cached across SetScene calls.
+// Frames that need no colour draw both passes with one flat program and read back only what
+// was asked for.
 #include "glassbot/render/renderer.hpp"
 
 #include <algorithm>
@@ -76,6 +78,7 @@ struct Renderer::Impl {
   std::map<std::string, GLuint> texture_cache;
 
   GLuint plain_program = 0, textured_program = 0, glass_program = 0;
+  GLuint flat_program = 0;  // instance and depth only, for frames without colour
   GLuint vao = 0, vbo = 0, ibo = 0;
   std::vector<DrawRange> ranges;                // per object
   std::vector<GLuint> material_textures;        // 0 for untextured materials
@@ -105,12 +108,13 @@ struct Renderer::Impl {
   void Resize(int w, int h);
   void SetCameraUniforms(GLuint program, const Eigen::Matrix4d& P_CW, const Eigen::Isometry3d& X_CW,
                          const Eigen::Vector3d& eye_W);
+  // The shaded program of `object` (flat frames draw every object with flat_program).
   GLuint ProgramOf(int object) const;
   // `order` = `objects` sorted by distance of their box centres from the eye; obstacles before
   // structure when front to back
   void SortByDistance(const std::vector<int>& objects, std::vector<int>& order,
                       const Eigen::Vector3d& eye_W, bool front_to_back);
-  void Draw(int object);
+  void Draw(int object, GLuint program);
 };
 
 Renderer::Impl::~Impl() {
@@ -210,6 +214,7 @@ void Renderer::Impl::Bind(const scenes::Scene& s, const Options& o) {
   const GLuint textured =
       Program("textured", vertex, OpaqueFragmentShader(lighting, true, kPointLightRange_m));
   const GLuint glass = Program("glass", vertex, GlassFragmentShader(lighting, kPointLightRange_m));
+  const GLuint flat = Program("flat", vertex, FlatFragmentShader());
   // one mipmapped, repeating texture per textured material (gamma-2 decoded in the shader)
   std::vector<GLuint> textures(scene.materials.size(), 0);
   for (std::size_t m = 0; m < scene.materials.size(); ++m)
@@ -223,6 +228,7 @@ void Renderer::Impl::Bind(const scenes::Scene& s, const Options& o) {
   plain_program = plain;
   textured_program = textured;
   glass_program = glass;
+  flat_program = flat;
   material_textures = std::move(textures);
   if (!lighting.baked) {
     for (GLuint program : {plain_program, textured_program, glass_program}) {
@@ -354,11 +360,6 @@ void Renderer::Impl::Resize(int w, int h) {
   glBindFramebuffer(GL_FRAMEBUFFER, readback_fbo);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, depth_opaque_tex, 0);
 
-  frame.bgr.create(h, w, CV_8UC3);
-  frame.labels.create(h, w, CV_8UC1);
-  frame.instance.create(h, w, CV_16UC1);
-  frame.depth.create(h, w, CV_32FC1);
-  frame.depth_opaque.create(h, w, CV_32FC1);
   rgba.create(h, w, CV_8UC4);
   CheckGl("framebuffer setup");
 }
@@ -371,7 +372,7 @@ void Renderer::Impl::SetCameraUniforms(GLuint program, const Eigen::Matrix4d& P_
   const Eigen::Vector3f eye = eye_W.cast<float>();
   glProgramUniformMatrix4fv(program, kLocPCW, 1, GL_FALSE, P.data());
   glProgramUniform4fv(program, kLocZRow, 1, z_row.data());
-  glProgramUniform3fv(program, kLocEye, 1, eye.data());
+  if (program != flat_program) glProgramUniform3fv(program, kLocEye, 1, eye.data());  // unlit
 }
 
 void Renderer::Impl::SortByDistance(const std::vector<int>& objects, std::vector<int>& order,
@@ -398,10 +399,9 @@ GLuint Renderer::Impl::ProgramOf(int object) const {
   return material_textures[o.material] != 0 ? textured_program : plain_program;
 }
 
-void Renderer::Impl::Draw(int object) {
+void Renderer::Impl::Draw(int object, GLuint program) {
   const Eigen::Matrix4f X_WO = poses[object].matrix().cast<float>();
   const DrawRange& range = ranges[object];
-  const GLuint program = ProgramOf(object);
   glProgramUniformMatrix4fv(program, kLocXWO, 1, GL_FALSE, X_WO.data());
   glProgramUniform1ui(program, kLocInstance, static_cast<GLuint>(object + 1));
   glDrawElementsBaseVertex(GL_TRIANGLES, range.index_count, GL_UNSIGNED_INT,
@@ -415,8 +415,14 @@ Renderer::Renderer(const scenes::Scene& scene, Options options) {
   impl_->Bind(scene, options);
 }
 
-void Renderer::SetScene(const scenes::Scene& scene, Options options) {
+void Renderer::SetScene(const scenes::Scene& scene, const Options& options) {
   options.Validate();
+  impl_->Bind(scene, options);
+}
+
+void Renderer::SetScene(const scenes::Scene& scene) {
+  // a copy: Bind replaces impl_->options
+  const Options options = impl_->options;
   impl_->Bind(scene, options);
 }
 
@@ -425,10 +431,12 @@ Renderer::~Renderer() = default;
 std::string Renderer::GlVersion() const { return impl_->context.version(); }
 
 const Frame& Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d& X_WC,
-                              std::span<const Eigen::Isometry3d> X_WO, std::uint64_t seed) {
+                              std::span<const Eigen::Isometry3d> X_WO, std::uint64_t seed,
+                              Outputs outputs) {
   Impl& r = *impl_;
   const scenes::Scene& scene = r.scene();
   camera.Validate();
+  if (!outputs.Any()) throw Error("render: no output asked for (colour, labels or depth)");
   if (!X_WO.empty() && X_WO.size() != scene.objects.size())
     throw Error("render: X_WO has " + std::to_string(X_WO.size()) + " poses but the scene has " +
                 std::to_string(scene.objects.size()) + " objects");
@@ -436,6 +444,8 @@ const Frame& Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d
   const Clock::time_point t0 = Clock::now();
   r.context.MakeCurrent();
   r.Resize(camera.width, camera.height);
+  // without colour, both passes draw flat: no lighting, textures or refraction
+  const bool shaded = outputs.color;
 
   r.poses.resize(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
@@ -458,13 +468,17 @@ const Frame& Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d
                             std::sqrt(scene.sky.z()), 1.0f);  // gamma-2 encoded
   const GLuint no_instance[4] = {0, 0, 0, 0};
   const GLfloat no_depth[4] = {0, 0, 0, 0};
-  glClearBufferfv(GL_COLOR, 0, sky.data());
+  if (shaded) glClearBufferfv(GL_COLOR, 0, sky.data());
   glClearBufferuiv(GL_COLOR, 1, no_instance);
   glClearBufferfv(GL_COLOR, 2, no_depth);
   glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
-  for (GLuint program : {r.plain_program, r.textured_program}) {
-    r.SetCameraUniforms(program, P_CW, X_CW, eye_W);
-    glProgramUniform1i(program, kLocTexture, 0);
+  if (shaded) {
+    for (GLuint program : {r.plain_program, r.textured_program}) {
+      r.SetCameraUniforms(program, P_CW, X_CW, eye_W);
+      glProgramUniform1i(program, kLocTexture, 0);
+    }
+  } else {
+    r.SetCameraUniforms(r.flat_program, P_CW, X_CW, eye_W);
   }
   glActiveTexture(GL_TEXTURE0);
   // obstacles before structure and near before far, so the depth test rejects hidden pixels
@@ -476,14 +490,14 @@ const Frame& Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d
   int bound_material = -1;
   bool culling = false;
   for (int object : r.opaque_order) {
-    const GLuint program = r.ProgramOf(object);
+    const GLuint program = shaded ? r.ProgramOf(object) : r.flat_program;
     if (program != bound_program) {
       glUseProgram(program);
       bound_program = program;
       bound_material = -1;
     }
     const int m = scene.objects[object].material;
-    if (m != bound_material) {
+    if (shaded && m != bound_material) {
       const scenes::OpaqueMaterial& mat = scene.materials[m].opaque;
       glBindTexture(GL_TEXTURE_2D, r.material_textures[m]);
       glProgramUniform3fv(program, kLocAlbedo, 1, mat.color.data());
@@ -496,80 +510,112 @@ const Frame& Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d
       culling = r.closed[object];
       culling ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
     }
-    r.Draw(object);
+    r.Draw(object, program);
   }
   if (r.options.sync_passes) glFinish();
   const Clock::time_point t1 = Clock::now();
 
   // glass pass, back to front, over a copy of the opaque image that it refracts
   if (!r.glass_objects.empty()) {
-    glCopyImageSubData(r.color_tex, GL_TEXTURE_2D, 0, 0, 0, 0, r.background_tex, GL_TEXTURE_2D, 0,
-                       0, 0, 0, camera.width, camera.height, 1);
-    glCopyImageSubData(r.depth_tex, GL_TEXTURE_2D, 0, 0, 0, 0, r.depth_opaque_tex, GL_TEXTURE_2D, 0,
-                       0, 0, 0, camera.width, camera.height, 1);
+    if (shaded)
+      glCopyImageSubData(r.color_tex, GL_TEXTURE_2D, 0, 0, 0, 0, r.background_tex, GL_TEXTURE_2D, 0,
+                         0, 0, 0, camera.width, camera.height, 1);
+    if (shaded || outputs.depth)
+      glCopyImageSubData(r.depth_tex, GL_TEXTURE_2D, 0, 0, 0, 0, r.depth_opaque_tex, GL_TEXTURE_2D,
+                         0, 0, 0, 0, camera.width, camera.height, 1);
     r.SortByDistance(r.glass_objects, r.glass_order, eye_W, /*front_to_back=*/false);
     glBindFramebuffer(GL_FRAMEBUFFER, r.glass_fbo);
-    glEnablei(GL_BLEND, 0);
-    glBlendFunci(0, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     // glass writes depth so the instance and first-surface depth hold the nearest glass; back
     // faces are dropped so a closed glass body blends its front surface once
     glEnable(GL_CULL_FACE);
-    glUseProgram(r.glass_program);
-    const GLuint p = r.glass_program;
-    r.SetCameraUniforms(p, P_CW, X_CW, eye_W);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, r.depth_opaque_tex);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, r.background_tex);
-    glProgramUniform1i(p, kLocBackground, 0);
-    glProgramUniform1i(p, kLocDepthOpaque, 1);
-    const Eigen::Matrix3f R_CW = X_CW.linear().cast<float>();
-    glProgramUniformMatrix3fv(p, kLocRCW, 1, GL_FALSE, R_CW.data());
-    glProgramUniform2f(p, kLocInvSize, 1.0f / camera.width, 1.0f / camera.height);
-    glProgramUniform2f(p, kLocBlend, r.options.refraction_alpha, r.options.ripple);
-    const float px_scale = camera.width / 640.0f;  // material pixel sizes are given at 640 px
-    for (int object : r.glass_order) {
-      const scenes::GlassMaterial& g = scene.MaterialOf(scene.objects[object]).glass;
-      const float f0 = ((g.ior - 1.0f) / (g.ior + 1.0f)) * ((g.ior - 1.0f) / (g.ior + 1.0f));
-      glProgramUniform3fv(p, kLocTint, 1, g.tint.data());
-      glProgramUniform4f(p, kLocGlass, g.opacity, f0, g.refraction_px * px_scale,
-                         g.blur_px * px_scale);
-      glProgramUniform2f(p, kLocHighlight, g.specular * r.options.highlight_gain, g.shininess);
-      r.Draw(object);
+    if (shaded) {
+      glEnablei(GL_BLEND, 0);
+      glBlendFunci(0, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      glUseProgram(r.glass_program);
+      const GLuint p = r.glass_program;
+      r.SetCameraUniforms(p, P_CW, X_CW, eye_W);
+      glActiveTexture(GL_TEXTURE1);
+      glBindTexture(GL_TEXTURE_2D, r.depth_opaque_tex);
+      glActiveTexture(GL_TEXTURE0);
+      glBindTexture(GL_TEXTURE_2D, r.background_tex);
+      glProgramUniform1i(p, kLocBackground, 0);
+      glProgramUniform1i(p, kLocDepthOpaque, 1);
+      const Eigen::Matrix3f R_CW = X_CW.linear().cast<float>();
+      glProgramUniformMatrix3fv(p, kLocRCW, 1, GL_FALSE, R_CW.data());
+      glProgramUniform2f(p, kLocInvSize, 1.0f / camera.width, 1.0f / camera.height);
+      glProgramUniform2f(p, kLocBlend, r.options.refraction_alpha, r.options.ripple);
+      const float px_scale = camera.width / 640.0f;  // material pixel sizes are given at 640 px
+      for (int object : r.glass_order) {
+        const scenes::GlassMaterial& g = scene.MaterialOf(scene.objects[object]).glass;
+        const float f0 = ((g.ior - 1.0f) / (g.ior + 1.0f)) * ((g.ior - 1.0f) / (g.ior + 1.0f));
+        glProgramUniform3fv(p, kLocTint, 1, g.tint.data());
+        glProgramUniform4f(p, kLocGlass, g.opacity, f0, g.refraction_px * px_scale,
+                           g.blur_px * px_scale);
+        glProgramUniform2f(p, kLocHighlight, g.specular * r.options.highlight_gain, g.shininess);
+        r.Draw(object, p);
+      }
+      glDisablei(GL_BLEND, 0);
+    } else {
+      glUseProgram(r.flat_program);
+      for (int object : r.glass_order) r.Draw(object, r.flat_program);
     }
-    glDisablei(GL_BLEND, 0);
     glDisable(GL_CULL_FACE);
     if (r.options.sync_passes) glFinish();
   }
   const Clock::time_point t2 = Clock::now();
 
-  // readback: straight into the frame's buffers (image row 0 is window row 0)
+  // readback of what was asked for, straight into the frame's buffers (image row 0 is window
+  // row 0); the rest is released so a stale buffer cannot pass for this frame's
   glBindFramebuffer(GL_READ_FRAMEBUFFER, r.opaque_fbo);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, camera.width, camera.height, GL_RGBA, GL_UNSIGNED_BYTE, r.rgba.data);
-  glReadBuffer(GL_COLOR_ATTACHMENT1);
-  glReadPixels(0, 0, camera.width, camera.height, GL_RED_INTEGER, GL_UNSIGNED_SHORT,
-               r.frame.instance.data);
-  glReadBuffer(GL_COLOR_ATTACHMENT2);
-  glReadPixels(0, 0, camera.width, camera.height, GL_RED, GL_FLOAT, r.frame.depth.data);
-  if (r.glass_objects.empty()) {
-    r.frame.depth.copyTo(r.frame.depth_opaque);
-  } else {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, r.readback_fbo);
+  const int w = camera.width, h = camera.height;
+  Frame& f = r.frame;
+  if (outputs.color) {
     glReadBuffer(GL_COLOR_ATTACHMENT0);
-    glReadPixels(0, 0, camera.width, camera.height, GL_RED, GL_FLOAT, r.frame.depth_opaque.data);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, r.rgba.data);
+  }
+  if (outputs.labels) {
+    f.instance.create(h, w, CV_16UC1);
+    glReadBuffer(GL_COLOR_ATTACHMENT1);
+    glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_SHORT, f.instance.data);
+  } else {
+    f.instance.release();
+  }
+  if (outputs.depth) {
+    f.depth.create(h, w, CV_32FC1);
+    f.depth_opaque.create(h, w, CV_32FC1);
+    glReadBuffer(GL_COLOR_ATTACHMENT2);
+    glReadPixels(0, 0, w, h, GL_RED, GL_FLOAT, f.depth.data);
+    if (r.glass_objects.empty()) {
+      f.depth.copyTo(f.depth_opaque);
+    } else {
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, r.readback_fbo);
+      glReadBuffer(GL_COLOR_ATTACHMENT0);
+      glReadPixels(0, 0, w, h, GL_RED, GL_FLOAT, f.depth_opaque.data);
+    }
+  } else {
+    f.depth.release();
+    f.depth_opaque.release();
   }
   CheckGl("render");
-  cv::cvtColor(r.rgba, r.frame.bgr, cv::COLOR_RGBA2BGR);
-  const std::uint16_t* instance = r.frame.instance.ptr<std::uint16_t>();
-  std::uint8_t* labels = r.frame.labels.ptr<std::uint8_t>();
-  for (std::size_t i = 0, n = r.frame.labels.total(); i < n; ++i)
-    labels[i] = r.label_of_instance[instance[i]];
-  r.sensor.Apply(r.frame.bgr, seed);
+  if (outputs.color) {
+    cv::cvtColor(r.rgba, f.bgr, cv::COLOR_RGBA2BGR);
+    r.sensor.Apply(f.bgr, seed);
+  } else {
+    f.bgr.release();
+  }
+  if (outputs.labels) {
+    f.labels.create(h, w, CV_8UC1);
+    const std::uint16_t* instance = f.instance.ptr<std::uint16_t>();
+    std::uint8_t* labels = f.labels.ptr<std::uint8_t>();
+    for (std::size_t i = 0, n = f.labels.total(); i < n; ++i)
+      labels[i] = r.label_of_instance[instance[i]];
+  } else {
+    f.labels.release();
+  }
   const Clock::time_point t3 = Clock::now();
-  r.frame.timing = {Ms(t0, t1), Ms(t1, t2), Ms(t2, t3), Ms(t0, t3)};
-  return r.frame;
+  f.timing = {Ms(t0, t1), Ms(t1, t2), Ms(t2, t3), Ms(t0, t3)};
+  return f;
 }
 
 }  // namespace glassbot::render

@@ -89,6 +89,35 @@ TEST(RendererTest, ThePaneMaskMatchesItsProjectedOutline) {
   EXPECT_EQ(cv::countNonZero(inner), 0);
 }
 
+TEST(RendererTest, OnlyTheOutputsAskedForAreFilledAndLabelsMatchAFullRender) {
+  const scenes::Scene scene = StripedRoom(true, true);
+  Renderer renderer(scene);
+  const CameraModel camera = CameraModel::FromFov(160, 120, 60.0);
+  const Eigen::Isometry3d X_WC = CameraLookingAlongX(0.8);
+  const Frame full = [&] {
+    const Frame& f = renderer.Render(camera, X_WC);
+    return Frame{f.bgr.clone(),   f.labels.clone(),       f.instance.clone(),
+                 f.depth.clone(), f.depth_opaque.clone(), f.timing};
+  }();
+  // labels alone are drawn flat, without shading, and agree pixel for pixel
+  const Frame& labels = renderer.Render(camera, X_WC, {}, 0, Outputs::LabelsOnly());
+  EXPECT_TRUE(labels.bgr.empty());
+  EXPECT_TRUE(labels.depth.empty());
+  ASSERT_FALSE(labels.labels.empty());
+  EXPECT_EQ(cv::norm(labels.labels, full.labels, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(labels.instance, full.instance, cv::NORM_INF), 0.0);
+  EXPECT_GT(CountEqual(labels.labels, kLabelTransparent), 0);
+  EXPECT_GT(CountEqual(labels.labels, kLabelOpaque), 0);
+  // colour alone is the same image
+  const Frame& color = renderer.Render(camera, X_WC, {}, 0, Outputs::ColorOnly());
+  EXPECT_TRUE(color.labels.empty());
+  EXPECT_EQ(cv::norm(color.bgr, full.bgr, cv::NORM_INF), 0.0);
+  const Frame& depth = renderer.Render(camera, X_WC, {}, 0, Outputs{false, false, true});
+  EXPECT_EQ(cv::norm(depth.depth, full.depth, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(depth.depth_opaque, full.depth_opaque, cv::NORM_INF), 0.0);
+  EXPECT_THROW(renderer.Render(camera, X_WC, {}, 0, Outputs{false, false, false}), Error);
+}
+
 struct RegionStats {
   double cr = 0, cb = 0, saturation = 0, michelson = 0;
 };
@@ -257,32 +286,45 @@ TEST(RendererTest, RenderersInSeveralThreadsDrawWhatOneThreadDraws) {
 }
 
 TEST(RendererTest, SetSceneDrawsWhatAFreshRendererOfThatSceneDraws) {
-  // a second scene that differs in its lights (values and layout), materials and objects
+  // a second scene that differs in its lights (values and layout), materials, glass and objects
   const scenes::Scene first = StripedRoom(true);
-  scenes::Scene second = StripedRoom(false, true);
+  scenes::Scene second = StripedRoom(true, true);
+  second.objects[kPaneIndex].pose.xyz.y() += 0.3;
+  second.materials[second.objects[kPaneIndex].material].glass.opacity = 0.4f;
   second.lights.push_back(second.lights.front());
   second.lights.back().intensity *= 0.5f;
   second.lights.front().color = {1.0f, 0.8f, 0.6f};
   second.ambient = {0.1f, 0.15f, 0.2f};
   const CameraModel camera = CameraModel::FromFov(160, 120, 60.0);
   const Eigen::Isometry3d X_WC = CameraLookingAlongX(0.8);
-  const cv::Mat fresh = Renderer(second, Options::Webcam()).Render(camera, X_WC, {}, 3).bgr.clone();
+  Renderer reference(second, Options::Webcam());
+  const Frame& f = reference.Render(camera, X_WC, {}, 3);
+  const cv::Mat fresh = f.bgr.clone(), fresh_instance = f.instance.clone();
   Renderer renderer(first);
   const cv::Mat before = renderer.Render(camera, X_WC).bgr.clone();
   renderer.SetScene(second, Options::Webcam());
-  EXPECT_EQ(cv::norm(renderer.Render(camera, X_WC, {}, 3).bgr, fresh, cv::NORM_INF), 0.0);
+  const Frame& switched = renderer.Render(camera, X_WC, {}, 3);
+  EXPECT_EQ(cv::norm(switched.bgr, fresh, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(switched.instance, fresh_instance, cv::NORM_INF), 0.0);
   // lights as uniforms draw what baked lights draw, up to float rounding
   Options unbaked = Options::Webcam();
   unbaked.bake_lights = false;
   renderer.SetScene(second, unbaked);
   EXPECT_LE(cv::norm(renderer.Render(camera, X_WC, {}, 3).bgr, fresh, cv::NORM_INF), 2.0);
-  // and back: the cached programs of the first layout give the first image again
+  // without options SetScene keeps those in use (the sensor model too), not the defaults
   renderer.SetScene(first);
+  const cv::Mat kept = renderer.Render(camera, X_WC, {}, 3).bgr.clone();
+  EXPECT_EQ(cv::norm(kept, Renderer(first, unbaked).Render(camera, X_WC, {}, 3).bgr, cv::NORM_INF),
+            0.0);
+  EXPECT_GT(cv::norm(kept, before, cv::NORM_INF), 0.0);
+  // and back to the defaults: the cached programs of the first layout give the first image again
+  renderer.SetScene(first, Options{});
   EXPECT_EQ(cv::norm(renderer.Render(camera, X_WC).bgr, before, cv::NORM_INF), 0.0);
   // a scene the renderer cannot draw is refused and the previous one stays drawable
   scenes::Scene broken = second;
   broken.objects.back().material = 99;
   EXPECT_THROW(renderer.SetScene(broken), Error);
+  EXPECT_THROW(renderer.SetScene(broken, unbaked), Error);
   EXPECT_EQ(cv::norm(renderer.Render(camera, X_WC).bgr, before, cv::NORM_INF), 0.0);
 }
 

@@ -1,5 +1,6 @@
 // Typed, validating access to a yaml-cpp tree: every failure is one Error naming the file,
-// the 1-based line and column, the key path (e.g. `objects[2].pose.yaw`) and the value.
+// the 1-based line and column, the key path (e.g. `objects[2].pose.yaw`) and the value. Shared
+// by the scene loader and every other YAML file format (sweep files).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -11,24 +12,13 @@
 #include <string>
 #include <vector>
 
-namespace glassbot::scenes::internal {
+namespace glassbot::scenes::yaml {
 
 // Edit distance, for "did you mean" suggestions.
 int EditDistance(const std::string& a, const std::string& b);
 
 // The candidate closest to `word` if it is close enough to be a plausible typo, else "".
 std::string ClosestMatch(const std::string& word, const std::vector<std::string>& candidates);
-
-class Value;
-
-// Parses YAML text; throws Error "SOURCE:LINE:COL: malformed YAML: ..." on a syntax error.
-YAML::Node LoadYaml(const std::string& text, const std::string& source_name);
-
-// One of `choices` (an enum written as text) as its index, with a suggestion for a near miss.
-int Choice(const Value& v, const std::vector<std::string>& choices);
-
-// A list of `count` numbers, each > 0 (e.g. a box size).
-Eigen::VectorXd PositiveNumbers(const Value& v, int count);
 
 // Paths in a YAML file are relative to the file's folder.
 std::string ResolvePath(const std::string& base_dir, const std::string& path);
@@ -64,6 +54,9 @@ class Value {
   std::vector<Value> Items() const;              // a sequence (empty allowed)
   Eigen::VectorXd Numbers(int count) const;      // a sequence of `count` finite numbers
   Eigen::Vector3f Color() const;                 // [r, g, b], each in [0, 1]
+  // The index of the value (a text) in `choices`; fails listing them, with a suggestion for a
+  // near miss.
+  int Choice(const std::vector<std::string>& choices) const;
 
   // A short rendering of the value for messages.
   std::string Describe() const;
@@ -74,6 +67,14 @@ class Value {
   std::string path_;
   YAML::Mark fallback_;
 };
+
+// Parses YAML text into the root value (path ""); malformed YAML fails as
+// "SOURCE:LINE:COL: what is wrong". `source` names the text in messages and must outlive the
+// returned values.
+Value ParseYaml(const std::string& text, const std::string* source);
+
+// A list of `count` numbers, each > 0 (e.g. a box size).
+Eigen::VectorXd PositiveNumbers(const Value& v, int count);
 
 // A mapping whose keys are checked against the allowed set on construction: an unknown key
 // (a typo) fails at that key's line with the closest allowed key suggested; a repeated key
@@ -100,4 +101,4 @@ class Map {
   Value value_;
 };
 
-}  // namespace glassbot::scenes::internal
+}  // namespace glassbot::scenes::yaml

@@ -1,0 +1,16 @@
+// FNV-1a, the one text hash of the project: fingerprints of spec and sweep files and seeds
+// derived from names. Stable across platforms and runs (std::hash is not).
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+namespace glassbot {
+
+// 64-bit FNV-1a of `text`; `hash` chains several texts (pass the previous result).
+inline std::uint64_t Fnv1a(std::string_view text, std::uint64_t hash = 0xcbf29ce484222325ULL) {
+  for (unsigned char c : text) hash = (hash ^ c) * 0x100000001b3ULL;
+  return hash;
+}
+
+}  // namespace glassbot
