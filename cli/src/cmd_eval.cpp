@@ -4,11 +4,14 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <optional>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "commands.hpp"
 #include "detector_flags.hpp"
+#include "glassbot/detector/baselines.hpp"
 #include "glassbot/detector/evaluation.hpp"
 #include "glassbot/file_io.hpp"
 
@@ -21,6 +24,8 @@ struct EvalArgs {
   DetectorFlags detector;
   std::string json;
   std::string pr_curve;
+  std::string per_image;      // CSV of each image's figures (first mode)
+  std::string baseline_from;  // fit the saturation baseline here and score it beside the model
   detector::EvalOptions eval;
 };
 
@@ -101,6 +106,14 @@ void RunEval(const EvalArgs& args) {
                "   ms/img\n";
   for (size_t m = 0; m < modes.size(); ++m)
     PrintRow(modes[m], results[m], results[m].mean_total_ms);
+  std::optional<detector::EvalResult> baseline;
+  detector::SaturationBaseline fitted;
+  if (!args.baseline_from.empty()) {
+    const detector::Options options = args.detector.ToOptions();
+    fitted = detector::FitSaturationBaseline({args.baseline_from}, options);
+    baseline = detector::EvaluateSaturationBaseline(args.dataset, fitted, options);
+    PrintRow("saturation<" + std::to_string(fitted.threshold), *baseline, -1.0);
+  }
   for (size_t m = 0; m < modes.size(); ++m) {
     const detector::EvalResult& r = results[m];
     if (r.groups.empty()) continue;
@@ -120,6 +133,18 @@ void RunEval(const EvalArgs& args) {
                         std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
     std::cout << "precision-recall curves (dot: the model's threshold "
               << results[0].model_threshold << ") in " << args.pr_curve << "\n";
+  }
+  if (!args.per_image.empty()) {
+    std::ostringstream csv;
+    csv << "image,node_precision,node_recall,node_f1,region_fp,region_fn,regions\n";
+    for (const detector::ImageResult& r : results[0].per_image) {
+      csv << r.name << "," << r.nodes.Precision() << "," << r.nodes.Recall() << "," << r.nodes.F1()
+          << "," << r.regions.false_positives << "," << r.regions.false_negatives << ","
+          << r.regions.true_positives + r.regions.false_positives + r.regions.false_negatives +
+                 r.regions.true_negatives
+          << "\n";
+    }
+    WriteFileAtomically(args.per_image, csv.str());
   }
   if (!args.json.empty()) {
     nlohmann::json json = {{"dataset", args.dataset},
@@ -143,6 +168,11 @@ void RunEval(const EvalArgs& args) {
         json.update(j);
       else
         json[modes[m]] = j;
+    }
+    if (baseline) {
+      json["saturation_baseline"] = GroupJson(*baseline);
+      json["saturation_baseline"]["threshold"] = fitted.threshold;
+      json["saturation_baseline"]["fitted_on"] = args.baseline_from;
     }
     WriteFileAtomically(args.json, json.dump(2) + "\n");
   }
@@ -168,6 +198,11 @@ void AddEvalCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--pr-steps", args->eval.pr_steps, "Thresholds in the precision-recall sweep")
       ->capture_default_str();
+  cmd->add_option("--per-image", args->per_image,
+                  "Write each image's node P/R/F1 and region errors to this CSV (first mode)");
+  cmd->add_option("--baseline-from", args->baseline_from,
+                  "Also score the trivial baseline 'saturation below a threshold', the threshold "
+                  "fitted (best node F1) on this data set");
   cmd->callback([args] { RunEval(*args); });
 }
 

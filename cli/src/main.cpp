@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   glassbot::cli::AddTrainCommand(app);
   glassbot::cli::AddEvalCommand(app);
   glassbot::cli::AddDatagenCommand(app);
+  glassbot::cli::AddSweepCommand(app);
 
   try {
     app.parse(argc, argv);

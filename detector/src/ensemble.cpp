@@ -20,7 +20,7 @@ double Ensemble::Score(const std::array<double, kFeatureCount>& rewards) const {
 namespace internal {
 
 Ensemble FitEnsemble(const std::vector<RewardVector>& samples, const std::vector<std::uint8_t>& labels,
-                     double l2) {
+                     const std::array<bool, kFeatureCount>& use_cue, double l2) {
   GLASSBOT_CHECK(samples.size() == labels.size());
   constexpr int kDim = kFeatureCount + 1;
   const double positives = std::count(labels.begin(), labels.end(), 1);
@@ -40,7 +40,8 @@ Ensemble FitEnsemble(const std::vector<RewardVector>& samples, const std::vector
     for (size_t n = 0; n < samples.size(); ++n) {
       Eigen::Matrix<double, kDim, 1> x;
       x(0) = 1.0;
-      for (int f = 0; f < kFeatureCount; ++f) x(f + 1) = samples[n][f];
+      // a left-out cue is a zero column: its weight stays at 0 under the l2 term
+      for (int f = 0; f < kFeatureCount; ++f) x(f + 1) = use_cue[f] ? samples[n][f] : 0.0;
       const double p = 1.0 / (1.0 + std::exp(-beta.dot(x)));
       const double weight = labels[n] ? w_pos : w_neg;
       gradient += weight * (p - labels[n]) * x;
@@ -57,8 +58,9 @@ Ensemble FitEnsemble(const std::vector<RewardVector>& samples, const std::vector
   return ensemble;
 }
 
-double BestRegionF1Threshold(const std::vector<double>& scores, const std::vector<std::uint8_t>& labels,
-                             const std::vector<int>& groups, double ratio_threshold, double* best_f1) {
+double BestRegionThreshold(const std::vector<double>& scores, const std::vector<std::uint8_t>& labels,
+                           const std::vector<int>& groups, double ratio_threshold, double beta,
+                           double* best_score) {
   GLASSBOT_CHECK(scores.size() == labels.size() && scores.size() == groups.size());
   std::map<int, std::vector<size_t>> regions;
   for (size_t n = 0; n < groups.size(); ++n) regions[groups[n]].push_back(n);
@@ -85,13 +87,14 @@ double BestRegionF1Threshold(const std::vector<double>& scores, const std::vecto
       fn += !predicted && truth[r];
       ++r;
     }
-    const double f1 = tp > 0 ? 2.0 * tp / (2.0 * tp + fp + fn) : 0.0;
+    const double b2 = beta * beta;
+    const double f1 = tp > 0 ? (1 + b2) * tp / ((1 + b2) * tp + b2 * fn + fp) : 0.0;
     if (f1 > best) {
       best = f1;
       best_threshold = threshold;
     }
   }
-  if (best_f1 != nullptr) *best_f1 = std::max(best, 0.0);
+  if (best_score != nullptr) *best_score = std::max(best, 0.0);
   return best_threshold;
 }
 

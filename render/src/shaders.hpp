@@ -58,5 +58,8 @@ std::string OpaqueFragmentShader(const Lighting& lighting, bool textured, double
 // Glass pass: refraction of the opaque image through the surface normal, blur, tint, Fresnel
 // reflection of a sky/floor environment, sharp highlights; writes colour, instance, depth.
 std::string GlassFragmentShader(const Lighting& lighting, double point_range_m);
+// Ground truth only (both passes): writes instance and first-surface depth, no shading, so a
+// frame that needs only labels or depth costs a fraction of a shaded one.
+std::string FlatFragmentShader();
 
 }  // namespace glassbot::render::internal

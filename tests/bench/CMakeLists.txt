@@ -14,3 +14,7 @@ glassbot_add_benchmark(render_bench
 glassbot_add_benchmark(datagen_bench
   SOURCES datagen_bench.cpp
   LIBS glassbot::sim glassbot::scenes)
+
+glassbot_add_benchmark(sweep_bench
+  SOURCES sweep_bench.cpp
+  LIBS glassbot::sim glassbot::scenes nlohmann_json::nlohmann_json)

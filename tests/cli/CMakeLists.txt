@@ -17,3 +17,8 @@ glassbot_add_test(eval_cli_test
   SOURCES eval_cli_test.cpp
   LIBS glassbot::base nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 add_dependencies(eval_cli_test glassbot)
+
+glassbot_add_test(sweep_cli_test
+  SOURCES sweep_cli_test.cpp slurm_test.cpp
+  LIBS glassbot::base nlohmann_json::nlohmann_json)
+add_dependencies(sweep_cli_test glassbot)

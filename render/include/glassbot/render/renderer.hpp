@@ -66,6 +66,21 @@ struct Options {
   static Options Webcam();
   // Throws Error naming the field and its bound.
   void Validate() const;
+  bool operator==(const Options&) const = default;
+};
+
+// Which buffers a Render call produces. What is not asked for is not read back (and colour not
+// even shaded: a labels-only frame draws with flat shaders) and stays empty in the Frame, so a
+// caller that needs only the ground truth, or only the image, pays for that alone.
+struct Outputs {
+  bool color = true;   // Frame::bgr (with the sensor model)
+  bool labels = true;  // Frame::labels and Frame::instance
+  bool depth = true;   // Frame::depth and Frame::depth_opaque
+
+  static Outputs All() { return {}; }
+  static Outputs ColorOnly() { return {true, false, false}; }
+  static Outputs LabelsOnly() { return {false, true, false}; }
+  bool Any() const { return color || labels || depth; }
 };
 
 // Point lights fall off as intensity / (1 + (d / kPointLightRange_m)^2).
@@ -85,20 +100,26 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Draws `scene` from now on, with `options`, keeping the GL context, the framebuffers, the
-  // compiled programs (per lighting; with bake_lights off per number and types of the lights)
-  // and the texture tiles (one per distinct texture, at most 128 kept): switching between many
-  // different scenes (data generation) costs a mesh upload, not a new context, shader
-  // compilation and texture generation. The scene must outlive its use. Same errors as the
-  // constructor; on error the previous scene stays drawable.
-  void SetScene(const scenes::Scene& scene, Options options = {});
+  // compiled programs (cached by source: per lighting, with bake_lights off per number and types
+  // of the lights) and the texture tiles (one per distinct texture, at most 128 kept): switching
+  // between many different scenes (data generation, sweeps) costs a mesh upload, not a new
+  // context, shader compilation and texture generation. Draws exactly what a new
+  // Renderer(scene, options) would. The scene must outlive its use. Same errors as the
+  // constructor; on error the previous scene and options stay in use.
+  void SetScene(const scenes::Scene& scene, const Options& options);
+  // The same with the options in use (those of the constructor or the last SetScene), NOT the
+  // defaults: a renderer made with a sensor model keeps it across scenes.
+  void SetScene(const scenes::Scene& scene);
 
   // Renders the scene from camera pose X_WC (OpenCV camera frame). `X_WO` optionally overrides the
   // pose of every scene object (one per Scene::objects, e.g. dynamic bodies moved by physics);
-  // empty = as loaded. `seed` drives the sensor noise only. The returned frame's buffers are
-  // reused: valid until the next Render call (clone to keep). Throws Error on a bad camera or X_WO
-  // size, Error(kInternal) on a GL error.
+  // empty = as loaded. `seed` drives the sensor noise only. `outputs` selects the buffers filled;
+  // the others are empty. The returned frame's buffers are reused: valid until the next Render
+  // call (clone to keep). Throws Error on a bad camera, X_WO size or no output asked for,
+  // Error(kInternal) on a GL error.
   const Frame& Render(const CameraModel& camera, const Eigen::Isometry3d& X_WC,
-                      std::span<const Eigen::Isometry3d> X_WO = {}, std::uint64_t seed = 0);
+                      std::span<const Eigen::Isometry3d> X_WO = {}, std::uint64_t seed = 0,
+                      Outputs outputs = Outputs::All());
 
   // The GL version string of the context (e.g. "4.5 (Core Profile) Mesa 22.3.6").
   std::string GlVersion() const;
