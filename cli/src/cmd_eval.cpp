@@ -109,7 +109,9 @@ void RunEval(const EvalArgs& args) {
   std::optional<detector::EvalResult> baseline;
   detector::SaturationBaseline fitted;
   if (!args.baseline_from.empty()) {
-    const detector::Options options = args.detector.ToOptions();
+    DetectorFlags flags = args.detector;
+    flags.mode = "fast";  // the baseline uses the grid and nodes only, which no mode changes
+    const detector::Options options = flags.ToOptions();
     fitted = detector::FitSaturationBaseline({args.baseline_from}, options);
     baseline = detector::EvaluateSaturationBaseline(args.dataset, fitted, options);
     PrintRow("saturation<" + std::to_string(fitted.threshold), *baseline, -1.0);
