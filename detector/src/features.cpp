@@ -53,6 +53,12 @@ FeatureMaps ComputeFeatureMaps(const cv::Mat& bgr, const Options& options) {
   cv::extractChannel(maps.ycrcb, luma, 0);
   cv::morphologyEx(luma, opened, cv::MORPH_OPEN,
                    cv::getStructuringElement(cv::MORPH_RECT, cv::Size(window, window)));
+  // the patch extremes of Michelson contrast for every pixel at once (separable rectangle
+  // filters), instead of a patch scan per node; pixels outside the image do not count
+  const cv::Mat patch = cv::getStructuringElement(
+      cv::MORPH_RECT, cv::Size(2 * maps.patch_radius + 1, 2 * maps.patch_radius + 1));
+  cv::dilate(luma, maps.patch_max, patch);
+  cv::erode(luma, maps.patch_min, patch);
   maps.highlight = cv::Mat::zeros(bgr.size(), CV_8U);
   bool any = false;
   for (int y = 0; y < bgr.rows; ++y) {
@@ -113,18 +119,8 @@ PointFeatures SampleFeatures(const FeatureMaps& maps, int x, int y) {
   f.saturation = saturation / n;
 
   // local Michelson contrast of the intensity over the patch
-  const int p = maps.patch_radius;
-  const int px0 = std::max(0, x - p), px1 = std::min(maps.bgr.cols - 1, x + p);
-  const int py0 = std::max(0, y - p), py1 = std::min(maps.bgr.rows - 1, y + p);
-  int i_max = 0, i_min = 255;
-  for (int v = py0; v <= py1; ++v) {
-    const cv::Vec3b* ycc = maps.ycrcb.ptr<cv::Vec3b>(v);
-    for (int u = px0; u <= px1; ++u) {
-      i_max = std::max<int>(i_max, ycc[u][0]);
-      i_min = std::min<int>(i_min, ycc[u][0]);
-    }
-  }
-  f.michelson = static_cast<float>(MichelsonContrast(i_max, i_min));
+  f.michelson = static_cast<float>(
+      MichelsonContrast(maps.patch_max.at<std::uint8_t>(y, x), maps.patch_min.at<std::uint8_t>(y, x)));
   f.highlight_distance =
       maps.highlight_distance.at<float>(y / maps.highlight_step, x / maps.highlight_step);
   return f;

@@ -18,6 +18,8 @@ struct FeatureMaps {
                                // lattice of highlight_step px (the cue is coarse: a Gaussian of
                                // tens of px), which keeps the transform cheap
   int highlight_step = 1;
+  cv::Mat patch_max, patch_min;  // CV_8U: Y's max and min over the patch around each pixel
+                                 // (clamped to the image), for Michelson contrast
   int smooth_radius = 1;       // half side of the box that smooths Cr, Cb, saturation at a point
   int patch_radius = 1;        // half side of the Michelson and NCC patches
 };
