@@ -66,7 +66,6 @@ struct Options {
   static Options Webcam();
   // Throws Error naming the field and its bound.
   void Validate() const;
-  bool operator==(const Options&) const = default;
 };
 
 // Which buffers a Render call produces. What is not asked for is not read back (and colour not
