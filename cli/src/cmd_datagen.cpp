@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "glassbot/error.hpp"
+#include "glassbot/render/renderer.hpp"
 #include "glassbot/scenes/datagen_spec.hpp"
 #include "glassbot/sim/datagen.hpp"
 
@@ -21,6 +22,7 @@ struct DatagenArgs {
 void Run(const DatagenArgs& a) {
   a.options.Validate();
   const scenes::DatagenSpec spec = scenes::LoadDatagenSpec(a.spec);
+  render::UseWorkerThreadRasterisation(a.options.jobs);
   const sim::DatagenReport report = sim::RunDatagen(spec, a.out, a.options, std::cout);
   std::cout << "datagen: wrote " << report.written << " images to " << a.out << " in "
             << report.seconds << " s (" << report.ImagesPerSecond() << " images/s, "

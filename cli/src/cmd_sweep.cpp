@@ -1,14 +1,13 @@
 // `glassbot sweep SWEEP.yaml --out DIR`: run a scenario sweep (parallel, sharded, resumable);
 // `glassbot sweep merge DIR... --out DIR`: join shards; `glassbot sweep report DIR`: the report.
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "commands.hpp"
 #include "glassbot/error.hpp"
+#include "glassbot/render/renderer.hpp"
 #include "glassbot/sim/sweep.hpp"
 #include "glassbot/sim/sweep_report.hpp"
 #include "glassbot/sim/sweep_run.hpp"
@@ -50,13 +49,7 @@ void RunSweepCommand(const SweepArgs& args) {
   options.progress = !args.quiet;
   options.Validate();
   const sim::Sweep sweep = sim::LoadSweep(args.sweep);
-  // llvmpipe starts one raster thread per core in every context; with several workers that
-  // oversubscribes the cores, so split them (before the first context; a user's value wins)
-  if (args.jobs > 1 && std::getenv("LP_NUM_THREADS") == nullptr) {
-    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    const unsigned per_job = std::max(1u, cores / static_cast<unsigned>(args.jobs));
-    setenv("LP_NUM_THREADS", std::to_string(per_job).c_str(), 0);
-  }
+  render::UseWorkerThreadRasterisation(args.jobs);
   const sim::SweepRunSummary s = sim::RunSweep(sweep, args.out, options);
   std::string outcomes;
   for (const auto& [name, count] : s.outcomes)

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -616,6 +617,10 @@ const Frame& Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d
   const Clock::time_point t3 = Clock::now();
   f.timing = {Ms(t0, t1), Ms(t1, t2), Ms(t2, t3), Ms(t0, t3)};
   return f;
+}
+
+void UseWorkerThreadRasterisation(int workers) {
+  if (workers > 1) setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);  // a user's value wins
 }
 
 }  // namespace glassbot::render
