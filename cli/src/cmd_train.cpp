@@ -23,6 +23,7 @@ struct TrainArgs {
   std::string dataset_note;
   double validation_fraction = detector::TrainOptions{}.validation_fraction;
   double threshold_beta = detector::TrainOptions{}.threshold_beta;
+  bool signed_weights = false;  // !TrainOptions::nonnegative_weights
   std::vector<std::string> overrides;  // --option NAME=VALUE
 };
 
@@ -44,6 +45,7 @@ void RunTrain(const TrainArgs& args, const std::string& command_line) {
   detector::TrainOptions options;
   options.validation_fraction = args.validation_fraction;
   options.threshold_beta = args.threshold_beta;
+  options.nonnegative_weights = !args.signed_weights;
   ApplyDetectorOptions(args.overrides, options.detector);
   for (const std::string& cue : args.without) options.use_cue[static_cast<int>(detector::FeatureFromString(cue))] = false;
   detector::TrainReport report;
@@ -89,6 +91,9 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_option("--without", args->without,
                   "Leave a cue out of the ensemble (weight 0), repeatable: highlight, cr, cb, "
                   "saturation, intensity, ncc");
+  cmd->add_flag("--signed-weights", args->signed_weights,
+                "Let ensemble weights go negative (a cue that anti-correlates with glass on the "
+                "validation part is flipped); by default such a cue is left out (weight 0)");
   AddDetectorOptionFlag(*cmd, args->overrides);
   cmd->callback([args, cmd] {
     std::string command = "glassbot train";
@@ -96,6 +101,7 @@ void AddTrainCommand(CLI::App& app) {
     command += " --out " + args->out + " --seed " + std::to_string(args->seed);
     for (const std::string& cue : args->without) command += " --without " + cue;
     if (cmd->count("--threshold-beta")) command += " --threshold-beta " + std::to_string(args->threshold_beta);
+    if (args->signed_weights) command += " --signed-weights";
     if (cmd->count("--validation-fraction")) command += " --validation-fraction " + std::to_string(args->validation_fraction);
     for (const std::string& text : args->overrides) command += " --option " + text;
     RunTrain(*args, command);

@@ -19,9 +19,11 @@ double Ensemble::Score(const std::array<double, kFeatureCount>& rewards) const {
 
 namespace internal {
 
-Ensemble FitEnsemble(const std::vector<RewardVector>& samples, const std::vector<std::uint8_t>& labels,
+namespace {
+
+// The unconstrained class-balanced logistic fit (Newton's method) over the cues in use_cue.
+Ensemble FitLogistic(const std::vector<RewardVector>& samples, const std::vector<std::uint8_t>& labels,
                      const std::array<bool, kFeatureCount>& use_cue, double l2) {
-  GLASSBOT_CHECK(samples.size() == labels.size());
   constexpr int kDim = kFeatureCount + 1;
   const double positives = std::count(labels.begin(), labels.end(), 1);
   const double negatives = static_cast<double>(labels.size()) - positives;
@@ -56,6 +58,26 @@ Ensemble FitEnsemble(const std::vector<RewardVector>& samples, const std::vector
   for (int f = 0; f < kFeatureCount; ++f) ensemble.weights[f] = beta(f + 1);
   ensemble.threshold = 0.5;
   return ensemble;
+}
+
+}  // namespace
+
+Ensemble FitEnsemble(const std::vector<RewardVector>& samples, const std::vector<std::uint8_t>& labels,
+                     const std::array<bool, kFeatureCount>& use_cue, bool nonnegative, double l2) {
+  GLASSBOT_CHECK(samples.size() == labels.size());
+  std::array<bool, kFeatureCount> active = use_cue;
+  for (;;) {
+    const Ensemble ensemble = FitLogistic(samples, labels, active, l2);
+    if (!nonnegative) return ensemble;
+    // active set: the most negative weight's cue leaves, and the rest are refitted without it
+    int worst = -1;
+    for (int f = 0; f < kFeatureCount; ++f) {
+      if (active[f] && ensemble.weights[f] < 0 && (worst < 0 || ensemble.weights[f] < ensemble.weights[worst]))
+        worst = f;
+    }
+    if (worst < 0) return ensemble;
+    active[worst] = false;
+  }
 }
 
 double BestRegionThreshold(const std::vector<double>& scores, const std::vector<std::uint8_t>& labels,

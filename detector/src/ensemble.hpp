@@ -14,10 +14,12 @@ using RewardVector = std::array<double, kFeatureCount>;
 
 // Fits weights and bias (threshold left at 0.5) on samples with labels (1 = transparent).
 // Each class weighs half, so the fit does not just learn how rare glass is. A cue with
-// use_cue false is left out (weight 0). `l2` regularises.
+// use_cue false is left out (weight 0). With `nonnegative`, a cue whose fitted weight comes out
+// negative is left out too and the rest refitted (active set, most negative first), until
+// every weight is >= 0. `l2` regularises.
 Ensemble FitEnsemble(const std::vector<RewardVector>& samples, const std::vector<std::uint8_t>& labels,
                      const std::array<bool, kFeatureCount>& use_cue = {true, true, true, true, true, true},
-                     double l2 = 1e-3);
+                     bool nonnegative = false, double l2 = 1e-3);
 
 // The score threshold that maximises region-level F_beta: node n votes in region groups[n]; a
 // region is predicted when more than ratio_threshold of its nodes score above the threshold, and

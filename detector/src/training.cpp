@@ -228,7 +228,7 @@ RewardModel Train(const std::vector<std::string>& dataset_dirs, const TrainOptio
 
   // the strong classifier over the six weak ones, and its F1-best threshold
   const std::vector<RewardVector> rewards = CollectiveRewards(nodes, model);
-  model.ensemble = internal::FitEnsemble(rewards, labels, options.use_cue);
+  model.ensemble = internal::FitEnsemble(rewards, labels, options.use_cue, options.nonnegative_weights);
   std::vector<double> scores;
   for (const RewardVector& r : rewards) scores.push_back(model.ensemble.Score(r));
   // the threshold that serves what the robot acts on: region-level F1 on validation data

@@ -28,6 +28,11 @@ struct TrainOptions {
   // acts on regions, and a false bottom-row region turns it away from a free path, so precision
   // can be made to weigh more with beta < 1 (0.5 did not raise test precision on renders).
   double threshold_beta = 1.0;
+  // Every ensemble weight >= 0: each weak classifier adds evidence only in the direction its
+  // reward function was built for (more reward = more glass-like); a cue whose validation
+  // evidence points the other way is left out (weight 0), not flipped, so an anti-correlation
+  // that holds on the training images is not carried to images from elsewhere.
+  bool nonnegative_weights = true;
   std::array<bool, kFeatureCount> use_cue{true, true, true, true, true, true};  // a cue left out
                                      // gets ensemble weight 0 (the leave-one-cue-out study)
   void Validate() const;             // throws Error naming the field
