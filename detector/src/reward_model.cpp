@@ -125,7 +125,7 @@ double RewardTable::operator()(double d) const {
 RewardModel::RewardModel() {
   cr = RewardTable{0.0, 64.0, std::vector<double>(32, 0.5)};
   cb = RewardTable{0.0, 64.0, std::vector<double>(32, 0.5)};
-  saturation = RewardTable{-96.0, 96.0, std::vector<double>(32, 0.5)};
+  saturation = RewardTable{-1.5, 1.5, std::vector<double>(32, 0.5)};
 }
 
 RewardModel RewardModel::Load(const std::string& path) { return Parse(ReadFile(path), path); }

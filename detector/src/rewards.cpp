@@ -15,7 +15,7 @@ Distortion ComputeDistortion(const NodeSet& nodes, int interior, int exterior) {
   Distortion d;
   d.cr = std::abs(i.cr - e.cr);
   d.cb = std::abs(i.cb - e.cb);
-  d.saturation = e.saturation - i.saturation;
+  d.saturation = (e.saturation - i.saturation) / std::max(e.saturation, kSaturationFloor);
   d.highlight_distance = i.highlight_distance;
   d.michelson_interior = i.michelson;
   d.michelson_exterior = e.michelson;

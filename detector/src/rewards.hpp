@@ -10,10 +10,18 @@
 
 namespace glassbot::detector::internal {
 
+// Seen through glass, a colour is blended with the light the surface reflects and scatters, so
+// its saturation is scaled down by a share that depends on the glass, not on how vivid the
+// colour was: the saturation distortion is that share. Below this exterior saturation (8-bit
+// HSV) the share is taken of this value instead, so that near-grey pairs do not divide noise
+// (32 beat 16 and 64 on validation renders).
+constexpr float kSaturationFloor = 32.0f;
+
 // What differs between an interior point and its exterior counterpart.
 struct Distortion {
   double cr = 0, cb = 0;          // |Cr_i - Cr_e|, |Cb_i - Cb_e|
-  double saturation = 0;          // S_e - S_i: positive when the interior is less vivid
+  double saturation = 0;          // (S_e - S_i) / max(S_e, kSaturationFloor): the share of the
+                                  // exterior's saturation the interior lost (> 0: less vivid)
   double highlight_distance = 0;  // distance of p_i to the nearest highlight, reference px
   double michelson_interior = 0, michelson_exterior = 0;
   double ncc = 0;                 // NCC of the two patches

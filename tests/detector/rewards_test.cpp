@@ -50,6 +50,22 @@ TEST(RewardHistogramTest, SmoothingKeepsAnIsolatedSpikeFromDominatingItsBin) {
   EXPECT_DOUBLE_EQ(RewardHistogram(0.0, 1.0, 4).Table(0.05, 1.5)(0.5), 0.5);
 }
 
+TEST(DistortionTest, SaturationIsTheShareOfTheExteriorsThatTheInteriorLost) {
+  NodeSet nodes;
+  nodes.nodes.resize(4);
+  nodes.nodes[0].saturation = 200;  // a vivid exterior
+  nodes.nodes[1].saturation = 150;  // behind glass that takes a quarter of it
+  nodes.nodes[2].saturation = 40;   // a dull exterior
+  nodes.nodes[3].saturation = 30;   // the same glass in front of it
+  EXPECT_FLOAT_EQ(ComputeDistortion(nodes, 1, 0).saturation, 0.25);
+  EXPECT_FLOAT_EQ(ComputeDistortion(nodes, 3, 2).saturation, 0.25);  // the same distortion
+  EXPECT_FLOAT_EQ(ComputeDistortion(nodes, 0, 1).saturation, -50.0 / 150.0);  // more vivid inside
+  // near grey the share is taken of the floor, not of noise
+  nodes.nodes[2].saturation = 4;
+  nodes.nodes[3].saturation = 0;
+  EXPECT_FLOAT_EQ(ComputeDistortion(nodes, 3, 2).saturation, 4.0 / kSaturationFloor);
+}
+
 TEST(HandSetRewardTest, HighlightIsAGaussianOfTheDistance) {
   EXPECT_DOUBLE_EQ(HighlightReward(0, 20), 1.0);
   EXPECT_NEAR(HighlightReward(20, 20), std::exp(-0.5), 1e-12);

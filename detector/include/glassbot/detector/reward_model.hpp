@@ -48,7 +48,7 @@ struct Provenance {
 
 class RewardModel {
  public:
-  static constexpr int kVersion = 1;
+  static constexpr int kVersion = 2;  // 2: the saturation table is over the relative loss
 
   RewardModel();  // an untrained model: flat tables of 0.5, zero weights
 
@@ -59,7 +59,8 @@ class RewardModel {
   void Save(const std::string& path) const;  // atomically; throws Error if it cannot write
   std::string ToJson() const;
 
-  RewardTable cr, cb, saturation;  // eq. (1) tables; d = |Cr_i - Cr_e|, |Cb_i - Cb_e|, S_e - S_i
+  RewardTable cr, cb, saturation;  // eq. (1) tables; d = |Cr_i - Cr_e|, |Cb_i - Cb_e|,
+                                   // (S_e - S_i) / max(S_e, 32)
   HandSetParameters hand_set;
   Ensemble ensemble;
   Provenance provenance;

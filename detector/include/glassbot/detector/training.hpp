@@ -18,7 +18,8 @@ struct TrainOptions {
   double validation_fraction = 0.3;  // share of images held out for the search and the ensemble, (0, 1)
   int table_bins = 32;               // bins per eq. (1) table, [2, 4096]; more = finer but noisier
   double chroma_range = 48.0;        // |dCr|, |dCb| tabulated over [0, this), 8-bit units, > 0
-  double saturation_range = 96.0;    // S_e - S_i tabulated over [-this, this), > 0
+  double saturation_range = 1.5;    // the saturation distortion (S_e - S_i) / max(S_e, 32)
+                                    // tabulated over [-this, this), > 0
   double table_prior_strength = 0.05;  // per-bin prior towards 0.5, as a share of the mean bin count,
                                        // >= 0: bins with little evidence say "no evidence"
   double table_smoothing_bins = 0.0;   // Gaussian smoothing of the eq. (1) histograms, in bins, >= 0
