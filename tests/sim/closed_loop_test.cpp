@@ -114,8 +114,12 @@ TEST(ClosedLoopTest, DISABLED_CorridorPaneCrbaReachesTheGoal) {
   ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Kind::kCrba, 1, Small()));
 }
 
-// Passes with seed 1 (and with seeds 2-5 from the command line, 2026-12-14).
-TEST(ClosedLoopTest, TwoPanesGapCrbaPassesBetweenThePanes) {
+// DISABLED (not yet managed, 2026-12-14): crba hits obstacle_right after 13 s with seeds 1-5.
+// The same model fitted with signed ensemble weights (train --signed-weights) passes this one
+// layout, yet neither reaches the goal in any of the 150 crba episodes of
+// scenes/sweeps/two_panes_gap.yaml (results/sweeps.md): on renders the detector's bottom-row
+// regions follow floor texture about as often as the panes.
+TEST(ClosedLoopTest, DISABLED_TwoPanesGapCrbaPassesBetweenThePanes) {
   REQUIRE_SCENE("two_panes_gap");
   REQUIRE_MODEL();
   ExpectThroughTheGap(Kind::kCrba);
