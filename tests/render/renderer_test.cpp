@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <opencv2/imgproc.hpp>
+#include <string>
 #include <thread>
 
 #include "glassbot/error.hpp"
@@ -283,6 +285,26 @@ TEST(RendererTest, RenderersInSeveralThreadsDrawWhatOneThreadDraws) {
     });
   for (auto& t : threads) t.join();
   for (const cv::Mat& result : results) EXPECT_EQ(cv::norm(result, reference, cv::NORM_INF), 0.0);
+}
+
+// Several rendering workers rasterise synchronously in their own threads (see
+// UseWorkerThreadRasterisation); one worker keeps llvmpipe's threads; a user's value wins.
+TEST(RendererTest, WorkersRasteriseInTheirOwnThreadUnlessTheUserChoseOtherwise) {
+  const char* before = std::getenv("LP_NUM_THREADS");
+  const std::string saved = before != nullptr ? before : "";
+  unsetenv("LP_NUM_THREADS");
+  UseWorkerThreadRasterisation(1);
+  EXPECT_EQ(std::getenv("LP_NUM_THREADS"), nullptr);
+  UseWorkerThreadRasterisation(2);
+  ASSERT_NE(std::getenv("LP_NUM_THREADS"), nullptr);
+  EXPECT_STREQ(std::getenv("LP_NUM_THREADS"), "0");
+  setenv("LP_NUM_THREADS", "3", 1);
+  UseWorkerThreadRasterisation(4);
+  EXPECT_STREQ(std::getenv("LP_NUM_THREADS"), "3");
+  if (before != nullptr)
+    setenv("LP_NUM_THREADS", saved.c_str(), 1);
+  else
+    unsetenv("LP_NUM_THREADS");
 }
 
 TEST(RendererTest, SetSceneDrawsWhatAFreshRendererOfThatSceneDraws) {
