@@ -18,7 +18,9 @@
 #include <sstream>
 #include <thread>
 
+#include "glassbot/detector/reward_model.hpp"
 #include "glassbot/error.hpp"
+#include "glassbot/hash.hpp"
 #include "glassbot/file_io.hpp"
 #include "summary_json.hpp"
 #include "sweep_files.hpp"
@@ -167,6 +169,26 @@ void CreateDirectory(const std::string& dir) {
 
 namespace internal {
 
+// The reward model the crba episodes load: its path and the FNV-1a of its text, so that a sweep
+// is not resumed or merged across a retrain. Null without crba; no hash when the file cannot
+// be read (those episodes then fail and are recorded as errors).
+json ModelIdentity(const Sweep& sweep) {
+  if (std::find(sweep.controllers.begin(), sweep.controllers.end(), controller::Kind::kCrba) ==
+      sweep.controllers.end())
+    return nullptr;
+  const std::string path =
+      sweep.episode.model_path.empty() ? detector::DefaultModelPath() : sweep.episode.model_path;
+  json identity = {{"path", path}};
+  try {
+    char hash[17];
+    std::snprintf(hash, sizeof hash, "%016llx",
+                  static_cast<unsigned long long>(Fnv1a(ReadFile(path))));
+    identity["hash"] = hash;
+  } catch (const Error&) {
+  }
+  return identity;
+}
+
 json SweepMeta(const Sweep& sweep, int shard_index, int shard_count) {
   json parameters = json::array();
   for (const SweepParameter& p : sweep.parameters) {
@@ -192,6 +214,7 @@ json SweepMeta(const Sweep& sweep, int shard_index, int shard_count) {
   return {{"format", kSweepFormat},
           {"sweep", sweep.source_path},
           {"fingerprint", sweep.fingerprint},
+          {"model", ModelIdentity(sweep)},
           {"scene", sweep.base.name},
           {"sampling", ToString(sweep.sampling)},
           {"samples", sweep.samples},
@@ -271,6 +294,9 @@ SweepRunSummary RunSweep(const Sweep& sweep, const std::string& out_dir,
   std::set<int> done;
   if (fs::exists(meta_path)) {
     const json existing = internal::ReadSweepMeta(out_dir);
+    if (existing.value("model", json()) != meta["model"])
+      throw Error(out_dir + " was swept with the reward model " + existing.value("model", json()).dump() +
+                  ", which is now " + meta["model"].dump() + " (retrained?); use another --out");
     if (existing.value("fingerprint", "") != sweep.fingerprint ||
         existing["shard"] != meta["shard"])
       throw Error(out_dir + " holds another sweep or shard (" + existing.value("sweep", "?") +
@@ -350,6 +376,10 @@ int MergeSweeps(const std::vector<std::string>& dirs, const std::string& out_dir
                   first.value("sweep", "?") + " (" + first.value("fingerprint", "?") +
                   "): not shards of one sweep");
     }
+    if (meta.value("model", json()) != first.value("model", json()))
+      throw Error("sweep merge: " + dir + " was swept with the reward model " +
+                  meta.value("model", json()).dump() + ", " + dirs.front() + " with " +
+                  first.value("model", json()).dump());
     for (internal::EpisodeLine& line : internal::ReadEpisodeLines(dir, false)) {
       auto [it, inserted] = episodes.try_emplace(line.id, std::move(line.record), dir);
       if (!inserted)

@@ -16,6 +16,7 @@
 
 #include "../cli/sweep_records.hpp"
 #include "../scenes/temp_dir.hpp"
+#include "glassbot/detector/reward_model.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
 #include "glassbot/sim/sweep_report.hpp"
@@ -283,6 +284,47 @@ TEST(SweepTest, ParallelJobsAndResumeGiveTheSameEpisodesExactlyOnce) {
   // a directory of another shard is refused
   options.shard_count = 2;
   EXPECT_THROW(RunSweep(sweep, cut.string(), options), Error);
+}
+
+// A retrained reward model makes crba another controller: its sweep is neither resumed nor merged
+// with episodes of the old model.
+TEST(SweepTest, ASweepIsNotResumedOrMergedAcrossARetrainedModel) {
+  const TempDir dir;
+  const std::filesystem::path model = dir.path() / "model.json";
+  std::filesystem::copy_file(detector::DefaultModelPath(), model);
+  Sweep sweep = Parse(R"(sampling: {method: grid}
+episode: {max_time: 0.3, width: 32, height: 24}
+parameters:
+  - {name: dx, object: glass_pane, field: x, values: [0, 1]}
+)",
+                      "[crba]");
+  sweep.episode.model_path = model.string();
+  SweepRunOptions options = Quiet();
+  options.shard_count = 2;
+  const std::string a = (dir.path() / "a").string(), b = (dir.path() / "b").string();
+  RunSweep(sweep, a, options);
+  EXPECT_EQ(json::parse(ReadFile((std::filesystem::path(a) / "sweep.json").string()))["model"]["path"],
+            model.string());
+
+  detector::RewardModel retrained = detector::RewardModel::Load(model.string());
+  retrained.ensemble.threshold = 0.9;
+  retrained.Save(model.string());
+  options.resume = true;
+  try {
+    RunSweep(sweep, a, options);
+    ADD_FAILURE() << "resumed across a retrain";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("retrained?"));
+  }
+  options.resume = false;
+  options.shard_index = 1;
+  RunSweep(sweep, b, options);
+  try {
+    MergeSweeps({a, b}, (dir.path() / "merged").string());
+    ADD_FAILURE() << "merged shards of two models";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("was swept with the reward model"));
+  }
 }
 
 TEST(SweepTest, AnEpisodeThatThrowsIsRecordedAsAnErrorAndTheSweepGoesOn) {
