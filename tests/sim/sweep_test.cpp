@@ -286,18 +286,20 @@ TEST(SweepTest, ParallelJobsAndResumeGiveTheSameEpisodesExactlyOnce) {
   EXPECT_THROW(RunSweep(sweep, cut.string(), options), Error);
 }
 
+// Two placements of the pane, half-second episodes at 32x24: the cheapest sweep with crba.
+const char* const kTwoTinyPlacements = R"(sampling: {method: grid}
+episode: {max_time: 0.5, width: 32, height: 24}
+parameters:
+  - {name: dx, object: glass_pane, field: x, values: [0, 1]}
+)";
+
 // A retrained reward model makes crba another controller: its sweep is neither resumed nor merged
 // with episodes of the old model.
 TEST(SweepTest, ASweepIsNotResumedOrMergedAcrossARetrainedModel) {
   const TempDir dir;
   const std::filesystem::path model = dir.path() / "model.json";
   std::filesystem::copy_file(detector::DefaultModelPath(), model);
-  Sweep sweep = Parse(R"(sampling: {method: grid}
-episode: {max_time: 0.3, width: 32, height: 24}
-parameters:
-  - {name: dx, object: glass_pane, field: x, values: [0, 1]}
-)",
-                      "[crba]");
+  Sweep sweep = Parse(kTwoTinyPlacements, "[crba]");
   sweep.episode.model_path = model.string();
   SweepRunOptions options = Quiet();
   options.shard_count = 2;
@@ -329,12 +331,7 @@ parameters:
 
 TEST(SweepTest, AnEpisodeThatThrowsIsRecordedAsAnErrorAndTheSweepGoesOn) {
   const TempDir dir;
-  Sweep sweep = Parse(R"(sampling: {method: grid}
-episode: {max_time: 0.5, width: 32, height: 24}
-parameters:
-  - {name: dx, object: glass_pane, field: x, values: [0, 1]}
-)",
-                      "[crba, blind]");
+  Sweep sweep = Parse(kTwoTinyPlacements, "[crba, blind]");
   // crba cannot load its reward model: its episodes throw, blind's run
   sweep.episode.model_path = (dir.path() / "missing_model.json").string();
   const SweepRunSummary s = RunSweep(sweep, (dir.path() / "out").string(), Quiet());
