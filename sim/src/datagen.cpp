@@ -18,6 +18,7 @@
 
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
+#include "glassbot/hash.hpp"
 #include "glassbot/render/ground_truth.hpp"
 #include "glassbot/render/renderer.hpp"
 
@@ -301,9 +302,7 @@ DatagenFiles DatagenRenderer::Render(const scenes::DatagenSample& sample) {
 
 DatagenReport RunDatagen(const scenes::DatagenSpec& spec, const std::string& dir,
                          const DatagenOptions& options, std::ostream& log) {
-  char hash[32];
-  std::snprintf(hash, sizeof(hash), "%016llx", static_cast<unsigned long long>(spec.text_hash));
-  const nlohmann::json manifest = {{"spec", spec.source}, {"spec_hash", hash}};
+  const nlohmann::json manifest = {{"spec", spec.source}, {"spec_hash", Hex(spec.text_hash)}};
   const std::uint64_t seed = options.seed;
   const int png_compression = options.png_compression;
   const DatagenWorkerFactory factory = [&spec, seed, png_compression]() -> DatagenWorker {

@@ -42,12 +42,6 @@ const std::set<std::string> kReservedNames = {
     "id",     "sample", "scene",         "controller", "seed",   "outcome", "message",
     "time_s", "frames", "glass_in_path", "collisions", "params", "wall_s"};
 
-std::string Hex(std::uint64_t value) {
-  char buffer[17];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(value));
-  return buffer;
-}
-
 // The valid interval of a glass field (scene-file units), for messages and checks.
 struct Bounds {
   double lo, hi;

@@ -20,8 +20,8 @@
 
 #include "glassbot/detector/reward_model.hpp"
 #include "glassbot/error.hpp"
-#include "glassbot/hash.hpp"
 #include "glassbot/file_io.hpp"
+#include "glassbot/hash.hpp"
 #include "summary_json.hpp"
 #include "sweep_files.hpp"
 
@@ -180,10 +180,7 @@ json ModelIdentity(const Sweep& sweep) {
       sweep.episode.model_path.empty() ? detector::DefaultModelPath() : sweep.episode.model_path;
   json identity = {{"path", path}};
   try {
-    char hash[17];
-    std::snprintf(hash, sizeof hash, "%016llx",
-                  static_cast<unsigned long long>(Fnv1a(ReadFile(path))));
-    identity["hash"] = hash;
+    identity["hash"] = Hex(Fnv1a(ReadFile(path)));
   } catch (const Error&) {
   }
   return identity;

@@ -132,8 +132,8 @@ class Renderer {
 // LP_NUM_THREADS, makes llvmpipe rasterise synchronously in each worker's own thread
 // (LP_NUM_THREADS=0). With asynchronous rasteriser threads, Mesa 22.3 (Debian 12) now and then
 // crashes in lp_scene_is_resource_referenced when several contexts render at once (seen in 3 of
-// about 12 two-worker sweeps); rasterising in the worker also measured faster (datagen 116 vs
-// 97-109 images/s, two workers). Call before the first Renderer; does nothing for workers <= 1.
+// about 12 two-worker sweeps); rasterising in the worker also measured faster (datagen
+// 113-120 vs 97-109 images/s, two workers). Call before the first Renderer; does nothing for workers <= 1.
 void UseWorkerThreadRasterisation(int workers);
 
 }  // namespace glassbot::render
