@@ -31,6 +31,7 @@ struct RunArgs {
   double latency = 0.0;
   std::string model;
   std::vector<std::string> overrides;  // --option NAME=VALUE
+  std::vector<std::string> controller_overrides;  // --controller-option NAME=VALUE
   std::string sweep;  // replay an episode of a sweep: its varied scene, controller and seed
   int episode = -1;
   bool controller_given = false, seed_given = false;
@@ -67,6 +68,7 @@ void Run(const RunArgs& args) {
   if (args.latency > 0) options.latency_s = args.latency;
   if (!args.model.empty()) options.model_path = args.model;
   ApplyDetectorOptions(args.overrides, options.detector);
+  ApplyOverrides("--controller-option", args.controller_overrides, options.controller);
   options.Validate();
 
   const std::filesystem::path out(args.out);
@@ -136,6 +138,9 @@ void AddRunCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--model", args->model, "Reward model file for crba (default: the shipped one)");
   AddDetectorOptionFlag(*cmd, args->overrides);
+  AddOverrideFlag<controller::Options>(*cmd, "--controller-option", "controller (turn maneuver)",
+                                       "controller/include/glassbot/controller/controller.hpp",
+                                       args->controller_overrides);
   cmd->callback([args, controller, seed] {
     args->controller_given = controller->count() > 0;
     args->seed_given = seed->count() > 0;

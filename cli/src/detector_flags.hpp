@@ -1,5 +1,6 @@
 // Flags shared by the detector subcommands (detect, eval): model, mode, seed, threads, and
-// `--option NAME=VALUE` overrides of any numeric detector option (also used by train and run).
+// `--option NAME=VALUE` overrides of any numeric detector option (also used by train and run);
+// the same override flag for any Options struct with Set (run's `--controller-option`).
 #pragma once
 
 #include <cstdint>
@@ -15,22 +16,36 @@
 
 namespace glassbot::cli {
 
-// Adds the repeatable `--option NAME=VALUE` flag that overrides detector::Options fields.
-inline void AddDetectorOptionFlag(CLI::App& cmd, std::vector<std::string>& overrides) {
+// Adds the repeatable `FLAG NAME=VALUE` flag that overrides fields of an Options struct with
+// Set and FieldNames (what = "detector", "controller"; header = where their defaults are).
+template <typename Options>
+void AddOverrideFlag(CLI::App& cmd, const std::string& flag, const std::string& what,
+                     const std::string& header, std::vector<std::string>& overrides) {
   std::string names;
-  for (const std::string& name : detector::Options::FieldNames()) names += (names.empty() ? "" : ", ") + name;
-  cmd.add_option("--option", overrides,
-                 "Override a detector option, NAME=VALUE, repeatable (defaults and ranges in "
-                 "detector/include/glassbot/detector/options.hpp): " + names);
+  for (const std::string& name : Options::FieldNames()) names += (names.empty() ? "" : ", ") + name;
+  cmd.add_option(flag, overrides,
+                 "Override a " + what + " option, NAME=VALUE, repeatable (defaults and ranges in " +
+                     header + "): " + names);
 }
 
-// Applies NAME=VALUE overrides to `options`; throws Error naming the flag and the bad text.
-inline void ApplyDetectorOptions(const std::vector<std::string>& overrides, detector::Options& options) {
+// Applies NAME=VALUE overrides given with `flag` to `options`; throws Error naming the flag and
+// the bad text.
+template <typename Options>
+void ApplyOverrides(const std::string& flag, const std::vector<std::string>& overrides, Options& options) {
   for (const std::string& text : overrides) {
     const size_t equals = text.find('=');
-    if (equals == std::string::npos) throw Error("--option: '" + text + "' is not NAME=VALUE");
+    if (equals == std::string::npos) throw Error(flag + ": '" + text + "' is not NAME=VALUE");
     options.Set(text.substr(0, equals), text.substr(equals + 1));
   }
+}
+
+// `--option NAME=VALUE`: any numeric detector option.
+inline void AddDetectorOptionFlag(CLI::App& cmd, std::vector<std::string>& overrides) {
+  AddOverrideFlag<detector::Options>(cmd, "--option", "detector",
+                                     "detector/include/glassbot/detector/options.hpp", overrides);
+}
+inline void ApplyDetectorOptions(const std::vector<std::string>& overrides, detector::Options& options) {
+  ApplyOverrides("--option", overrides, options);
 }
 
 struct DetectorFlags {

@@ -10,6 +10,7 @@
 
 #include "glassbot/enum_names.hpp"
 #include "glassbot/error.hpp"
+#include "glassbot/named_fields.hpp"
 
 namespace glassbot::controller {
 namespace {
@@ -37,6 +38,14 @@ void Require(bool ok, const char* field, const std::string& bound, double value)
 
 double WrapAngle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
+#define GLASSBOT_FIELD(name) NamedField<Options>{#name, &Options::name}
+constexpr std::array kFields{
+    GLASSBOT_FIELD(cruise_speed),  GLASSBOT_FIELD(slow_speed),   GLASSBOT_FIELD(turn_speed),
+    GLASSBOT_FIELD(turn_rate),     GLASSBOT_FIELD(clear_frames), GLASSBOT_FIELD(drive_on_m),
+    GLASSBOT_FIELD(heading_gain),  GLASSBOT_FIELD(max_goal_rate), GLASSBOT_FIELD(heading_tolerance),
+};
+#undef GLASSBOT_FIELD
+
 bool IsTurn(State s) { return s == State::kTurnLeft || s == State::kTurnRight; }
 
 }  // namespace
@@ -45,6 +54,12 @@ std::string ToString(Kind kind) { return EnumName(kKinds, kind); }
 Kind KindFromString(const std::string& text) { return EnumFromName(kKinds, text, "controller"); }
 std::string ToString(State state) { return EnumName(kStates, state); }
 State StateFromString(const std::string& text) { return EnumFromName(kStates, text, "state"); }
+
+void Options::Set(const std::string& name, const std::string& value) {
+  SetNamedField(kFields, "controller", *this, name, value);
+}
+
+std::vector<std::string> Options::FieldNames() { return NamedFieldNames(kFields); }
 
 void Options::Validate() const {
   Require(std::isfinite(cruise_speed) && cruise_speed > 0, "cruise_speed", "> 0", cruise_speed);

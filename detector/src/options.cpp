@@ -2,12 +2,11 @@
 #include "glassbot/detector/options.hpp"
 
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <sstream>
-#include <variant>
 
 #include "glassbot/error.hpp"
+#include "glassbot/named_fields.hpp"
 
 namespace glassbot::detector {
 
@@ -26,12 +25,7 @@ void RequirePositive(double value, const char* field) {
 }
 
 // Every numeric field by name, for Set (mode has its own flag and parser).
-using Field = std::variant<int Options::*, double Options::*>;
-struct NamedField {
-  const char* name;
-  Field field;
-};
-#define GLASSBOT_FIELD(name) NamedField{#name, &Options::name}
+#define GLASSBOT_FIELD(name) NamedField<Options>{#name, &Options::name}
 constexpr std::array kFields{
     GLASSBOT_FIELD(threads),           GLASSBOT_FIELD(rows),
     GLASSBOT_FIELD(cols),              GLASSBOT_FIELD(detection_ratio_threshold),
@@ -49,42 +43,13 @@ constexpr std::array kFields{
 };
 #undef GLASSBOT_FIELD
 
-// Parses all of `text` as a T; false when any character is left over or it does not fit.
-template <typename T>
-bool ParseNumber(const std::string& text, T& out) {
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, out);
-  return ec == std::errc() && ptr == end && !text.empty();
-}
-
 }  // namespace
 
 void Options::Set(const std::string& name, const std::string& value) {
-  for (const NamedField& named : kFields) {
-    if (name != named.name) continue;
-    std::visit(
-        [&](auto member) {
-          using T = std::remove_reference_t<decltype(this->*member)>;
-          T parsed{};
-          if (!ParseNumber(value, parsed)) {
-            throw Error("detector option " + name + " = '" + value + "' is not " +
-                        (std::is_integral_v<T> ? "an integer" : "a number"));
-          }
-          this->*member = parsed;
-        },
-        named.field);
-    return;
-  }
-  std::string known;
-  for (const NamedField& named : kFields) known += std::string(known.empty() ? "" : ", ") + named.name;
-  throw Error("detector option '" + name + "' is unknown (known: " + known + ")");
+  SetNamedField(kFields, "detector", *this, name, value);
 }
 
-std::vector<std::string> Options::FieldNames() {
-  std::vector<std::string> names;
-  for (const NamedField& named : kFields) names.emplace_back(named.name);
-  return names;
-}
+std::vector<std::string> Options::FieldNames() { return NamedFieldNames(kFields); }
 
 void Options::Validate() const {
   Require(threads >= 1 && threads <= 64, "threads", threads, "[1, 64]");

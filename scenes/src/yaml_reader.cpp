@@ -217,9 +217,11 @@ int Value::Choice(const std::vector<std::string>& choices) const {
        (guess.empty() ? "" : " (did you mean '" + guess + "'?)"));
 }
 
-Map::Map(const Value& value, std::initializer_list<const char*> allowed) : value_(value) {
+Map::Map(const Value& value, std::initializer_list<const char*> allowed)
+    : Map(value, std::vector<std::string>(allowed.begin(), allowed.end())) {}
+
+Map::Map(const Value& value, const std::vector<std::string>& keys) : value_(value) {
   if (!value.IsMap()) value.Fail("expected a mapping (key: value)");
-  const std::vector<std::string> keys(allowed.begin(), allowed.end());
   std::set<std::string> seen;
   for (const auto& entry : value.node()) {
     const Value key(&value.source(), entry.first, value.path(), value.mark());

@@ -169,6 +169,9 @@ void EpisodeOptions::Validate() const {
   Require(threads >= 1 && threads <= 64, "threads", "in [1, 64]", threads);
   world.Validate();
   controller.Validate();
+  detector::Options used = detector;  // as the episode runs it: `threads` above wins
+  used.threads = threads;
+  used.Validate();
   render.Validate();
 }
 

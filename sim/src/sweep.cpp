@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <numbers>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <set>
 
@@ -299,6 +300,23 @@ bool GlassInPath(const scenes::Scene& scene) {
   return false;
 }
 
+// `NAME: number` entries that set fields of an Options struct with Set (controller::Options,
+// detector::Options); an unknown name fails at its key, a bad number at its value.
+template <typename Options>
+void SetOptions(const Value& value, Options& options) {
+  const std::vector<std::string> names = Options::FieldNames();
+  const Map map(value, names);
+  for (const std::string& name : names) {
+    const std::optional<Value> v = map.Get(name);
+    if (!v) continue;
+    try {
+      options.Set(name, v->String());
+    } catch (const Error& e) {
+      v->Fail(e.what());
+    }
+  }
+}
+
 }  // namespace
 
 std::string ToString(SweepSampling sampling) { return EnumName(kSamplings, sampling); }
@@ -363,7 +381,7 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
 
   if (auto e = map.Get("episode")) {
     const Map m(*e, {"max_time", "width", "height", "camera_rate", "latency",
-                     "continue_after_collision", "goal"});
+                     "continue_after_collision", "goal", "controller", "detector"});
     EpisodeOptions& o = sweep.episode;
     o.max_time_s = m.Positive("max_time", 0.0);
     if (auto w = m.Get("width")) o.width = w->PositiveInt();
@@ -373,6 +391,8 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
     if (auto c = m.Get("continue_after_collision"))
       o.continue_after_collision = c->Choice({"false", "true"}) == 1;
     if (auto g = m.Get("goal")) sweep.goal = g->Numbers(2);
+    if (auto c = m.Get("controller")) SetOptions(*c, o.controller);
+    if (auto d = m.Get("detector")) SetOptions(*d, o.detector);
     try {
       o.Validate();
     } catch (const Error& error) {

@@ -59,9 +59,26 @@ TEST_F(RunCommandTest, SameSeedWritesTheSameTrajectory) {
   EXPECT_EQ(ReadFile(dir_ / "a" / "trajectory.csv"), ReadFile(dir_ / "b" / "trajectory.csv"));
 }
 
+TEST_F(RunCommandTest, ControllerOptionsChangeTheManeuver) {
+  const std::string base = "run " + Path("crate.yaml") + " --controller blind --max-time 2 ";
+  ASSERT_EQ(RunGlassbot(base + "--out " + Path("default")).exit_code, 0);
+  const auto r = RunGlassbot(base + "--controller-option cruise_speed=0.2 --controller-option slow_speed=0.1 --out " +
+                             Path("slow"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto path = [&](const char* run) {
+    const std::string summary = ReadFile(dir_ / run / "summary.json");
+    return std::stod(summary.substr(summary.find("\"path_length_m\": ") + 17));
+  };
+  EXPECT_GT(path("default"), 0.8);  // 0.5 m/s for 2 s, less the start
+  EXPECT_LT(path("slow"), 0.45);    // 0.2 m/s
+}
+
 TEST_F(RunCommandTest, BadInputExitsWithTwoAndWritesNothing) {
   for (const std::string& args :
        {"run " + Path("missing.yaml"), "run " + Path("crate.yaml") + " --controller lidar",
+        "run " + Path("crate.yaml") + " --controller-option drive_on=1",
+        "run " + Path("crate.yaml") + " --controller-option cruise_speed=0.1",  // < slow_speed
+        "run " + Path("crate.yaml") + " --option k=0",
         "run " + Path("crate.yaml") + " --max-time -1",
         "run " + Path("crate.yaml") + " --threads 0", "run " + Path("crate.yaml") + " --seed x"}) {
     auto r = RunGlassbot(args + " --out " + Path("bad"));
@@ -72,6 +89,8 @@ TEST_F(RunCommandTest, BadInputExitsWithTwoAndWritesNothing) {
   EXPECT_NE(r.output.find("missing.yaml"), std::string::npos) << r.output;
   r = RunGlassbot("run " + Path("crate.yaml") + " --controller lidar --out " + Path("bad"));
   EXPECT_NE(r.output.find("lidar"), std::string::npos) << r.output;
+  r = RunGlassbot("run " + Path("crate.yaml") + " --controller-option drive_on=1 --out " + Path("bad"));
+  EXPECT_NE(r.output.find("controller option 'drive_on' is unknown"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Every branch of the turn-maneuver state machine, driven with hand-made region grids.
 #include "glassbot/controller/controller.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <limits>
 #include <numbers>
 #include <utility>
+#include <vector>
 
 #include "glassbot/error.hpp"
 
@@ -72,6 +74,30 @@ TEST(ControllerTest, InvalidOptionsNameTheField) {
   o = Options{};
   o.turn_rate = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(Controller{o}, Error);
+}
+
+// The parsing behind Set is the detector's (glassbot/named_fields.hpp, tested there); this is
+// the controller's table of names.
+TEST(ControllerTest, EveryOptionIsSetByNameAndAnUnknownNameListsThem) {
+  using ::testing::HasSubstr;
+  using ::testing::ThrowsMessage;
+  const auto sum = [](const Options& o) {
+    return o.cruise_speed + o.slow_speed + o.turn_speed + o.turn_rate + o.clear_frames + o.drive_on_m +
+           o.heading_gain + o.max_goal_rate + o.heading_tolerance;
+  };
+  EXPECT_EQ(Options::FieldNames().size(), 9u);
+  for (const std::string& name : Options::FieldNames()) {
+    Options o;
+    o.Set(name, "7");
+    EXPECT_NE(sum(o), sum(Options{})) << name << " set nothing";
+  }
+  Options o;
+  o.Set("clear_frames", "4");
+  EXPECT_EQ(o.clear_frames, 4);
+  EXPECT_THAT([] { Options{}.Set("drive_on", "1"); },
+              ThrowsMessage<Error>(HasSubstr("controller option 'drive_on' is unknown (known: cruise_speed, ")));
+  EXPECT_THAT([] { Options{}.Set("clear_frames", "2.5"); },
+              ThrowsMessage<Error>(HasSubstr("controller option clear_frames = '2.5' is not an integer")));
 }
 
 TEST(ControllerTest, CountsTopRowAndBottomHalves) {

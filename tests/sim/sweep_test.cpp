@@ -166,6 +166,17 @@ parameters:
   EXPECT_DOUBLE_EQ(Named(sweep.base, "glass_pane").size.z(), base.size.z());
 }
 
+TEST(SweepTest, EpisodeOptionsSetTheControllerAndTheDetectorOfEveryEpisode) {
+  const Sweep sweep = Parse(R"(sampling: {method: grid}
+episode: {controller: {drive_on_m: 0.3, clear_frames: 5}, detector: {k: 16}}
+parameters: []
+)");
+  EXPECT_DOUBLE_EQ(sweep.episode.controller.drive_on_m, 0.3);
+  EXPECT_EQ(sweep.episode.controller.clear_frames, 5);
+  EXPECT_DOUBLE_EQ(sweep.episode.controller.turn_rate, controller::Options{}.turn_rate);  // unset: kept
+  EXPECT_EQ(sweep.episode.detector.k, 16);
+}
+
 TEST(SweepTest, GlassInPathTellsWhetherTheStraightLaneMeetsThePane) {
   // the corridor pane spans y in [-0.95, 0.25] across the lane y = 0; moved by +1.3 it spans
   // [0.35, 1.55], clear of the lane (robot half width 0.2)
@@ -215,6 +226,14 @@ TEST(SweepTest, BadSweepFilesNameTheFileLineKeyAndValue) {
       {head + "sampling: {method: grid\n", "malformed YAML"},
       {grid + "episode: {max_time: -3}\nparameters: []\n",
        "episode.max_time: must be > 0, got '-3'"},
+      {grid + "episode:\n  controller: {drive_on: 1}\nparameters: []\n",
+       "bad.yaml:5:16: episode.controller.drive_on: unknown key 'drive_on'; did you mean "
+       "'drive_on_m'?"},
+      {grid + "episode: {controller: {clear_frames: 2.5}}\nparameters: []\n",
+       "episode.controller.clear_frames: controller option clear_frames = '2.5' is not an integer"},
+      {grid + "episode: {controller: {turn_rate: -1}}\nparameters: []\n",
+       "controller option turn_rate = -1 must be > 0"},
+      {grid + "episode: {detector: {k: 0}}\nparameters: []\n", "detector option k = 0 violates"},
   };
   for (const auto& c : kCases) EXPECT_THAT(ParseError(c.text), HasSubstr(c.expected)) << c.text;
 }

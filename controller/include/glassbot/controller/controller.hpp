@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "glassbot/detector/detection.hpp"
 
@@ -53,6 +54,13 @@ struct Options {
   double heading_tolerance = 0.15;  // rad, > 0: heading error at which kReturnToGoal becomes kCruise
 
   void Validate() const;  // throws Error naming the field and the bound it breaks
+
+  // Sets the field called `name` (as spelled above, e.g. "drive_on_m") from `value`; throws
+  // Error naming both when the name is unknown or the value is not a number of the field's type.
+  // The result is not validated (call Validate once all overrides are in).
+  void Set(const std::string& name, const std::string& value);
+  // The names Set accepts, in declaration order.
+  static std::vector<std::string> FieldNames();
 };
 
 // The per-frame inputs the maneuver reads from a Detection (paper sec. IV).

@@ -82,6 +82,7 @@ Eigen::VectorXd PositiveNumbers(const Value& v, int count);
 class Map {
  public:
   Map(const Value& value, std::initializer_list<const char*> allowed);
+  Map(const Value& value, const std::vector<std::string>& allowed);
 
   const Value& value() const { return value_; }
   bool Has(const std::string& key) const;
