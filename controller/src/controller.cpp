@@ -43,6 +43,7 @@ constexpr std::array kFields{
     GLASSBOT_FIELD(cruise_speed),  GLASSBOT_FIELD(slow_speed),   GLASSBOT_FIELD(turn_speed),
     GLASSBOT_FIELD(turn_rate),     GLASSBOT_FIELD(clear_frames), GLASSBOT_FIELD(drive_on_m),
     GLASSBOT_FIELD(heading_gain),  GLASSBOT_FIELD(max_goal_rate), GLASSBOT_FIELD(heading_tolerance),
+    GLASSBOT_FIELD(range_turn_m),
 };
 #undef GLASSBOT_FIELD
 
@@ -75,6 +76,21 @@ void Options::Validate() const {
           max_goal_rate);
   Require(std::isfinite(heading_tolerance) && heading_tolerance > 0, "heading_tolerance", "> 0",
           heading_tolerance);
+  Require(std::isfinite(range_turn_m) && range_turn_m >= 0, "range_turn_m", ">= 0", range_turn_m);
+}
+
+RegionCounts CountRanges(const RangeScan& scan, double turn_m) {
+  GLASSBOT_CHECK(scan.bearing_rad.size() == scan.range_m.size());
+  RegionCounts counts;
+  bool left = false, right = false;
+  for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
+    if (!(scan.range_m[i] < turn_m)) continue;
+    left |= scan.bearing_rad[i] >= 0.0;
+    right |= scan.bearing_rad[i] <= 0.0;
+  }
+  counts.bottom_left = left ? 1 : 0;
+  counts.bottom_right = right ? 1 : 0;
+  return counts;
 }
 
 RegionCounts CountRegions(const detector::Detection& detection) {
@@ -115,9 +131,16 @@ Command Controller::SteerToGoal(const Pose& odometry, const Eigen::Vector2d& goa
   return command;
 }
 
-Command Controller::Step(const detector::Detection* detection, const Pose& odometry,
-                         const Eigen::Vector2d& goal) {
-  const RegionCounts counts = detection ? CountRegions(*detection) : RegionCounts{};
+Command Controller::Step(const detector::Detection* detection, const RangeScan* range,
+                         const Pose& odometry, const Eigen::Vector2d& goal) {
+  RegionCounts counts = detection ? CountRegions(*detection) : RegionCounts{};
+  if (range) {
+    // a surface within reach blocks its whole half of the bottom row
+    const int half = detection ? (detection->cols + 1) / 2 : 1;
+    const RegionCounts near = CountRanges(*range, options_.range_turn_m);
+    counts.bottom_left += half * near.bottom_left;
+    counts.bottom_right += half * near.bottom_right;
+  }
   const bool bottom = counts.bottom_left + counts.bottom_right > 0;
   const bool top = counts.top > 0;
   const Eigen::Vector2d position(odometry.x, odometry.y);

@@ -386,8 +386,8 @@ class SceneParser {
 
   RobotSpec ParseRobot(const Value& v) {
     const Map m(v,
-                {"start", "camera", "wheel_radius", "track_width", "chassis_size", "chassis_mass",
-                 "wheel_mass", "max_wheel_speed", "max_wheel_torque", "max_speed"});
+                {"start", "camera", "range_sensor", "wheel_radius", "track_width", "chassis_size",
+                 "chassis_mass", "wheel_mass", "max_wheel_speed", "max_wheel_torque", "max_speed"});
     RobotSpec robot;
     if (auto s = m.Get("start")) {
       const Map start(*s, {"x", "y", "yaw"});
@@ -396,6 +396,7 @@ class SceneParser {
       robot.start.yaw = start.Number("yaw", 0.0) * kDegToRad;
     }
     if (auto c = m.Get("camera")) robot.camera = ParseCamera(*c);
+    if (auto r = m.Get("range_sensor")) robot.range_sensor = ParseRangeSensor(*r);
     robot.wheel_radius = m.Positive("wheel_radius", robot.wheel_radius);
     robot.track_width = m.Positive("track_width", robot.track_width);
     if (auto s = m.Get("chassis_size")) robot.chassis_size = PositiveNumbers(*s, 3);
@@ -422,6 +423,21 @@ class SceneParser {
     if (auto p = m.Get("pitch")) camera.mount_pitch_deg = p->OpenRange(-90.0, 90.0);
     camera.rate_hz = m.Positive("rate", camera.rate_hz);
     return camera;
+  }
+
+  RangeSensorSpec ParseRangeSensor(const Value& v) {
+    const Map m(v, {"mount_x", "mount_height", "fov", "rays", "max_range"});
+    RangeSensorSpec sensor;
+    sensor.enabled = true;
+    sensor.mount_x = m.Number("mount_x", sensor.mount_x);
+    sensor.mount_height = m.Positive("mount_height", sensor.mount_height);
+    if (auto f = m.Get("fov")) sensor.fov_deg = f->OpenRange(0.0, 360.0);
+    if (auto r = m.Get("rays")) {
+      sensor.rays = r->PositiveInt();
+      if (sensor.rays < 2 || sensor.rays > 4096) r->Fail("must be in [2, 4096]");
+    }
+    sensor.max_range_m = m.Positive("max_range", sensor.max_range_m);
+    return sensor;
   }
 
   Goal ParseGoal(const Value& v) {

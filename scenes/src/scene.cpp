@@ -61,6 +61,11 @@ Eigen::Isometry3d CameraSpec::X_RC() const {
   return X;
 }
 
+double RangeSensorSpec::Bearing(int ray) const {
+  const double fov = fov_deg * std::numbers::pi / 180.0;
+  return fov / 2.0 - fov * ray / (rays - 1);
+}
+
 Eigen::Isometry3d Scene::RobotPose(const Pose2& pose) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();

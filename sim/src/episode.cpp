@@ -248,6 +248,11 @@ EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, controller::Kind ki
     done = true;
   };
 
+  // the range sensor reads with every camera frame (bearings fixed, ranges per frame)
+  const scenes::RangeSensorSpec& sensor = scene.robot.range_sensor;
+  controller::RangeScan range;
+  for (int ray = 0; sensor.enabled && ray < sensor.rays; ++ray) range.bearing_rad.push_back(sensor.Bearing(ray));
+
   for (int frame = 0; !done; ++frame) {
     const State& state = world.state();
     FrameView view;
@@ -258,8 +263,13 @@ EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, controller::Kind ki
         state.X_WR, camera, state, Mix(seed, 1000 + frame), view, render_ms, detect_ms);
 
     auto start = Clock::now();
+    if (sensor.enabled) range.range_m = world.RangeScan();  // Bullet ray casts: physics time
+    physics_ms += MsSince(start);
+
+    start = Clock::now();
     const controller::Pose odometry{state.odometry.x, state.odometry.y, state.odometry.yaw};
-    const controller::Command command = control.Step(detection, odometry, goal);
+    const controller::Command command =
+        control.Step(detection, sensor.enabled ? &range : nullptr, odometry, goal);
     control_ms += MsSince(start);
     pending.emplace_back(step + latency_steps, command);
 
@@ -277,6 +287,7 @@ EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, controller::Kind ki
     ++summary.frames;
     if (on_frame) {
       view.detection = detection;
+      view.range = sensor.enabled ? &range : nullptr;
       view.controller_state = control.state();
       view.command = command;
       on_frame(view);

@@ -104,10 +104,19 @@ struct EpisodeVideo::Impl {
     for (const CollisionEvent& e : state.collisions)
       cv::drawMarker(map, ToPixel(e.point.head<2>(), fit, height), cv::Scalar(0, 0, 255),
                      cv::MARKER_TILTED_CROSS, 12, 2);
-    // the robot: its footprint and heading
+    // the robot: its laser rays where it has a scanner, its footprint and heading
     const Eigen::Vector2d p(state.pose.x, state.pose.y);
     const Eigen::Vector2d h(std::cos(state.pose.yaw), std::sin(state.pose.yaw));
     const Eigen::Vector2d l(-h.y(), h.x());
+    if (view.range) {
+      const Eigen::Vector2d mount = p + scene.robot.range_sensor.mount_x * h;
+      for (std::size_t i = 0; i < view.range->range_m.size(); ++i) {
+        const double a = state.pose.yaw + view.range->bearing_rad[i];
+        const Eigen::Vector2d end = mount + view.range->range_m[i] * Eigen::Vector2d(std::cos(a), std::sin(a));
+        cv::line(map, ToPixel(mount, fit, height), ToPixel(end, fit, height), cv::Scalar(60, 170, 60), 1,
+                 cv::LINE_AA);
+      }
+    }
     const double half_l = scene.robot.chassis_size.x() / 2, half_w = scene.robot.track_width / 2;
     std::vector<cv::Point> robot;
     for (auto [a, b] : {std::pair{1, 1}, std::pair{1, -1}, std::pair{-1, -1}, std::pair{-1, 1}})

@@ -504,6 +504,34 @@ struct World::Impl {
     }
   }
 
+  // The range sensor's rays from its mount on the true robot pose: each reads the nearest hit on
+  // an opaque collider; glass, hazards, the floor and the robot itself do not answer.
+  std::vector<double> RangeScan() const {
+    const scenes::RangeSensorSpec& sensor = scene.robot.range_sensor;
+    std::vector<double> ranges(sensor.rays, sensor.max_range_m);
+    if (!sensor.enabled) return ranges;
+    const Eigen::Vector3d from = state.X_WR * Eigen::Vector3d(sensor.mount_x, 0.0, sensor.mount_height);
+    for (int ray = 0; ray < sensor.rays; ++ray) {
+      const double bearing = sensor.Bearing(ray);
+      const Eigen::Vector3d to =
+          from + state.X_WR.linear() * Eigen::Vector3d(std::cos(bearing), std::sin(bearing), 0.0) *
+                     sensor.max_range_m;
+      btCollisionWorld::AllHitsRayResultCallback hits(ToBt(from), ToBt(to));
+      hits.m_collisionFilterGroup = kGroupRobot;  // the environment answers, the robot does not
+      hits.m_collisionFilterMask = kGroupEnv;
+      world.rayTest(ToBt(from), ToBt(to), hits);
+      for (int h = 0; h < hits.m_collisionObjects.size(); ++h) {
+        const int index = hits.m_collisionObjects[h]->getUserIndex();
+        if (index < 0 || index >= static_cast<int>(bodies.size())) continue;  // the floor
+        const Body& body = bodies[index];
+        const int material = scene.objects[index].material;
+        if (body.hazard || !body.collider || scene.materials[material].transparent) continue;
+        ranges[ray] = std::min(ranges[ray], hits.m_hitFractions[h] * sensor.max_range_m);
+      }
+    }
+    return ranges;
+  }
+
   double Clearance(int object) const {
     GLASSBOT_CHECK_MSG(object >= 0 && object < static_cast<int>(bodies.size()),
                        "object " << object);
@@ -541,6 +569,7 @@ void World::Advance(double seconds) {
 const State& World::state() const { return impl_->state; }
 double World::dt() const { return impl_->dt; }
 double World::Clearance(int object) const { return impl_->Clearance(object); }
+std::vector<double> World::RangeScan() const { return impl_->RangeScan(); }
 bool World::IsCollider(int object) const {
   GLASSBOT_CHECK(object >= 0 && object < static_cast<int>(impl_->bodies.size()));
   return impl_->bodies[object].collider;

@@ -83,9 +83,9 @@ TEST(ControllerTest, EveryOptionIsSetByNameAndAnUnknownNameListsThem) {
   using ::testing::ThrowsMessage;
   const auto sum = [](const Options& o) {
     return o.cruise_speed + o.slow_speed + o.turn_speed + o.turn_rate + o.clear_frames + o.drive_on_m +
-           o.heading_gain + o.max_goal_rate + o.heading_tolerance;
+           o.heading_gain + o.max_goal_rate + o.heading_tolerance + o.range_turn_m;
   };
-  EXPECT_EQ(Options::FieldNames().size(), 9u);
+  EXPECT_EQ(Options::FieldNames().size(), 10u);
   for (const std::string& name : Options::FieldNames()) {
     Options o;
     o.Set(name, "7");
@@ -115,16 +115,16 @@ TEST(ControllerTest, CountsTopRowAndBottomHalves) {
 TEST(ControllerTest, CruisesTowardsTheGoalWhenNothingIsSeen) {
   Controller c;
   Detection empty = Grid({});
-  Command cmd = c.Step(&empty, kStart, kGoal);
+  Command cmd = c.Step(&empty, nullptr, kStart, kGoal);
   EXPECT_EQ(c.state(), State::kCruise);
   EXPECT_DOUBLE_EQ(cmd.v, c.options().cruise_speed);
   EXPECT_DOUBLE_EQ(cmd.omega, 0.0);
   // goal on the left: steers left, speed limited
-  cmd = c.Step(&empty, kStart, Eigen::Vector2d(1.0, 1.0));
+  cmd = c.Step(&empty, nullptr, kStart, Eigen::Vector2d(1.0, 1.0));
   EXPECT_GT(cmd.omega, 0.0);
   EXPECT_LE(cmd.omega, c.options().max_goal_rate);
   // goal behind: turns on the spot instead of driving away
-  cmd = c.Step(&empty, kStart, Eigen::Vector2d(-3.0, -0.1));
+  cmd = c.Step(&empty, nullptr, kStart, Eigen::Vector2d(-3.0, -0.1));
   EXPECT_DOUBLE_EQ(cmd.v, 0.0);
   EXPECT_LT(cmd.omega, 0.0);
 }
@@ -132,7 +132,7 @@ TEST(ControllerTest, CruisesTowardsTheGoalWhenNothingIsSeen) {
 TEST(ControllerTest, BlindNeverLeavesCruise) {
   Controller c;
   for (int i = 0; i < 5; ++i) {
-    Command cmd = c.Step(nullptr, kStart, kGoal);
+    Command cmd = c.Step(nullptr, nullptr, kStart, kGoal);
     EXPECT_EQ(c.state(), State::kCruise);
     EXPECT_DOUBLE_EQ(cmd.v, c.options().cruise_speed);
   }
@@ -141,11 +141,11 @@ TEST(ControllerTest, BlindNeverLeavesCruise) {
 TEST(ControllerTest, TopRowSlowsDownAndClearingResumesCruise) {
   Controller c;
   Detection top = Grid({{0, 2}});
-  Command cmd = c.Step(&top, kStart, kGoal);
+  Command cmd = c.Step(&top, nullptr, kStart, kGoal);
   EXPECT_EQ(c.state(), State::kSlow);
   EXPECT_DOUBLE_EQ(cmd.v, c.options().slow_speed);
   Detection middle_only = Grid({{1, 2}});  // the middle row neither slows nor turns
-  cmd = c.Step(&middle_only, kStart, kGoal);
+  cmd = c.Step(&middle_only, nullptr, kStart, kGoal);
   EXPECT_EQ(c.state(), State::kCruise);
   EXPECT_DOUBLE_EQ(cmd.v, c.options().cruise_speed);
 }
@@ -153,7 +153,7 @@ TEST(ControllerTest, TopRowSlowsDownAndClearingResumesCruise) {
 TEST(ControllerTest, BottomLeftAtLeastRightTurnsRight) {
   Controller c;
   Detection tie = Grid({{2, 1}, {2, 2}});
-  Command cmd = c.Step(&tie, kStart, kGoal);
+  Command cmd = c.Step(&tie, nullptr, kStart, kGoal);
   EXPECT_EQ(c.state(), State::kTurnRight);
   EXPECT_DOUBLE_EQ(cmd.omega, -c.options().turn_rate);
   EXPECT_DOUBLE_EQ(cmd.v, c.options().turn_speed);
@@ -162,10 +162,10 @@ TEST(ControllerTest, BottomLeftAtLeastRightTurnsRight) {
 TEST(ControllerTest, BottomRightHeavierTurnsLeftEvenFromSlow) {
   Controller c;
   Detection top = Grid({{0, 0}});
-  c.Step(&top, kStart, kGoal);
+  c.Step(&top, nullptr, kStart, kGoal);
   ASSERT_EQ(c.state(), State::kSlow);
   Detection right = Grid({{0, 0}, {2, 2}, {2, 3}});
-  Command cmd = c.Step(&right, kStart, kGoal);
+  Command cmd = c.Step(&right, nullptr, kStart, kGoal);
   EXPECT_EQ(c.state(), State::kTurnLeft);
   EXPECT_DOUBLE_EQ(cmd.omega, c.options().turn_rate);
 }
@@ -177,20 +177,20 @@ TEST(ControllerTest, TurnIsCommittedUntilTheBottomRowStaysClear) {
   Detection right = Grid({{2, 3}});
   Detection left = Grid({{2, 0}, {2, 1}});
   Detection clear = Grid({});
-  c.Step(&right, kStart, kGoal);
+  c.Step(&right, nullptr, kStart, kGoal);
   ASSERT_EQ(c.state(), State::kTurnLeft);
   // the glass now shows on the left: no flip-flop, keep turning left
-  Command cmd = c.Step(&left, kStart, kGoal);
+  Command cmd = c.Step(&left, nullptr, kStart, kGoal);
   EXPECT_EQ(c.state(), State::kTurnLeft);
   EXPECT_GT(cmd.omega, 0.0);
   // two clear frames, then a sighting: the clear count starts again
-  c.Step(&clear, kStart, kGoal);
-  c.Step(&clear, kStart, kGoal);
-  c.Step(&right, kStart, kGoal);
-  c.Step(&clear, kStart, kGoal);
-  c.Step(&clear, kStart, kGoal);
+  c.Step(&clear, nullptr, kStart, kGoal);
+  c.Step(&clear, nullptr, kStart, kGoal);
+  c.Step(&right, nullptr, kStart, kGoal);
+  c.Step(&clear, nullptr, kStart, kGoal);
+  c.Step(&clear, nullptr, kStart, kGoal);
   EXPECT_EQ(c.state(), State::kTurnLeft);
-  cmd = c.Step(&clear, kStart, kGoal);
+  cmd = c.Step(&clear, nullptr, kStart, kGoal);
   EXPECT_EQ(c.state(), State::kDriveOn);
   EXPECT_DOUBLE_EQ(cmd.omega, 0.0);
   EXPECT_DOUBLE_EQ(cmd.v, o.cruise_speed);
@@ -204,8 +204,8 @@ Controller AfterTurn(const Pose& pose) {
   Controller c(o);
   Detection bottom = Grid({{2, 0}});
   Detection clear = Grid({});
-  c.Step(&bottom, pose, kGoal);
-  c.Step(&clear, pose, kGoal);
+  c.Step(&bottom, nullptr, pose, kGoal);
+  c.Step(&clear, nullptr, pose, kGoal);
   GLASSBOT_CHECK(c.state() == State::kDriveOn);
   return c;
 }
@@ -214,27 +214,27 @@ TEST(ControllerTest, DriveOnGoesStraightForItsDistanceThenReturnsToGoal) {
   const Pose turned{0.0, 0.0, -1.0};  // heading away from the goal after a right turn
   Controller c = AfterTurn(turned);
   Detection clear = Grid({});
-  Command cmd = c.Step(&clear, Pose{0.3 * std::cos(-1.0), 0.3 * std::sin(-1.0), -1.0}, kGoal);
+  Command cmd = c.Step(&clear, nullptr, Pose{0.3 * std::cos(-1.0), 0.3 * std::sin(-1.0), -1.0}, kGoal);
   EXPECT_EQ(c.state(), State::kDriveOn);
   EXPECT_DOUBLE_EQ(cmd.omega, 0.0);
   const Pose further{0.6 * std::cos(-1.0), 0.6 * std::sin(-1.0), -1.0};
-  cmd = c.Step(&clear, further, kGoal);
+  cmd = c.Step(&clear, nullptr, further, kGoal);
   EXPECT_EQ(c.state(), State::kReturnToGoal);
   EXPECT_GT(cmd.omega, 0.0);  // the goal is to the left now
   // still far off the goal heading: stays in kReturnToGoal
-  cmd = c.Step(&clear, further, kGoal);
+  cmd = c.Step(&clear, nullptr, further, kGoal);
   EXPECT_EQ(c.state(), State::kReturnToGoal);
   // heading onto the goal: cruise again
   const Eigen::Vector2d to_goal = kGoal - Eigen::Vector2d(further.x, further.y);
   const Pose aligned{further.x, further.y, std::atan2(to_goal.y(), to_goal.x()) + 0.05};
-  c.Step(&clear, aligned, kGoal);
+  c.Step(&clear, nullptr, aligned, kGoal);
   EXPECT_EQ(c.state(), State::kCruise);
 }
 
 TEST(ControllerTest, TopRowCapsTheSpeedWhileDrivingOn) {
   Controller c = AfterTurn(kStart);
   Detection top = Grid({{0, 1}});
-  Command cmd = c.Step(&top, kStart, kGoal);
+  Command cmd = c.Step(&top, nullptr, kStart, kGoal);
   EXPECT_EQ(c.state(), State::kDriveOn);
   EXPECT_DOUBLE_EQ(cmd.v, c.options().slow_speed);
 }
@@ -247,26 +247,70 @@ TEST(ControllerTest, ReturnToGoalEndsInSlowWhenTopIsHighlighted) {
   Detection bottom = Grid({{2, 3}});
   Detection clear = Grid({});
   Detection top = Grid({{0, 0}});
-  c.Step(&bottom, kStart, kGoal);
-  c.Step(&clear, kStart, kGoal);
+  c.Step(&bottom, nullptr, kStart, kGoal);
+  c.Step(&clear, nullptr, kStart, kGoal);
   ASSERT_EQ(c.state(), State::kDriveOn);
-  c.Step(&clear, kStart, kGoal);
+  c.Step(&clear, nullptr, kStart, kGoal);
   ASSERT_EQ(c.state(), State::kReturnToGoal);
-  c.Step(&top, kStart, kGoal);  // aligned with the goal already
+  c.Step(&top, nullptr, kStart, kGoal);  // aligned with the goal already
   EXPECT_EQ(c.state(), State::kSlow);
 }
 
 TEST(ControllerTest, NewSightingAfterATurnDecidesAfresh) {
   Controller c = AfterTurn(kStart);  // turned right before
   Detection right = Grid({{2, 3}});
-  c.Step(&right, kStart, kGoal);
+  c.Step(&right, nullptr, kStart, kGoal);
   EXPECT_EQ(c.state(), State::kTurnLeft);  // paper Fig. 9: left, then right between two panes
+}
+
+// Three rays (left, ahead, right) of a range sensor with the given readings (m).
+RangeScan Scan(double left, double ahead, double right) { return {{0.5, 0.0, -0.5}, {left, ahead, right}}; }
+
+TEST(ControllerTest, CountRangesMarksTheHalvesWithASurfaceWithinReach) {
+  const RegionCounts left = CountRanges(Scan(0.2, 2.0, 2.0), 0.35);
+  EXPECT_EQ(left.bottom_left, 1);
+  EXPECT_EQ(left.bottom_right, 0);
+  const RegionCounts ahead = CountRanges(Scan(2.0, 0.3, 2.0), 0.35);
+  EXPECT_EQ(ahead.bottom_left + ahead.bottom_right, 2);  // straight ahead is both halves
+  const RegionCounts far = CountRanges(Scan(0.4, 0.4, 0.4), 0.35);
+  EXPECT_EQ(far.bottom_left + far.bottom_right + far.top, 0);
+}
+
+TEST(ControllerTest, ANearWallTurnsAwayAsGlassDoesEvenWithoutACamera) {
+  Controller c;
+  const Detection empty = Grid({});
+  RangeScan wall_left = Scan(0.2, 2.0, 2.0);
+  c.Step(&empty, &wall_left, kStart, kGoal);
+  EXPECT_EQ(c.state(), State::kTurnRight);
+  // the wall blocks its whole half: it outweighs one highlighted region on the other side
+  c.Reset();
+  const Detection glass_right = Grid({{2, 3}});
+  c.Step(&glass_right, &wall_left, kStart, kGoal);
+  EXPECT_EQ(c.state(), State::kTurnRight);
+  // the turn lasts until the scan is clear too, for clear_frames frames
+  const RangeScan clear = Scan(2.0, 2.0, 2.0);
+  c.Step(&empty, &wall_left, kStart, kGoal);
+  EXPECT_EQ(c.state(), State::kTurnRight);
+  for (int i = 0; i < c.options().clear_frames; ++i) c.Step(&empty, &clear, kStart, kGoal);
+  EXPECT_EQ(c.state(), State::kDriveOn);
+  // blind (no camera) with a range sensor: the laser alone still turns it
+  Controller blind;
+  RangeScan wall_right = Scan(2.0, 2.0, 0.2);
+  const Command cmd = blind.Step(nullptr, &wall_right, kStart, kGoal);
+  EXPECT_EQ(blind.state(), State::kTurnLeft);
+  EXPECT_DOUBLE_EQ(cmd.omega, blind.options().turn_rate);
+  // range_turn_m = 0 ignores the sensor
+  Options o;
+  o.range_turn_m = 0.0;
+  Controller deaf(o);
+  deaf.Step(nullptr, &wall_right, kStart, kGoal);
+  EXPECT_EQ(deaf.state(), State::kCruise);
 }
 
 TEST(ControllerTest, ResetReturnsToCruise) {
   Controller c;
   Detection bottom = Grid({{2, 0}});
-  c.Step(&bottom, kStart, kGoal);
+  c.Step(&bottom, nullptr, kStart, kGoal);
   ASSERT_EQ(c.state(), State::kTurnRight);
   c.Reset();
   EXPECT_EQ(c.state(), State::kCruise);

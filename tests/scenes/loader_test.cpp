@@ -125,6 +125,21 @@ TEST(ParseSceneTest, DefaultsApplyWhenSectionsAreLeftOut) {
   EXPECT_DOUBLE_EQ(scene.robot.camera.rate_hz, 10.0);
 }
 
+TEST(ParseSceneTest, ARangeSensorIsThereOnlyWhenTheRobotHasOne) {
+  EXPECT_FALSE(ParseScene(kScene, "s.yaml").robot.range_sensor.enabled);
+  const RangeSensorSpec s =
+      ParseScene(Edit("  camera: {", "  range_sensor: {fov: 120, rays: 7, max_range: 3}\n  camera: {"), "s.yaml")
+          .robot.range_sensor;
+  EXPECT_TRUE(s.enabled);
+  EXPECT_DOUBLE_EQ(s.fov_deg, 120.0);
+  EXPECT_EQ(s.rays, 7);
+  EXPECT_DOUBLE_EQ(s.max_range_m, 3.0);
+  EXPECT_DOUBLE_EQ(s.mount_height, RangeSensorSpec{}.mount_height);
+  EXPECT_NEAR(s.Bearing(0), 60.0 * M_PI / 180.0, 1e-12);  // left edge of the fan first
+  EXPECT_NEAR(s.Bearing(3), 0.0, 1e-12);
+  EXPECT_NEAR(s.Bearing(6), -60.0 * M_PI / 180.0, 1e-12);
+}
+
 TEST(ParseSceneTest, RoomShorthandBoundsTheRectangle) {
   const Scene scene = ParseScene(
       "materials: [{name: paint}]\nroom: {size: [6, 3], center: [2, 0], material: paint}\n",
@@ -227,6 +242,12 @@ TEST(SceneErrorsTest, OutOfRangeValuesNameTheBound) {
   EXPECT_THAT(ErrorOf(Edit("hfov: 60", "hfov: 180")),
               HasSubstr("robot.camera.hfov: must be in (0, 180), got '180'"));
   EXPECT_THAT(ErrorOf(Edit("ior: 1.5", "ior: 0.9")), HasSubstr("materials[1].ior"));
+  EXPECT_THAT(ErrorOf(Edit("  camera: {", "  range_sensor: {rays: 1}\n  camera: {")),
+              HasSubstr("robot.range_sensor.rays: must be in [2, 4096], got '1'"));
+  EXPECT_THAT(ErrorOf(Edit("  camera: {", "  range_sensor: {fov: 0}\n  camera: {")),
+              HasSubstr("robot.range_sensor.fov: must be in (0, 360), got '0'"));
+  EXPECT_THAT(ErrorOf(Edit("  camera: {", "  range_sensor: {max_rang: 3}\n  camera: {")),
+              HasSubstr("did you mean 'max_range'?"));
 }
 
 TEST(SceneErrorsTest, UnknownMaterialSuggestsOne) {

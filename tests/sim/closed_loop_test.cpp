@@ -9,6 +9,7 @@
 #include "glassbot/error.hpp"
 #include "glassbot/scenes/loader.hpp"
 #include "glassbot/sim/episode.hpp"
+#include "test_scenes.hpp"
 
 namespace glassbot::sim {
 namespace {
@@ -96,6 +97,21 @@ TEST(ClosedLoopTest, CorridorPaneBlindHitsThePane) {
   bool is_glass = false;
   for (int i : GlassObstacles(scene)) is_glass |= scene.objects[i].name == hit;
   EXPECT_TRUE(is_glass) << hit << " is not a glass obstacle of " << scene.name;
+}
+
+// The corridor's laser scanner: with an opaque crate in place of the pane, blind (no camera)
+// hits the crate without the scanner and goes round it to the goal with it.
+TEST(ClosedLoopTest, TheRangeSensorKeepsTheRobotOffOpaqueObstacles) {
+  REQUIRE_SCENE("corridor_pane");
+  scenes::Scene scene = Load("corridor_pane");
+  ASSERT_TRUE(scene.robot.range_sensor.enabled);
+  std::erase_if(scene.objects, [](const scenes::Object& o) { return o.name == "glass_pane"; });
+  testing::AddBox(scene, "crate", 3.0, 0.0, {0.4, 0.6, 0.5});  // floor material: opaque
+  ExpectCleanGoal(RunEpisode(scene, Kind::kBlind, 1, Small()));
+  scene.robot.range_sensor.enabled = false;
+  const EpisodeResult r = RunEpisode(scene, Kind::kBlind, 1, Small());
+  ASSERT_EQ(r.summary.outcome, Outcome::kCollision) << Describe(r.summary);
+  EXPECT_EQ(r.summary.collisions.front().obstacle, "crate");
 }
 
 TEST(ClosedLoopTest, CorridorPaneOracleReachesTheGoal) {

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "glassbot/error.hpp"
 #include "test_scenes.hpp"
@@ -91,6 +92,30 @@ TEST(WorldTest, ClearanceToABoxIsTheGapBetweenFootprints) {
   // chassis front at x = 0.36 * (0.5 - 0.15) = 0.126, box face at 1.8
   EXPECT_NEAR(world.Clearance(1), 1.8 - 0.126, 0.01);
   EXPECT_TRUE(std::isinf(world.Clearance(0)));
+}
+
+TEST(WorldTest, TheRangeSensorSeesOpaqueSurfacesAndLooksThroughGlass) {
+  scenes::Scene scene = EmptyScene();
+  scenes::Material glass;
+  glass.name = "glass";
+  glass.transparent = true;
+  scene.materials.push_back(glass);
+  AddBox(scene, "pane", 1.0, 0.0, {0.02, 1.0, 1.0});  // across the path, 1 m ahead
+  scene.objects.back().material = 1;
+  AddBox(scene, "wall", 2.5, 0.0, {0.2, 8.0, 1.0});   // opaque, face at x = 2.4
+  AddBox(scene, "post", 0.1, 1.0, {0.2, 0.2, 1.0});   // opaque, left of the sensor, face at y = 0.9
+  EXPECT_EQ(World(scene).RangeScan(), std::vector<double>(29, 4.0));  // no sensor: nothing answers
+
+  scene.robot.range_sensor.enabled = true;
+  scene.robot.range_sensor.rays = 5;
+  scene.robot.range_sensor.fov_deg = 180.0;  // left, front-left, ahead, front-right, right
+  const std::vector<double> ranges = World(scene).RangeScan();
+  ASSERT_EQ(ranges.size(), 5u);
+  const double mount_x = scene.robot.range_sensor.mount_x;
+  EXPECT_NEAR(ranges[2], 2.4 - mount_x, 0.01);                    // through the pane to the wall
+  EXPECT_NEAR(ranges[0], 0.9, 0.01);                              // the post
+  EXPECT_NEAR(ranges[1], (2.4 - mount_x) * std::sqrt(2.0), 0.02);  // the wall, diagonally
+  EXPECT_DOUBLE_EQ(ranges[4], 4.0);                               // nothing on the right
 }
 
 TEST(WorldTest, EnteringAHazardIsReportedButDoesNotStopTheRobot) {

@@ -52,6 +52,8 @@ struct Options {
   double heading_gain = 1.5;      // 1/s, > 0: yaw rate per radian of heading error towards the goal
   double max_goal_rate = 0.8;     // rad/s, > 0: yaw-rate limit when steering to the goal
   double heading_tolerance = 0.15;  // rad, > 0: heading error at which kReturnToGoal becomes kCruise
+  double range_turn_m = 0.35;     // m, >= 0: a range-sensor reading below this blocks its half of
+                                  // the bottom row, as highlighted regions would (0 = ignore it)
 
   void Validate() const;  // throws Error naming the field and the bound it breaks
 
@@ -63,6 +65,13 @@ struct Options {
   static std::vector<std::string> FieldNames();
 };
 
+// One reading of a planar range sensor (a laser scanner), robot frame: range_m[i] along
+// bearing_rad[i] (+ = left). It answers from opaque surfaces (walls, boxes) and not from glass.
+struct RangeScan {
+  std::vector<double> bearing_rad;
+  std::vector<double> range_m;
+};
+
 // The per-frame inputs the maneuver reads from a Detection (paper sec. IV).
 struct RegionCounts {
   int top = 0;           // N_topR: highlighted regions in the top row
@@ -72,12 +81,17 @@ struct RegionCounts {
 };
 // With an odd column count the middle column counts for both halves.
 RegionCounts CountRegions(const detector::Detection& detection);
+// The same halves from a range scan: 1 where an opaque surface is nearer than `turn_m` on the
+// left (bearing > 0) or the right (< 0; a ray straight ahead is both). Step counts such a half as
+// wholly highlighted, so Algorithm 1 turns away from walls as from glass.
+RegionCounts CountRanges(const RangeScan& scan, double turn_m);
 
 class Controller {
  public:
   explicit Controller(Options options = {});  // throws Error if options are invalid
 
-  // One camera frame. `detection` is null when there is no camera (blind); the command holds
+  // One camera frame. `detection` is null when there is no camera (blind), `range` when the
+  // robot has no range sensor; the bottom row counts both (CountRanges). The command holds
   // until the next frame. Transitions:
   //   any but a turn, bottom row highlighted -> kTurnRight if left >= right, else kTurnLeft
   //   kTurn*: bottom row clear for clear_frames consecutive frames -> kDriveOn (else keep turning
@@ -85,7 +99,7 @@ class Controller {
   //   kDriveOn: drove drive_on_m (odometry) -> kReturnToGoal
   //   kReturnToGoal: |heading error| < heading_tolerance -> kCruise / kSlow
   //   kCruise <-> kSlow: top row highlighted or not (the slow-down also caps kDriveOn/kReturn)
-  Command Step(const detector::Detection* detection, const Pose& odometry,
+  Command Step(const detector::Detection* detection, const RangeScan* range, const Pose& odometry,
                const Eigen::Vector2d& goal);
 
   State state() const { return state_; }

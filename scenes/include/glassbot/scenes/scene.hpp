@@ -129,10 +129,27 @@ struct CameraSpec {
   Eigen::Isometry3d X_RC() const;
 };
 
+// A planar range sensor (a laser scanner): rays fanned out level with the floor at one height.
+// Like a real one it answers from opaque surfaces and sees straight through glass (the reason
+// the paper's camera is needed) and over a spill on the floor. Off unless the scene has one:
+// the paper's robot has the camera alone.
+struct RangeSensorSpec {
+  bool enabled = false;
+  double mount_x = 0.12;       // forward of the robot origin (m): the chassis front
+  double mount_height = 0.15;  // above the floor (m), > 0
+  double fov_deg = 80.0;       // fan of the rays, centred on the heading (deg), (0, 360)
+  int rays = 29;               // >= 2, evenly spread from +fov/2 (left) to -fov/2 (right)
+  double max_range_m = 4.0;    // reading when nothing answers (m), > 0
+
+  // Bearing of ray i in the robot frame (rad, + = left).
+  double Bearing(int ray) const;
+};
+
 // The differential-drive robot: chassis box, two wheels, a caster.
 struct RobotSpec {
   Pose2 start;
   CameraSpec camera;
+  RangeSensorSpec range_sensor;
   double wheel_radius = 0.05;        // m
   double track_width = 0.30;         // distance between the wheels (m)
   Eigen::Vector3d chassis_size{0.36, 0.28, 0.12};  // m

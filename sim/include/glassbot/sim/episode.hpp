@@ -96,6 +96,7 @@ struct FrameView {
   const cv::Mat* labels = nullptr;    // render::Label per pixel (CV_8UC1), with bgr
   const cv::Mat* instance = nullptr;  // 0 = none, else 1 + Scene::objects index (CV_16UC1)
   const detector::Detection* detection = nullptr;  // null for blind
+  const controller::RangeScan* range = nullptr;    // null without a range sensor
   const State* state = nullptr;
   controller::State controller_state = controller::State::kCruise;
   controller::Command command;

@@ -82,6 +82,10 @@ class World {
   // footprint (convex hull in the floor plane); 0 when they overlap; +inf for objects that
   // have no footprint near the robot's height (the floor, visual-only objects).
   double Clearance(int object) const;
+  // One reading of the scene's range sensor (RangeSensorSpec), m per ray, left to right: the
+  // nearest opaque surface along each ray, or max_range_m. Glass does not answer, as it does not
+  // answer a laser. All max_range_m when the robot has no range sensor.
+  std::vector<double> RangeScan() const;
   // Whether the object takes part in collisions (obstacles, walls, hazards; not the floor).
   bool IsCollider(int object) const;
 
