@@ -130,10 +130,9 @@ class Renderer {
 
 // For a process that renders in `workers` threads at once (sweep, datagen): unless the user set
 // LP_NUM_THREADS, makes llvmpipe rasterise synchronously in each worker's own thread
-// (LP_NUM_THREADS=0). With asynchronous rasteriser threads, Mesa 22.3 (Debian 12) now and then
-// crashes in lp_scene_is_resource_referenced when several contexts render at once (seen in 3 of
-// about 12 two-worker sweeps); rasterising in the worker also measured faster (datagen
-// 113-120 vs 97-109 images/s, two workers). Call before the first Renderer; does nothing for workers <= 1.
+// (LP_NUM_THREADS=0), which measured faster than its asynchronous rasteriser threads. Call
+// before the first Renderer; does nothing for workers <= 1. (Renderers in different threads
+// never call GL at once in any case: see Renderer.)
 void UseWorkerThreadRasterisation(int workers);
 
 }  // namespace glassbot::render
