@@ -119,18 +119,18 @@ TEST(ClosedLoopTest, CorridorPaneOracleReachesTheGoal) {
   ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Kind::kOracle, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-14): the shipped model highlights bottom-row regions on the
-// tiled floor from the start (false positives), so Algorithm 1 keeps turning in place and the
-// episode times out after 0.3 m. Near the pane the bottom row is no better: once its foot enters
-// the bottom row (< 0.9 m) the pane fills the view and the collective reward has no exterior
-// reference (paper Fig. 4c). The oracle (same controller, ground-truth ratios) passes.
+// DISABLED (not yet managed, 2026-12-14): crba hits the pane after 14.8 s. Bottom-row false
+// positives on the tiled floor turn it at random on the way, and near the pane the bottom row
+// stays clear: once the pane's foot enters the bottom row (< 0.9 m) the pane fills the view and
+// the collective reward has no exterior reference (paper Fig. 4c; frames in results/sweeps.md).
+// The oracle (same controller, ground-truth ratios) passes.
 TEST(ClosedLoopTest, DISABLED_CorridorPaneCrbaReachesTheGoal) {
   REQUIRE_SCENE("corridor_pane");
   REQUIRE_MODEL();
   ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Kind::kCrba, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-14): crba hits obstacle_right after 13 s with seeds 1-5.
+// DISABLED (not yet managed, 2026-12-14): crba hits obstacle_right after 13.4 s (seeds 1-5).
 // The same model fitted with signed ensemble weights (train --signed-weights) passes this one
 // layout, yet neither reaches the goal in any of the 150 crba episodes of
 // scenes/sweeps/two_panes_gap.yaml (results/sweeps.md): on renders the detector's bottom-row
@@ -147,26 +147,29 @@ TEST(ClosedLoopTest, TwoPanesGapOraclePassesBetweenThePanes) {
   ExpectThroughTheGap(Kind::kOracle);
 }
 
-// DISABLED (not yet managed, 2026-12-14): crba turns in place on bottom-row false positives on
-// the chequered floor and times out. Even the oracle fails here: after turning away from the door
-// it drives into the opaque partition_left, which Algorithm 1 cannot see (it reacts to glass only).
+// DISABLED (not yet managed, 2026-12-14): crba hits door_frame_right after 15 s, turning at random
+// on bottom-row false positives on the floor. Even the oracle fails here: after turning away from
+// the door it clips the end of the opaque partition_left with its side while steering back to the
+// goal (the scene's robot has no laser scanner, and one with an 80-degree fan does not see an
+// edge that close beside it either).
 TEST(ClosedLoopTest, DISABLED_GlassDoorCrbaAvoidsTheDoor) {
   REQUIRE_SCENE("glass_door");
   REQUIRE_MODEL();
   ExpectCleanGoal(RunEpisode(Load("glass_door"), Kind::kCrba, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-14): crba turns in place on bottom-row false positives on the
-// floor and times out after 0.5 m (an earlier model passed by luck, not by seeing the spill).
+// DISABLED (not yet managed, 2026-12-14): crba enters the spill after 10.4 s; the detector does not
+// single out the spill's bottom-row regions from the floor around it (an earlier model passed by
+// luck, not by seeing the spill).
 TEST(ClosedLoopTest, DISABLED_WaterSpillCrbaAvoidsTheSpill) {
   REQUIRE_SCENE("water_spill");
   REQUIRE_MODEL();
   ExpectCleanGoal(RunEpisode(Load("water_spill"), Kind::kCrba, 1, Small()));
 }
 
-// DISABLED (not yet managed): the shipped model highlights regions on the opaque objects of
-// opaque_control (false positives, mostly in the top row on textured surfaces); the episode
-// still reaches the goal because those are not bottom-row regions.
+// DISABLED (not yet managed, 2026-12-14): the shipped model highlights regions on the opaque
+// objects of opaque_control (false positives on their textured surfaces), and the episode ends
+// hitting the opaque obstacle_right after 10.8 s.
 TEST(ClosedLoopTest, DISABLED_OpaqueControlCrbaHighlightsNoRegionOnTheOpaqueObjects) {
   REQUIRE_SCENE("opaque_control");
   REQUIRE_MODEL();
