@@ -1,5 +1,6 @@
 // Algorithm 1 of the paper with its closed-loop turn maneuver: a small state machine that turns
-// the 3x4 region grid of a Detection, the odometry pose and the goal into a command (v, omega).
+// the 3x4 region grid of a Detection (and, on a robot that has one, a laser scan, which sees the
+// opaque surfaces the camera's detector ignores), the odometry pose and the goal into a command.
 #pragma once
 
 #include <Eigen/Core>
