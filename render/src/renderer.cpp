@@ -446,7 +446,13 @@ Renderer::Renderer(const scenes::Scene& scene, Options options) {
     std::lock_guard lock(GlLock());
     impl_ = std::make_unique<Impl>(options);
   }
-  SetScene(scene, options);
+  try {
+    SetScene(scene, options);
+  } catch (...) {
+    std::lock_guard lock(GlLock());  // no destructor runs for a renderer never made
+    impl_.reset();
+    throw;
+  }
 }
 
 void Renderer::SetScene(const scenes::Scene& scene, const Options& options) {
