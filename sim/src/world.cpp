@@ -524,8 +524,7 @@ struct World::Impl {
         const int index = hits.m_collisionObjects[h]->getUserIndex();
         if (index < 0 || index >= static_cast<int>(bodies.size())) continue;  // the floor
         const Body& body = bodies[index];
-        const int material = scene.objects[index].material;
-        if (body.hazard || !body.collider || scene.materials[material].transparent) continue;
+        if (body.hazard || !body.collider || scene.IsTransparent(scene.objects[index])) continue;
         ranges[ray] = std::min(ranges[ray], hits.m_hitFractions[h] * sensor.max_range_m);
       }
     }
