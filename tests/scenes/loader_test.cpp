@@ -125,10 +125,15 @@ TEST(ParseSceneTest, DefaultsApplyWhenSectionsAreLeftOut) {
   EXPECT_DOUBLE_EQ(scene.robot.camera.rate_hz, 10.0);
 }
 
+// kScene with the robot fitted with `range_sensor: BODY`
+std::string WithRangeSensor(const std::string& body) {
+  return Edit("  camera: {", "  range_sensor: " + body + "\n  camera: {");
+}
+
 TEST(ParseSceneTest, ARangeSensorIsThereOnlyWhenTheRobotHasOne) {
   EXPECT_FALSE(ParseScene(kScene, "s.yaml").robot.range_sensor.enabled);
   const RangeSensorSpec s =
-      ParseScene(Edit("  camera: {", "  range_sensor: {fov: 120, rays: 7, max_range: 3}\n  camera: {"), "s.yaml")
+      ParseScene(WithRangeSensor("{fov: 120, rays: 7, max_range: 3}"), "s.yaml")
           .robot.range_sensor;
   EXPECT_TRUE(s.enabled);
   EXPECT_DOUBLE_EQ(s.fov_deg, 120.0);
@@ -242,12 +247,10 @@ TEST(SceneErrorsTest, OutOfRangeValuesNameTheBound) {
   EXPECT_THAT(ErrorOf(Edit("hfov: 60", "hfov: 180")),
               HasSubstr("robot.camera.hfov: must be in (0, 180), got '180'"));
   EXPECT_THAT(ErrorOf(Edit("ior: 1.5", "ior: 0.9")), HasSubstr("materials[1].ior"));
-  EXPECT_THAT(ErrorOf(Edit("  camera: {", "  range_sensor: {rays: 1}\n  camera: {")),
+  EXPECT_THAT(ErrorOf(WithRangeSensor("{rays: 1}")),
               HasSubstr("robot.range_sensor.rays: must be in [2, 4096], got '1'"));
-  EXPECT_THAT(ErrorOf(Edit("  camera: {", "  range_sensor: {fov: 0}\n  camera: {")),
-              HasSubstr("robot.range_sensor.fov: must be in (0, 360), got '0'"));
-  EXPECT_THAT(ErrorOf(Edit("  camera: {", "  range_sensor: {max_rang: 3}\n  camera: {")),
-              HasSubstr("did you mean 'max_range'?"));
+  EXPECT_THAT(ErrorOf(WithRangeSensor("{fov: 0}")), HasSubstr("robot.range_sensor.fov: must be in (0, 360), got '0'"));
+  EXPECT_THAT(ErrorOf(WithRangeSensor("{max_rang: 3}")), HasSubstr("did you mean 'max_range'?"));
 }
 
 TEST(SceneErrorsTest, UnknownMaterialSuggestsOne) {
