@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
-#include <optional>
-#include <sstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
+#include <sstream>
 
 #include "commands.hpp"
 #include "detector_flags.hpp"
@@ -36,7 +36,16 @@ nlohmann::json ScoresJson(const detector::Scores& s) {
 }
 
 nlohmann::json GroupJson(const detector::GroupResult& g) {
+  nlohmann::json rows = nlohmann::json::array(),
+                 guesses = {{"every_region", ScoresJson(detector::PositionGuess(g, -1))}};
+  for (size_t row = 0; row < g.region_rows.size(); ++row) {
+    rows.push_back(ScoresJson(g.region_rows[row]));
+    guesses["row_" + std::to_string(row) + "_only"] =
+        ScoresJson(detector::PositionGuess(g, static_cast<int>(row)));
+  }
   return {{"images", g.images},
+          {"region_rows", rows},
+          {"position_guesses", guesses},
           {"nodes", ScoresJson(g.nodes)},
           {"regions", ScoresJson(g.regions)},
           {"highlighted_region_share", g.regions.PositiveRate()},
@@ -62,6 +71,32 @@ void PrintRow(const std::string& label, const detector::GroupResult& g, double m
                 g.regions.Precision(), g.regions.Recall(), g.regions.F1(), g.regions.PositiveRate(),
                 g.highlighted.IoU(), time);
   std::cout << line << "\n";
+}
+
+// One line of region figures: precision, recall, F1, share highlighted, share truly glass.
+void PrintRegionRow(const std::string& label, const detector::Scores& s) {
+  const long all = s.true_positives + s.false_positives + s.false_negatives + s.true_negatives;
+  const double glass =
+      all > 0 ? static_cast<double>(s.true_positives + s.false_negatives) / all : 0.0;
+  char line[160];
+  std::snprintf(line, sizeof(line), "%-16s %6.3f %6.3f %6.3f %6.3f  %6.3f", label.c_str(),
+                s.Precision(), s.Recall(), s.F1(), s.PositiveRate(), glass);
+  std::cout << line << "\n";
+}
+
+// Regions by grid row, and the position guesses that look at no image: a detector that does not
+// beat them has learnt where glass tends to be, not what it looks like.
+void PrintRegionsByRow(const std::string& mode, const detector::GroupResult& g) {
+  std::cout << "regions by grid row (" << mode << "; row 0 = top, the controller acts on row "
+            << g.region_rows.size() - 1 << "):\n"
+            << "                   prec   rec    F1     hl      glass\n";
+  for (size_t row = 0; row < g.region_rows.size(); ++row)
+    PrintRegionRow("  row " + std::to_string(row), g.region_rows[row]);
+  std::cout << "position guesses (no image looked at):\n";
+  PrintRegionRow("  every region", detector::PositionGuess(g, -1));
+  for (size_t row = 0; row < g.region_rows.size(); ++row)
+    PrintRegionRow("  row " + std::to_string(row) + " only",
+                   detector::PositionGuess(g, static_cast<int>(row)));
 }
 
 void RunEval(const EvalArgs& args) {
@@ -122,6 +157,7 @@ void RunEval(const EvalArgs& args) {
     std::cout << "by " << r.group_key << " (" << modes[m] << "):\n";
     for (const auto& [name, g] : r.groups) PrintRow("  " + name, g, -1.0);
   }
+  for (size_t m = 0; m < modes.size(); ++m) PrintRegionsByRow(modes[m], results[m]);
 
   if (!args.pr_curve.empty()) {
     std::vector<detector::PrCurve> curves;

@@ -51,14 +51,21 @@ std::map<std::string, std::string> GroupsFromMeta(const std::string& dir, const 
   return groups;
 }
 
+void Add(Scores& into, const Scores& one) {
+  into.true_positives += one.true_positives;
+  into.false_positives += one.false_positives;
+  into.false_negatives += one.false_negatives;
+  into.true_negatives += one.true_negatives;
+}
+
 void Add(GroupResult& into, const GroupResult& one) {
   into.images += one.images;
-  for (auto [a, b] : {std::pair{&into.nodes, &one.nodes}, std::pair{&into.regions, &one.regions}}) {
-    a->true_positives += b->true_positives;
-    a->false_positives += b->false_positives;
-    a->false_negatives += b->false_negatives;
-    a->true_negatives += b->true_negatives;
-  }
+  Add(into.nodes, one.nodes);
+  Add(into.regions, one.regions);
+  if (into.region_rows.size() < one.region_rows.size())
+    into.region_rows.resize(one.region_rows.size());
+  for (size_t row = 0; row < one.region_rows.size(); ++row)
+    Add(into.region_rows[row], one.region_rows[row]);
   for (auto [a, b] : {std::pair{&into.highlighted, &one.highlighted},
                       std::pair{&into.grid_oracle, &one.grid_oracle}}) {
     a->intersection_px += b->intersection_px;
@@ -114,6 +121,23 @@ void EvalOptions::Validate() const {
     throw Error("eval options: pr_steps = " + std::to_string(pr_steps) + " must be in [2, 1000]");
 }
 
+Scores PositionGuess(const GroupResult& g, int row) {
+  Scores guess;
+  for (size_t r = 0; r < g.region_rows.size(); ++r) {
+    const Scores& truth = g.region_rows[r];
+    const long glass = truth.true_positives + truth.false_negatives;
+    const long free = truth.false_positives + truth.true_negatives;
+    if (row < 0 || static_cast<int>(r) == row) {
+      guess.true_positives += glass;
+      guess.false_positives += free;
+    } else {
+      guess.false_negatives += glass;
+      guess.true_negatives += free;
+    }
+  }
+  return guess;
+}
+
 cv::Mat HighlightedMap(const Detection& detection) {
   cv::Mat map(detection.height, detection.width, CV_8UC1, cv::Scalar(0));
   for (const Region& r : detection.regions)
@@ -127,8 +151,13 @@ void Accumulate(const Detection& predicted, const Detection& truth, const cv::Ma
   GLASSBOT_CHECK(predicted.regions.size() == truth.regions.size());
   for (size_t n = 0; n < predicted.nodes.size(); ++n)
     result.nodes.Add(predicted.nodes[n].transparent, truth.nodes[n].transparent);
-  for (size_t r = 0; r < predicted.regions.size(); ++r)
-    result.regions.Add(predicted.regions[r].highlighted, truth.regions[r].highlighted);
+  for (size_t r = 0; r < predicted.regions.size(); ++r) {
+    const Region& region = predicted.regions[r];
+    result.regions.Add(region.highlighted, truth.regions[r].highlighted);
+    if (static_cast<int>(result.region_rows.size()) <= region.row)
+      result.region_rows.resize(region.row + 1);
+    result.region_rows[region.row].Add(region.highlighted, truth.regions[r].highlighted);
+  }
   result.highlighted.Add(HighlightedMap(predicted), mask);
   result.grid_oracle.Add(HighlightedMap(truth), mask);
   ++result.images;

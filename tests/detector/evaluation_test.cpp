@@ -1,6 +1,6 @@
 // The evaluation figures on hand-made cases: pixel IoU, the highlighted-region map, the
-// precision-recall sweep over the ensemble threshold, the per-family breakdown from meta.jsonl,
-// and the plot.
+// precision-recall sweep over the ensemble threshold, the per-row figures and the position
+// guesses, the per-family breakdown from meta.jsonl, and the plot.
 #include "glassbot/detector/evaluation.hpp"
 
 #include <gtest/gtest.h>
@@ -71,6 +71,38 @@ TEST(EvaluationTest, TheHighlightedMapIsTheUnionOfHighlightedRegions) {
   EXPECT_EQ(map.at<std::uint8_t>(5, 15), 255);  // region 1: top right
   EXPECT_EQ(map.at<std::uint8_t>(15, 5), 255);  // region 2: bottom left
   EXPECT_EQ(map.at<std::uint8_t>(5, 5), 0);
+}
+
+TEST(EvaluationTest, RegionsSplitByGridRowAndThePositionGuessesCountOnlyTheTruth) {
+  // truth: glass in the top-left region and the bottom-right one; the detector highlights the
+  // top row and the bottom-left region
+  Detection truth = Grid(), predicted = Grid();
+  truth.regions[0].highlighted = truth.regions[3].highlighted = true;
+  predicted.regions[0].highlighted = predicted.regions[1].highlighted = true;
+  predicted.regions[2].highlighted = true;
+  GroupResult g;
+  Accumulate(predicted, truth, cv::Mat(20, 20, CV_8UC1, cv::Scalar(0)), g);
+  ASSERT_EQ(g.region_rows.size(), 2u);
+  EXPECT_EQ(g.region_rows[0].true_positives, 1);   // region 0
+  EXPECT_EQ(g.region_rows[0].false_positives, 1);  // region 1
+  EXPECT_EQ(g.region_rows[1].false_positives, 1);  // region 2
+  EXPECT_EQ(g.region_rows[1].false_negatives, 1);  // region 3
+  // the rows add up to the whole
+  EXPECT_EQ(g.region_rows[0].true_positives + g.region_rows[1].true_positives,
+            g.regions.true_positives);
+  // highlighting everything finds both glass regions among four; the top row alone finds one
+  const Scores every = PositionGuess(g, -1);
+  EXPECT_DOUBLE_EQ(every.Precision(), 0.5);
+  EXPECT_DOUBLE_EQ(every.Recall(), 1.0);
+  const Scores top = PositionGuess(g, 0);
+  EXPECT_EQ(top.true_positives, 1);
+  EXPECT_EQ(top.false_positives, 1);
+  EXPECT_EQ(top.false_negatives, 1);
+  EXPECT_EQ(top.true_negatives, 1);
+  // the guesses do not depend on what the detector highlighted
+  Accumulate(Grid(), truth, cv::Mat(20, 20, CV_8UC1, cv::Scalar(0)), g);
+  EXPECT_DOUBLE_EQ(PositionGuess(g, -1).Precision(), 0.5);
+  EXPECT_EQ(PositionGuess(g, 1).true_positives, 2);
 }
 
 TEST(EvaluationTest, ThePrecisionRecallSweepMatchesCountsByHand) {

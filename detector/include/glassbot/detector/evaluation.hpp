@@ -40,6 +40,8 @@ struct GroupResult {
   int images = 0;
   Scores nodes;    // a node is truly transparent where its mask pixel is nonzero
   Scores regions;  // a region truly holds glass when > threshold of its interior nodes are on glass
+  std::vector<Scores> region_rows;  // `regions` split by grid row, 0 = top (the controller acts on
+                                    // the bottom one)
   // highlighted regions (their rectangles) against the mask; `grid_oracle` is the same for the
   // regions the ground truth highlights: the best the region grid can do
   PixelOverlap highlighted, grid_oracle;
@@ -58,7 +60,7 @@ struct ImageResult {
 
 struct EvalResult : GroupResult {
   std::vector<ImageResult> per_image;  // in data-set order
-  double mean_total_ms = 0.0;  // Detect time per image
+  double mean_total_ms = 0.0;          // Detect time per image
   double median_total_ms = 0.0;
   std::string group_key;                      // the meta.jsonl field of `groups`
   std::map<std::string, GroupResult> groups;  // by its value; empty without DIR/meta.jsonl
@@ -83,6 +85,12 @@ struct EvalOptions {
 // detection's size).
 void Accumulate(const Detection& predicted, const Detection& truth, const cv::Mat& mask,
                 GroupResult& result);
+
+// The region scores of a guess that looks at no image: highlight every region of grid row `row`
+// and no other (row < 0: every region), scored against the truth counted in `g.region_rows`.
+// Glass stands where it tends to stand (far panes fill the top row), so a detector must beat
+// these to show it sees glass rather than where glass usually is.
+Scores PositionGuess(const GroupResult& g, int row);
 
 // The image of the highlighted regions' rectangles (CV_8UC1, 255 inside), the detection's size.
 cv::Mat HighlightedMap(const Detection& detection);
