@@ -24,18 +24,23 @@ std::uint64_t SplitMix64(std::uint64_t x) {
 }  // namespace
 
 FrameAnalysis AnalyseFrame(const cv::Mat& bgr, const Options& options, std::uint64_t seed) {
-  const auto start = std::chrono::steady_clock::now();
   FrameAnalysis frame;
-  frame.maps = ComputeFeatureMaps(bgr, options);
+  AnalyseFrame(bgr, options, seed, frame);
+  return frame;
+}
+
+void AnalyseFrame(const cv::Mat& bgr, const Options& options, std::uint64_t seed,
+                  FrameAnalysis& frame) {
+  const auto start = std::chrono::steady_clock::now();
+  ComputeFeatureMaps(bgr, options, frame.maps);
   frame.regions = RegionGrid(bgr.cols, bgr.rows, options.rows, options.cols);
-  frame.nodes = BuildNodes(frame.maps, frame.regions, options);
+  BuildNodes(frame.maps, frame.regions, options, frame.nodes);
   frame.features_ms = MillisecondsSince(start);
 
   const auto clustering_start = std::chrono::steady_clock::now();
   frame.clusters = ClusterNodes(frame.nodes, options, seed);
   frame.fitness = ClusterFitnessTable(frame.clusters, options);
   frame.clustering_ms = MillisecondsSince(clustering_start);
-  return frame;
 }
 
 std::uint64_t RegionSeed(std::uint64_t seed, int region) {

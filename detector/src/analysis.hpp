@@ -24,7 +24,12 @@ struct FrameAnalysis {
   double features_ms = 0.0, clustering_ms = 0.0;
 };
 
-// Throws Error on an empty image or one that is not CV_8UC3.
+// Analyses `bgr` into `frame`, reusing its buffers (a detector keeps one per thread, so a
+// camera stream allocates nothing per frame). Throws Error on an empty image or one that is not
+// CV_8UC3.
+void AnalyseFrame(const cv::Mat& bgr, const Options& options, std::uint64_t seed,
+                  FrameAnalysis& frame);
+// The same into a new analysis.
 FrameAnalysis AnalyseFrame(const cv::Mat& bgr, const Options& options, std::uint64_t seed);
 
 // Seed of region r's selection engine: depends on (seed, r) only, so that how regions are

@@ -84,7 +84,10 @@ Detection EmptyDetection(int width, int height, const std::vector<cv::Rect>& rec
 
 Detection Detector::Detect(const cv::Mat& bgr, std::uint64_t seed) const {
   const auto start = std::chrono::steady_clock::now();
-  const internal::FrameAnalysis frame = internal::AnalyseFrame(bgr, options_, seed);
+  // one analysis per thread, kept between calls: its buffers are reused frame after frame
+  thread_local internal::FrameAnalysis workspace;
+  internal::AnalyseFrame(bgr, options_, seed, workspace);
+  const internal::FrameAnalysis& frame = workspace;
   Detection detection = EmptyDetection(bgr.cols, bgr.rows, frame.regions, &frame.nodes, options_);
 
   const auto rewards_start = std::chrono::steady_clock::now();

@@ -34,11 +34,16 @@ int Saturation(const cv::Vec3b& bgr) {
 }
 
 FeatureMaps ComputeFeatureMaps(const cv::Mat& bgr, const Options& options) {
+  FeatureMaps maps;
+  ComputeFeatureMaps(bgr, options, maps);
+  return maps;
+}
+
+void ComputeFeatureMaps(const cv::Mat& bgr, const Options& options, FeatureMaps& maps) {
   if (bgr.empty()) throw Error("image: empty (0 x 0 pixels)");
   if (bgr.type() != CV_8UC3) {
     throw Error("image: type " + std::to_string(bgr.type()) + " is not 8-bit 3-channel BGR");
   }
-  FeatureMaps maps;
   maps.bgr = bgr;
   maps.scale = bgr.cols / options.reference_width_px;
   maps.smooth_radius = ScaledLength(options.smoothing_px, maps.scale) / 2;
@@ -49,9 +54,9 @@ FeatureMaps ComputeFeatureMaps(const cv::Mat& bgr, const Options& options) {
   // top-hat: intensity minus its morphological opening, which keeps only bright structures
   // narrower than the window, so a large white wall or poster is no highlight however bright.
   const int window = ScaledLength(options.highlight_window_px, maps.scale) | 1;
-  cv::Mat luma, opened;
+  cv::Mat& luma = maps.luma;
   cv::extractChannel(maps.ycrcb, luma, 0);
-  cv::morphologyEx(luma, opened, cv::MORPH_OPEN,
+  cv::morphologyEx(luma, maps.luma_opened, cv::MORPH_OPEN,
                    cv::getStructuringElement(cv::MORPH_RECT, cv::Size(window, window)));
   // the patch extremes of Michelson contrast for every pixel at once (separable rectangle
   // filters), instead of a patch scan per node; pixels outside the image do not count
@@ -59,11 +64,12 @@ FeatureMaps ComputeFeatureMaps(const cv::Mat& bgr, const Options& options) {
       cv::MORPH_RECT, cv::Size(2 * maps.patch_radius + 1, 2 * maps.patch_radius + 1));
   cv::dilate(luma, maps.patch_max, patch);
   cv::erode(luma, maps.patch_min, patch);
-  maps.highlight = cv::Mat::zeros(bgr.size(), CV_8U);
+  maps.highlight.create(bgr.size(), CV_8U);
+  maps.highlight.setTo(0);
   bool any = false;
   for (int y = 0; y < bgr.rows; ++y) {
     const std::uint8_t* l = luma.ptr<std::uint8_t>(y);
-    const std::uint8_t* o = opened.ptr<std::uint8_t>(y);
+    const std::uint8_t* o = maps.luma_opened.ptr<std::uint8_t>(y);
     const cv::Vec3b* pixels = bgr.ptr<cv::Vec3b>(y);
     std::uint8_t* h = maps.highlight.ptr<std::uint8_t>(y);
     for (int x = 0; x < bgr.cols; ++x) {
@@ -83,8 +89,9 @@ FeatureMaps ComputeFeatureMaps(const cv::Mat& bgr, const Options& options) {
                         (bgr.rows + maps.highlight_step - 1) / maps.highlight_step);
   if (!any) {
     // no highlight at all: every point is "far", a distance no Gaussian reward survives
-    maps.highlight_distance = cv::Mat(coarse, CV_32F, cv::Scalar(1e6));
-    return maps;
+    maps.highlight_distance.create(coarse, CV_32F);
+    maps.highlight_distance.setTo(1e6);
+    return;
   }
   cv::Mat cells = cv::Mat::zeros(coarse, CV_8U);
   for (int y = 0; y < bgr.rows; ++y) {
@@ -94,7 +101,6 @@ FeatureMaps ComputeFeatureMaps(const cv::Mat& bgr, const Options& options) {
   }
   cv::distanceTransform(cells == 0, maps.highlight_distance, cv::DIST_L2, cv::DIST_MASK_5);
   maps.highlight_distance *= maps.highlight_step / maps.scale;
-  return maps;
 }
 
 PointFeatures SampleFeatures(const FeatureMaps& maps, int x, int y) {

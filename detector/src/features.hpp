@@ -22,6 +22,7 @@ struct FeatureMaps {
                                  // (clamped to the image), for Michelson contrast
   int smooth_radius = 1;       // half side of the box that smooths Cr, Cb, saturation at a point
   int patch_radius = 1;        // half side of the Michelson and NCC patches
+  cv::Mat luma, luma_opened;   // CV_8U scratch: Y and its opening (the highlight top-hat)
 };
 
 // The features of one point.
@@ -41,7 +42,12 @@ double MichelsonContrast(double i_max, double i_min);
 // HSV saturation 255 (max - min) / max of one BGR pixel.
 int Saturation(const cv::Vec3b& bgr);
 
-// Throws Error if bgr is empty or not CV_8UC3.
+// Computes the maps of `bgr` into `maps`, reusing its buffers: frames of one size (a camera
+// stream) then allocate nothing, and fresh memory costs a page fault per 4 kB, which on a
+// virtual machine took longer than computing the maps. Throws Error if bgr is empty or not
+// CV_8UC3.
+void ComputeFeatureMaps(const cv::Mat& bgr, const Options& options, FeatureMaps& maps);
+// The same into new maps.
 FeatureMaps ComputeFeatureMaps(const cv::Mat& bgr, const Options& options);
 
 PointFeatures SampleFeatures(const FeatureMaps& maps, int x, int y);

@@ -37,8 +37,14 @@ void SampleNode(const FeatureMaps& maps, int x, int y, int samples, PointNode& n
 
 NodeSet BuildNodes(const FeatureMaps& maps, const std::vector<cv::Rect>& regions,
                    const Options& options) {
-  const int width = maps.bgr.cols, height = maps.bgr.rows;
   NodeSet set;
+  BuildNodes(maps, regions, options, set);
+  return set;
+}
+
+void BuildNodes(const FeatureMaps& maps, const std::vector<cv::Rect>& regions,
+                const Options& options, NodeSet& set) {
+  const int width = maps.bgr.cols, height = maps.bgr.rows;
   set.exterior_stride = ScaledLength(options.exterior_stride_px, maps.scale);
   const int interior_stride =
       std::max(set.exterior_stride, ScaledLength(options.interior_stride_px, maps.scale));
@@ -48,6 +54,7 @@ NodeSet BuildNodes(const FeatureMaps& maps, const std::vector<cv::Rect>& regions
 
   std::vector<cv::Point> positions;
   positions.reserve(set.grid_count);
+  set.interior_begin.clear();
   for (int y : set.grid_y) {
     for (int x : set.grid_x) positions.emplace_back(x, y);
   }
@@ -59,12 +66,11 @@ NodeSet BuildNodes(const FeatureMaps& maps, const std::vector<cv::Rect>& regions
 
   set.patch_size = options.ncc_samples * options.ncc_samples;
   set.nodes.resize(positions.size());
-  set.patches = std::make_unique_for_overwrite<float[]>(positions.size() * set.patch_size);
+  set.patches.resize(positions.size() * set.patch_size);
   for (size_t i = 0; i < positions.size(); ++i) {
     SampleNode(maps, positions[i].x, positions[i].y, options.ncc_samples, set.nodes[i],
-               set.patches.get() + i * set.patch_size);
+               set.patches.data() + i * set.patch_size);
   }
-  return set;
 }
 
 }  // namespace glassbot::detector::internal

@@ -3,7 +3,6 @@
 // its feature values sampled once from the feature maps.
 #pragma once
 
-#include <memory>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -33,18 +32,20 @@ struct NodeSet {
   std::vector<PointNode> nodes;      // exterior lattice (row-major), then interior per region
   std::vector<int> interior_begin;   // region r's interior nodes: [interior_begin[r], [r + 1])
   int patch_size = 0;                // floats per NCC patch
-  // nodes.size() * patch_size; left uninitialised until sampled (every entry is written), which
-  // spares zeroing a few hundred kB per frame
-  std::unique_ptr<float[]> patches;
+  std::vector<float> patches;        // nodes.size() * patch_size
 
-  const float* Patch(int node) const { return patches.get() + static_cast<size_t>(node) * patch_size; }
+  const float* Patch(int node) const { return patches.data() + static_cast<size_t>(node) * patch_size; }
   int GridIndex(int ix, int iy) const { return iy * static_cast<int>(grid_x.size()) + ix; }
 };
 
 // Interior node positions of one region: the interior lattice clipped to the region.
 std::vector<cv::Point> InteriorNodePositions(const cv::Rect& region, int stride);
 
-// Builds both lattices over the image of `maps` and samples every node's features.
+// Builds both lattices over the image of `maps` and samples every node's features into `set`,
+// reusing its buffers (as ComputeFeatureMaps does).
+void BuildNodes(const FeatureMaps& maps, const std::vector<cv::Rect>& regions,
+                const Options& options, NodeSet& set);
+// The same into a new set.
 NodeSet BuildNodes(const FeatureMaps& maps, const std::vector<cv::Rect>& regions,
                    const Options& options);
 
