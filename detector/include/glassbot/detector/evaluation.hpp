@@ -60,7 +60,7 @@ struct ImageResult {
 
 struct EvalResult : GroupResult {
   std::vector<ImageResult> per_image;  // in data-set order
-  double mean_total_ms = 0.0;          // Detect time per image
+  double mean_total_ms = 0.0;  // Detect time per image
   double median_total_ms = 0.0;
   std::string group_key;                      // the meta.jsonl field of `groups`
   std::map<std::string, GroupResult> groups;  // by its value; empty without DIR/meta.jsonl
