@@ -33,7 +33,10 @@ void BM_BlindEpisode(benchmark::State& bench) {
 }
 BENCHMARK(BM_BlindEpisode)->Unit(benchmark::kMillisecond);
 
-// two_panes_gap with crba at 320x240, 10 Hz; arg = detector threads
+// two_panes_gap with crba at 320x240, 10 Hz; args: detector threads, warm. Cold (warm = 0) is a
+// fresh RunEpisode, whose real-time factor includes making the GL context, compiling the shaders
+// and generating the textures (the first renderer of a process also starts llvmpipe); warm
+// (1) is the second episode of one EpisodeRunner, as in a sweep or any long-running process.
 void BM_ClosedLoopEpisode(benchmark::State& bench) {
   const scenes::Scene scene = scenes::LoadScene(GLASSBOT_SOURCE_DIR "/scenes/two_panes_gap.yaml");
   EpisodeOptions options;
@@ -41,8 +44,14 @@ void BM_ClosedLoopEpisode(benchmark::State& bench) {
   options.height = 240;
   options.camera_rate_hz = 10.0;
   options.threads = static_cast<int>(bench.range(0));
+  const bool warm = bench.range(1) == 1;
+  EpisodeRunner runner;
+  if (warm) runner.Run(scene, controller::Kind::kCrba, 1, options);
   EpisodeSummary s;
-  for (auto _ : bench) s = RunEpisode(scene, controller::Kind::kCrba, 1, options).summary;
+  for (auto _ : bench) {
+    s = warm ? runner.Run(scene, controller::Kind::kCrba, 1, options).summary
+             : RunEpisode(scene, controller::Kind::kCrba, 1, options).summary;
+  }
   bench.counters["real_time_factor"] = s.real_time_factor;
   bench.counters["sim_s"] = s.time_s;
   bench.counters["physics_ms"] = s.timing_ms.physics;
@@ -50,7 +59,14 @@ void BM_ClosedLoopEpisode(benchmark::State& bench) {
   bench.counters["detect_ms"] = s.timing_ms.detect;
   bench.counters["control_ms"] = s.timing_ms.control;
 }
-BENCHMARK(BM_ClosedLoopEpisode)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_ClosedLoopEpisode)
+    ->ArgNames({"threads", "warm"})
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace glassbot::sim
