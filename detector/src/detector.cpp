@@ -103,6 +103,7 @@ Detection Detector::Detect(const cv::Mat& bgr, std::uint64_t seed) const {
   for (int t = 1; t < threads; ++t) workers.emplace_back(work, t);
   work(0);
   for (std::thread& worker : workers) worker.join();
+  workspace.maps.bgr.release();  // the workspace keeps its buffers, not the caller's image
 
   const auto now = std::chrono::steady_clock::now();
   detection.timing.features_ms = frame.features_ms;

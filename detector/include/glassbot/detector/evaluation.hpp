@@ -88,8 +88,8 @@ void Accumulate(const Detection& predicted, const Detection& truth, const cv::Ma
 
 // The region scores of a guess that looks at no image: highlight every region of grid row `row`
 // and no other (row < 0: every region), scored against the truth counted in `g.region_rows`.
-// Glass stands where it tends to stand (far panes fill the top row), so a detector must beat
-// these to show it sees glass rather than where glass usually is.
+// Glass has its favourite places (far panes stand at the top of the view), so a detector must
+// beat these to show that it sees glass rather than where glass usually is.
 Scores PositionGuess(const GroupResult& g, int row);
 
 // The image of the highlighted regions' rectangles (CV_8UC1, 255 inside), the detection's size.
