@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <thread>
 #include <tuple>
 
 #include "glassbot/error.hpp"
@@ -42,6 +43,19 @@ TEST(DetectorTest, SameImageAndSeedGiveTheSameResultForAnyThreadCount) {
   EXPECT_TRUE(SameResult(one, MakeDetector(Mode::kFast, 5).Detect(scene.bgr, 5)));
   const Detection native = MakeDetector(Mode::kNative, 1).Detect(scene.bgr, 5);
   EXPECT_TRUE(SameResult(native, MakeDetector(Mode::kNative, 2).Detect(scene.bgr, 99)));  // no draws
+}
+
+TEST(DetectorTest, AFrameAfterOthersOfOtherSizesGivesWhatAFreshThreadGives) {
+  // Detect reuses one analysis per thread; nothing of an earlier frame may leak into a later one
+  const cv::Rect glass(200, 150, 200, 180);
+  const auto scene = MakeScene(640, 480, Background::kBricks, 21, &glass, nullptr);
+  const Detector detector = MakeDetector();
+  Detection fresh;
+  std::thread([&] { fresh = detector.Detect(scene.bgr, 5); }).join();  // a new thread: a new analysis
+  const cv::Rect small_glass(60, 40, 80, 60);
+  detector.Detect(MakeScene(320, 240, Background::kBlobs, 3, &small_glass, nullptr).bgr, 9);
+  detector.Detect(MakeScene(333, 197, Background::kStripes, 4, nullptr, nullptr).bgr, 2);
+  EXPECT_TRUE(SameResult(fresh, detector.Detect(scene.bgr, 5)));
 }
 
 TEST(DetectorTest, ReportsTheGridNodesAndTiming) {
