@@ -5,6 +5,7 @@ glassbot_add_library(sim
     src/footprint.cpp
     src/world.cpp
     src/episode.cpp
+    src/frame_worker.cpp
     src/video.cpp
     src/datagen.cpp
     src/sweep.cpp

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "detector_flags.hpp"
 #include "glassbot/error.hpp"
+#include "glassbot/render/renderer.hpp"
 #include "glassbot/scenes/loader.hpp"
 #include "glassbot/sim/episode.hpp"
 #include "glassbot/sim/sweep.hpp"
@@ -91,6 +92,9 @@ void Run(const RunArgs& args) {
       if (args.frames) sim::WriteFrameImages((out / "frames").string(), view);
     };
   }
+  // overlapped, the detector works beside the renderer, whose rasteriser threads would only
+  // compete with it: llvmpipe rasterises in the rendering thread then (measured faster)
+  if (!on_frame && sim::OverlapsFrames(scene, options)) render::UseWorkerThreadRasterisation(2);
   const sim::EpisodeResult result = sim::RunEpisode(scene, kind, seed, options, on_frame);
   sim::WriteEpisode(out.string(), result);
   if (video) {
@@ -134,7 +138,9 @@ void AddRunCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--continue-after-collision", args->continue_after_collision,
                 "Keep driving after the first collision");
-  cmd->add_option("--latency", args->latency, "Capture-to-actuation delay of commands (s)")
+  cmd->add_option("--latency", args->latency,
+                  "Capture-to-actuation delay of commands (s); from one camera period on, each "
+                  "frame is detected while the next renders")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--model", args->model, "Reward model file for crba (default: the shipped one)");
   AddDetectorOptionFlag(*cmd, args->overrides);

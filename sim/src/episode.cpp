@@ -23,6 +23,7 @@
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
 #include "glassbot/render/camera.hpp"
+#include "frame_worker.hpp"
 #include "summary_json.hpp"
 
 namespace glassbot::sim {
@@ -53,7 +54,6 @@ void Require(bool ok, const char* field, const std::string& bound, double value)
 struct Shared {
   std::unique_ptr<render::Renderer> renderer;
   std::map<std::string, detector::RewardModel> models;  // loaded reward models by path
-  cv::Mat mask;  // oracle: the transparent pixels of the frame
 
   // The renderer switched to `scene` and this episode's render options (sensor model): SetScene
   // keeps the context and the cached programs and textures whatever the options.
@@ -75,11 +75,14 @@ struct Shared {
 // The camera and the perception that turns its frames into detections, per controller kind.
 // Renders only the buffers its kind needs: colour for crba, labels for oracle, nothing for
 // blind; colour and labels for everything when a frame callback wants to see the frames.
+// A frame is captured into one of two input slots and detected from there: with
+// `double_buffered`, a slot holds a copy of what the detector reads, so the next frame can be
+// rendered into the other while this one is detected.
 class Perception {
  public:
   Perception(const scenes::Scene& scene, controller::Kind kind, const EpisodeOptions& options,
-             bool render_always, Shared& shared)
-      : kind_(kind), shared_(shared) {
+             bool render_always, bool double_buffered, Shared& shared)
+      : kind_(kind), double_buffered_(double_buffered) {
     const scenes::CameraSpec& spec = scene.robot.camera;
     camera_ = render::CameraModel::FromFov(options.width > 0 ? options.width : spec.width,
                                            options.height > 0 ? options.height : spec.height,
@@ -98,29 +101,42 @@ class Perception {
     }
   }
 
-  // Renders the frame at X_WR (when this perception renders) and detects in it; null for blind.
-  const detector::Detection* See(const Eigen::Isometry3d& X_WR, const scenes::CameraSpec& spec,
-                                 const State& state, std::uint64_t frame_seed, FrameView& view,
-                                 double& render_ms, double& detect_ms) {
-    if (!renderer_) return nullptr;
-    auto start = Clock::now();
-    const Eigen::Isometry3d X_WC = X_WR * spec.X_RC();
+  bool renders() const { return renderer_ != nullptr; }
+
+  // Renders the frame at X_WR (when this perception renders) into input `slot`; `view` points
+  // at the renderer's buffers, valid until the next Capture.
+  void Capture(const Eigen::Isometry3d& X_WR, const scenes::CameraSpec& spec, const State& state,
+               std::uint64_t frame_seed, int slot, FrameView& view, double& render_ms) {
+    if (!renderer_) return;
+    const auto start = Clock::now();
     const render::Frame& frame =
-        renderer_->Render(camera_, X_WC, state.X_WO, Mix(frame_seed, 0), outputs_);
+        renderer_->Render(camera_, X_WR * spec.X_RC(), state.X_WO, Mix(frame_seed, 0), outputs_);
+    if (kind_ == controller::Kind::kCrba) {
+      if (double_buffered_)
+        frame.bgr.copyTo(input_[slot]);
+      else
+        input_[slot] = frame.bgr;  // read before the next frame is rendered over it
+    } else if (kind_ == controller::Kind::kOracle) {
+      cv::compare(frame.labels, render::kLabelTransparent, input_[slot], cv::CMP_EQ);
+    }
     render_ms += MsSince(start);
     if (outputs_.color) view.bgr = &frame.bgr;
     if (outputs_.labels) {
       view.labels = &frame.labels;
       view.instance = &frame.instance;
     }
-    start = Clock::now();
+  }
+
+  // Detects in the frame captured in `slot`; null for blind. The detection is valid until the
+  // next Detect.
+  const detector::Detection* Detect(int slot, std::uint64_t frame_seed, double& detect_ms) {
+    const auto start = Clock::now();
     const detector::Detection* result = nullptr;
     if (kind_ == controller::Kind::kCrba) {
-      detection_ = detector_->Detect(frame.bgr, Mix(frame_seed, 1));
+      detection_ = detector_->Detect(input_[slot], Mix(frame_seed, 1));
       result = &detection_;
     } else if (kind_ == controller::Kind::kOracle) {
-      cv::compare(frame.labels, render::kLabelTransparent, shared_.mask, cv::CMP_EQ);
-      detection_ = detector::DetectFromMask(shared_.mask, detector_options_);
+      detection_ = detector::DetectFromMask(input_[slot], detector_options_);
       result = &detection_;
     }
     detect_ms += MsSince(start);
@@ -129,14 +145,47 @@ class Perception {
 
  private:
   controller::Kind kind_;
-  Shared& shared_;
+  bool double_buffered_;
   render::CameraModel camera_;
   render::Outputs outputs_;
   detector::Options detector_options_;
   render::Renderer* renderer_ = nullptr;
   std::optional<detector::Detector> detector_;
+  cv::Mat input_[2];  // crba: the colour image; oracle: the transparent pixels
   detector::Detection detection_;
 };
+
+// What the controller reads of one camera frame besides the detection: the robot at the
+// shutter (for the trajectory), its odometry and the range sensor's scan taken with the frame.
+struct Shot {
+  long step = 0;  // physics steps before the shutter
+  double t = 0.0;
+  scenes::Pose2 pose;
+  controller::Pose odometry;
+  controller::RangeScan range;
+};
+
+// An episode's clock in physics steps.
+struct Steps {
+  long per_frame = 1;  // between camera frames
+  long latency = 0;    // from a frame's capture to its command taking effect
+  long max = 1;        // the time limit
+  double limit_s = 0;  // the time limit in seconds, as given
+};
+
+Steps StepsOf(const scenes::Scene& scene, const EpisodeOptions& options) {
+  const double rate =
+      options.camera_rate_hz > 0 ? options.camera_rate_hz : scene.robot.camera.rate_hz;
+  const double t_max = options.max_time_s > 0 ? options.max_time_s : scene.time_limit_s;
+  if (!(rate > 0) || !std::isfinite(rate))
+    throw Error(scene.source_path + ": robot.camera.rate_hz = " + std::to_string(rate) +
+                " must be > 0");
+  if (!(t_max > 0) || !std::isfinite(t_max))
+    throw Error(scene.source_path + ": time_limit_s = " + std::to_string(t_max) + " must be > 0");
+  const double dt = 1.0 / options.world.step_hz;
+  return {std::max(1L, std::lround(1.0 / (rate * dt))), std::lround(options.latency_s / dt),
+          std::max(1L, std::lround(t_max / dt)), t_max};
+}
 
 constexpr EnumNames<Outcome, 3> kOutcomes{{
     {Outcome::kGoal, "goal"},
@@ -180,6 +229,14 @@ EpisodeResult RunEpisode(const scenes::Scene& scene, controller::Kind kind, std:
   return EpisodeRunner().Run(scene, kind, seed, options, on_frame);
 }
 
+bool OverlapsFrames(const scenes::Scene& scene, const EpisodeOptions& options) {
+  // A command that takes effect no sooner than the next frame is not needed by the physics
+  // before it, so its frame's detection can run while the world moves on and the next frame
+  // renders.
+  const Steps steps = StepsOf(scene, options);
+  return options.overlap_frames && steps.latency >= steps.per_frame;
+}
+
 struct EpisodeRunner::Impl {
   Shared shared;
   double setup_ms = 0.0;
@@ -195,23 +252,18 @@ EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, controller::Kind ki
   options.Validate();
   const auto wall_start = Clock::now();
   const scenes::CameraSpec& camera = scene.robot.camera;
-  const double rate = options.camera_rate_hz > 0 ? options.camera_rate_hz : camera.rate_hz;
-  const double t_max = options.max_time_s > 0 ? options.max_time_s : scene.time_limit_s;
-  if (!(rate > 0) || !std::isfinite(rate))
-    throw Error(scene.source_path + ": robot.camera.rate_hz = " + std::to_string(rate) +
-                " must be > 0");
-  if (!(t_max > 0) || !std::isfinite(t_max))
-    throw Error(scene.source_path + ": time_limit_s = " + std::to_string(t_max) + " must be > 0");
+  const Steps steps = StepsOf(scene, options);
+  const long steps_per_frame = steps.per_frame, latency_steps = steps.latency,
+             max_steps = steps.max;
+  const double t_max = steps.limit_s;
 
   World world(scene, options.world, Mix(seed, 100));
   controller::Controller control(options.controller);
-  Perception perception(scene, kind, options, static_cast<bool>(on_frame), impl_->shared);
+  const bool overlap = !on_frame && OverlapsFrames(scene, options);
+  Perception perception(scene, kind, options, static_cast<bool>(on_frame), overlap, impl_->shared);
+  std::optional<internal::FrameWorker> worker;  // after perception: ends before it
+  if (overlap && perception.renders()) worker.emplace();
   impl_->setup_ms = MsSince(wall_start);
-
-  const double dt = world.dt();
-  const long steps_per_frame = std::max(1L, std::lround(1.0 / (rate * dt)));
-  const long latency_steps = std::lround(options.latency_s / dt);
-  const long max_steps = std::max(1L, std::lround(t_max / dt));
 
   EpisodeResult result;
   result.trajectory.reserve(static_cast<std::size_t>(max_steps / steps_per_frame + 2));
@@ -250,34 +302,49 @@ EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, controller::Kind ki
 
   // the range sensor reads with every camera frame (bearings fixed, ranges per frame)
   const scenes::RangeSensorSpec& sensor = scene.robot.range_sensor;
-  controller::RangeScan range;
-  for (int ray = 0; sensor.enabled && ray < sensor.rays; ++ray) range.bearing_rad.push_back(sensor.Bearing(ray));
+  Shot shots[2];
+  for (Shot& shot : shots)
+    for (int ray = 0; sensor.enabled && ray < sensor.rays; ++ray)
+      shot.range.bearing_rad.push_back(sensor.Bearing(ray));
 
-  for (int frame = 0; !done; ++frame) {
+  // frame n: captured (rendered, scanned) at t_n, detected, turned into a command; then the
+  // physics runs to t_(n+1). Overlapped, frame n is detected on the worker while the physics
+  // runs and frame n+1 is captured, and its command is issued after that (it takes effect at
+  // t_(n+1) or later either way).
+  const detector::Detection* detection = nullptr;
+  FrameView view;
+  auto capture = [&](int frame) {
+    Shot& shot = shots[frame % 2];
     const State& state = world.state();
-    FrameView view;
+    shot.step = step;
+    shot.t = state.t;
+    shot.pose = state.pose;
+    shot.odometry = {state.odometry.x, state.odometry.y, state.odometry.yaw};
+    view = FrameView{};
     view.index = frame;
     view.t = state.t;
     view.state = &state;
-    const detector::Detection* detection = perception.See(
-        state.X_WR, camera, state, Mix(seed, 1000 + frame), view, render_ms, detect_ms);
-
-    auto start = Clock::now();
-    if (sensor.enabled) range.range_m = world.RangeScan();  // Bullet ray casts: physics time
+    perception.Capture(state.X_WR, camera, state, Mix(seed, 1000 + frame), frame % 2, view,
+                       render_ms);
+    const auto start = Clock::now();
+    if (sensor.enabled) shot.range.range_m = world.RangeScan();  // Bullet ray casts: physics time
     physics_ms += MsSince(start);
-
-    start = Clock::now();
-    const controller::Pose odometry{state.odometry.x, state.odometry.y, state.odometry.yaw};
+  };
+  auto detect = [&](int frame) {
+    detection = perception.Detect(frame % 2, Mix(seed, 1000 + frame), detect_ms);
+  };
+  auto issue_command = [&](const Shot& shot) {
+    const auto start = Clock::now();
     const controller::Command command =
-        control.Step(detection, sensor.enabled ? &range : nullptr, odometry, goal);
+        control.Step(detection, sensor.enabled ? &shot.range : nullptr, shot.odometry, goal);
     control_ms += MsSince(start);
-    pending.emplace_back(step + latency_steps, command);
+    pending.emplace_back(shot.step + latency_steps, command);
 
     TrajectoryRow row;
-    row.t = state.t;
-    row.x = state.pose.x;
-    row.y = state.pose.y;
-    row.yaw = state.pose.yaw;
+    row.t = shot.t;
+    row.x = shot.pose.x;
+    row.y = shot.pose.y;
+    row.yaw = shot.pose.yaw;
     row.v = command.v;
     row.omega = command.omega;
     row.state = control.state();
@@ -287,13 +354,24 @@ EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, controller::Kind ki
     ++summary.frames;
     if (on_frame) {
       view.detection = detection;
-      view.range = sensor.enabled ? &range : nullptr;
+      view.range = sensor.enabled ? &shot.range : nullptr;
       view.controller_state = control.state();
       view.command = command;
       on_frame(view);
     }
+  };
 
-    start = Clock::now();
+  capture(0);
+  for (int frame = 0; !done; ++frame) {
+    const Shot& shot = shots[frame % 2];
+    if (worker) {
+      worker->Start([&detect, frame] { detect(frame); });
+    } else {
+      detect(frame);
+      issue_command(shot);
+    }
+
+    auto start = Clock::now();
     for (long i = 0; i < steps_per_frame && !done; ++i) {
       while (!pending.empty() && pending.front().first <= step) {
         world.SetCommand(pending.front().second.v, pending.front().second.omega);
@@ -326,6 +404,12 @@ EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, controller::Kind ki
       }
     }
     physics_ms += MsSince(start);
+
+    if (!done) capture(frame + 1);
+    if (worker) {
+      worker->Wait();
+      issue_command(shot);
+    }
   }
 
   const State& final_state = world.state();

@@ -33,10 +33,12 @@ void BM_BlindEpisode(benchmark::State& bench) {
 }
 BENCHMARK(BM_BlindEpisode)->Unit(benchmark::kMillisecond);
 
-// two_panes_gap with crba at 320x240, 10 Hz; args: detector threads, warm. Cold (warm = 0) is a
-// fresh RunEpisode, whose real-time factor includes making the GL context, compiling the shaders
-// and generating the textures (the first renderer of a process also starts llvmpipe); warm
-// (1) is the second episode of one EpisodeRunner, as in a sweep or any long-running process.
+// two_panes_gap with crba at 320x240, 10 Hz; args: detector threads, warm, latency. Cold
+// (warm = 0) is a fresh RunEpisode, whose real-time factor includes making the GL context,
+// compiling the shaders and generating the textures (the first renderer of a process also starts
+// llvmpipe); warm (1) is the second episode of one EpisodeRunner, as in a sweep or any
+// long-running process. latency_ms = 100 (one camera period) detects each frame while the next
+// renders (EpisodeOptions::overlap_frames); its episode is a different one (later commands).
 void BM_ClosedLoopEpisode(benchmark::State& bench) {
   const scenes::Scene scene = scenes::LoadScene(GLASSBOT_SOURCE_DIR "/scenes/two_panes_gap.yaml");
   EpisodeOptions options;
@@ -45,6 +47,7 @@ void BM_ClosedLoopEpisode(benchmark::State& bench) {
   options.camera_rate_hz = 10.0;
   options.threads = static_cast<int>(bench.range(0));
   const bool warm = bench.range(1) == 1;
+  options.latency_s = static_cast<double>(bench.range(2)) / 1000.0;
   EpisodeRunner runner;
   if (warm) runner.Run(scene, controller::Kind::kCrba, 1, options);
   EpisodeSummary s;
@@ -60,11 +63,13 @@ void BM_ClosedLoopEpisode(benchmark::State& bench) {
   bench.counters["control_ms"] = s.timing_ms.control;
 }
 BENCHMARK(BM_ClosedLoopEpisode)
-    ->ArgNames({"threads", "warm"})
-    ->Args({1, 0})
-    ->Args({2, 0})
-    ->Args({1, 1})
-    ->Args({2, 1})
+    ->ArgNames({"threads", "warm", "latency_ms"})
+    ->Args({1, 0, 0})
+    ->Args({2, 0, 0})
+    ->Args({1, 1, 0})
+    ->Args({2, 1, 0})
+    ->Args({1, 0, 100})
+    ->Args({1, 1, 100})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 

@@ -198,5 +198,32 @@ TEST(ClosedLoopTest, DISABLED_OpaqueControlCrbaHighlightsNoRegionOnTheOpaqueObje
   EXPECT_EQ(on_opaque, 0) << "highlighted regions on opaque objects; " << Describe(r.summary);
 }
 
+// With a latency of one camera period each frame is detected while the physics moves on and the
+// next frame renders; the episode is the same as with every frame in order, frame for frame.
+TEST(ClosedLoopTest, OverlappedFramesGiveWhatInOrderFramesGive) {
+  REQUIRE_SCENE("two_panes_gap");
+  REQUIRE_MODEL();
+  const scenes::Scene scene = Load("two_panes_gap");
+  EpisodeOptions overlapped = Small();
+  overlapped.latency_s = 1.0 / scene.robot.camera.rate_hz;
+  overlapped.max_time_s = 8.0;
+  EpisodeOptions in_order = overlapped;
+  in_order.overlap_frames = false;
+  ASSERT_TRUE(OverlapsFrames(scene, overlapped));
+  ASSERT_FALSE(OverlapsFrames(scene, in_order));
+  for (const Kind kind : {Kind::kCrba, Kind::kOracle}) {
+    const EpisodeResult a = RunEpisode(scene, kind, 3, overlapped);
+    const EpisodeResult b = RunEpisode(scene, kind, 3, in_order);
+    EXPECT_GT(a.summary.frames, 10);
+    EXPECT_EQ(TrajectoryToCsv(a.trajectory), TrajectoryToCsv(b.trajectory)) << ToString(kind);
+    EXPECT_EQ(ToString(a.summary.outcome), ToString(b.summary.outcome));
+    EXPECT_EQ(a.summary.path_length_m, b.summary.path_length_m);
+    EXPECT_EQ(a.summary.highlighted_frames, b.summary.highlighted_frames);
+  }
+  // a shorter latency needs each command before the next frame: frames run in order
+  overlapped.latency_s /= 2;
+  EXPECT_FALSE(OverlapsFrames(scene, overlapped));
+}
+
 }  // namespace
 }  // namespace glassbot::sim

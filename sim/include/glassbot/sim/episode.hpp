@@ -34,6 +34,10 @@ struct EpisodeOptions {
   bool continue_after_collision = false;  // keep going after the first collision (to the goal/limit)
   double camera_rate_hz = 0.0;    // Hz, >= 0: camera and control rate; 0 = the scene's camera rate
   double latency_s = 0.0;         // s, [0, 1]: capture-to-actuation delay of each command
+  // With a latency of at least one camera period, detect each frame on a thread of its own
+  // while the physics and the next frame's rendering go on (the results are the same either
+  // way; off, or with a frame callback, every frame runs in order on the calling thread).
+  bool overlap_frames = true;
   int width = 0, height = 0;      // px, >= 0: camera resolution; 0 = the scene's camera
   int threads = 1;                // [1, 64]: detector threads (results identical for any value)
   std::string model_path;         // reward model for crba; empty = detector::DefaultModelPath()
@@ -110,6 +114,11 @@ using FrameCallback = std::function<void(const FrameView&)>;
 // Makes a fresh EpisodeRunner: for many episodes in a row, keep one runner instead.
 EpisodeResult RunEpisode(const scenes::Scene& scene, controller::Kind kind, std::uint64_t seed,
                          const EpisodeOptions& options = {}, const FrameCallback& on_frame = {});
+
+// Whether an episode of `scene` with `options` detects each frame while the next one renders
+// (EpisodeOptions::overlap_frames) when no frame callback is given. Throws Error as Run does for
+// a camera rate or time limit that is not positive.
+bool OverlapsFrames(const scenes::Scene& scene, const EpisodeOptions& options);
 
 // Runs episodes one after another on what they can share: the renderer's GL context, shaders,
 // textures and framebuffers (switched to each episode's scene with Renderer::SetScene) and the
