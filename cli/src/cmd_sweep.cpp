@@ -49,7 +49,9 @@ void RunSweepCommand(const SweepArgs& args) {
   options.progress = !args.quiet;
   options.Validate();
   const sim::Sweep sweep = sim::LoadSweep(args.sweep);
-  render::UseWorkerThreadRasterisation(args.jobs);
+  // each job renders in a thread of its own, and so does one whose frames overlap detection
+  render::UseWorkerThreadRasterisation(
+      sim::OverlapsFrames(sweep.base, sweep.episode) ? 2 * args.jobs : args.jobs);
   const sim::SweepRunSummary s = sim::RunSweep(sweep, args.out, options);
   std::string outcomes;
   for (const auto& [name, count] : s.outcomes)
