@@ -8,6 +8,8 @@ namespace glassbot::detector::internal {
 std::vector<int> LatticePositions(int begin, int extent, int stride) {
   std::vector<int> positions;
   for (int p = stride / 2; p < extent; p += stride) positions.push_back(begin + p);
+  // a span shorter than half a stride (a thin image or region) still gets its middle node
+  if (positions.empty() && extent > 0) positions.push_back(begin + extent / 2);
   return positions;
 }
 

@@ -22,7 +22,8 @@ struct PointNode {
   bool patch_valid = false;         // the NCC patch has texture
 };
 
-// Lattice coordinates along one axis of length `extent`: offset stride/2, then every stride.
+// Lattice coordinates along one axis of length `extent`: offset stride/2, then every stride; a
+// span shorter than that offset gets one node in its middle.
 std::vector<int> LatticePositions(int begin, int extent, int stride);
 
 struct NodeSet {

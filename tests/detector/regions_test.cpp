@@ -37,6 +37,13 @@ TEST(NodesTest, InteriorLatticeHasTheReferenceStride) {
   EXPECT_EQ(nodes.back(), cv::Point(310, 150));
 }
 
+TEST(NodesTest, ASpanThinnerThanHalfAStrideGetsItsMiddleNode) {
+  EXPECT_EQ(LatticePositions(100, 3, 20), std::vector<int>{101});
+  EXPECT_EQ(LatticePositions(0, 10, 20), std::vector<int>{5});
+  EXPECT_EQ(LatticePositions(0, 11, 20), std::vector<int>{10});  // the offset fits: as usual
+  EXPECT_TRUE(LatticePositions(0, 0, 20).empty());
+}
+
 TEST(NodesTest, ExteriorLatticeIsDenserThanInteriorAndScalesWithWidth) {
   for (const int width : {320, 640}) {
     const int height = width * 3 / 4;
