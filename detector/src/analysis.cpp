@@ -1,7 +1,10 @@
 // Per-frame analysis (features, nodes, clusters) and per-region selection of connections.
 #include "analysis.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "fitness.hpp"
 #include "regions.hpp"
@@ -23,6 +26,29 @@ std::uint64_t SplitMix64(std::uint64_t x) {
 
 }  // namespace
 
+AnalysisGeometry AnalysisGeometry::Of(cv::Size image, const Options& options) {
+  AnalysisGeometry g;
+  g.image = g.analysed = image;
+  if (options.analysis_width_px > 0 && image.width > options.analysis_width_px) {
+    g.analysed.width = options.analysis_width_px;
+    g.analysed.height = std::max(
+        1, static_cast<int>(std::lround(static_cast<double>(image.height) * g.analysed.width /
+                                        image.width)));
+    g.scaled = true;
+  }
+  return g;
+}
+
+cv::Point AnalysisGeometry::ToImage(float x, float y) const {
+  if (!scaled) return {static_cast<int>(x), static_cast<int>(y)};
+  // pixel centre to pixel centre
+  const auto map = [](float v, int from, int to) {
+    const int p = static_cast<int>(std::floor((v + 0.5) * to / from));
+    return std::clamp(p, 0, to - 1);
+  };
+  return {map(x, analysed.width, image.width), map(y, analysed.height, image.height)};
+}
+
 FrameAnalysis AnalyseFrame(const cv::Mat& bgr, const Options& options, std::uint64_t seed) {
   FrameAnalysis frame;
   AnalyseFrame(bgr, options, seed, frame);
@@ -32,8 +58,16 @@ FrameAnalysis AnalyseFrame(const cv::Mat& bgr, const Options& options, std::uint
 void AnalyseFrame(const cv::Mat& bgr, const Options& options, std::uint64_t seed,
                   FrameAnalysis& frame) {
   const auto start = std::chrono::steady_clock::now();
-  ComputeFeatureMaps(bgr, options, frame.maps);
-  frame.regions = RegionGrid(bgr.cols, bgr.rows, options.rows, options.cols);
+  CheckImage(bgr);
+  frame.geometry = AnalysisGeometry::Of(bgr.size(), options);
+  if (frame.geometry.scaled) {
+    cv::resize(bgr, frame.resized, frame.geometry.analysed, 0, 0, cv::INTER_AREA);
+  } else {
+    frame.resized.release();
+  }
+  const cv::Mat& analysed = frame.geometry.scaled ? frame.resized : bgr;
+  ComputeFeatureMaps(analysed, options, frame.maps);
+  frame.regions = RegionGrid(analysed.cols, analysed.rows, options.rows, options.cols);
   BuildNodes(frame.maps, frame.regions, options, frame.nodes);
   frame.features_ms = MillisecondsSince(start);
 

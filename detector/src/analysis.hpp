@@ -15,7 +15,21 @@
 
 namespace glassbot::detector::internal {
 
+// Where a frame is analysed: at its own size, or downscaled to Options::analysis_width_px when
+// it is wider. Nodes and regions of the analysis are in analysed pixels; ToImage maps a node
+// back to the image pixel it stands for.
+struct AnalysisGeometry {
+  cv::Size image, analysed;
+  bool scaled = false;  // analysed != image
+
+  static AnalysisGeometry Of(cv::Size image, const Options& options);
+  // The image pixel under the analysed point (x, y): the point itself when not scaled.
+  cv::Point ToImage(float x, float y) const;
+};
+
 struct FrameAnalysis {
+  AnalysisGeometry geometry;
+  cv::Mat resized;  // the downscaled image when geometry.scaled
   FeatureMaps maps;
   std::vector<cv::Rect> regions;  // RegionGrid, row-major
   NodeSet nodes;

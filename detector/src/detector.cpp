@@ -51,14 +51,16 @@ void ScoreRegion(const internal::FrameAnalysis& frame, int region, const Options
   out.highlighted = out.ratio > options.detection_ratio_threshold;
 }
 
-// The grid and interior nodes of a frame, before any classification.
-Detection EmptyDetection(int width, int height, const std::vector<cv::Rect>& rects,
-                         const internal::NodeSet* nodes, const Options& options) {
+// The grid of an image of `width` x `height` and, with an analysis, its interior nodes in image
+// pixels, before any classification.
+Detection EmptyDetection(int width, int height, const Options& options,
+                         const internal::FrameAnalysis* frame) {
   Detection detection;
   detection.width = width;
   detection.height = height;
   detection.rows = options.rows;
   detection.cols = options.cols;
+  const std::vector<cv::Rect> rects = internal::RegionGrid(width, height, options.rows, options.cols);
   for (size_t r = 0; r < rects.size(); ++r) {
     Region region;
     region.row = static_cast<int>(r) / options.cols;
@@ -68,11 +70,13 @@ Detection EmptyDetection(int width, int height, const std::vector<cv::Rect>& rec
     region.w = rects[r].width;
     region.h = rects[r].height;
     detection.regions.push_back(region);
-    if (nodes == nullptr) continue;
-    for (int n = nodes->interior_begin[r]; n < nodes->interior_begin[r + 1]; ++n) {
+    if (frame == nullptr) continue;
+    const internal::NodeSet& nodes = frame->nodes;
+    for (int n = nodes.interior_begin[r]; n < nodes.interior_begin[r + 1]; ++n) {
+      const cv::Point p = frame->geometry.ToImage(nodes.nodes[n].x, nodes.nodes[n].y);
       Node node;
-      node.x = static_cast<int>(nodes->nodes[n].x);
-      node.y = static_cast<int>(nodes->nodes[n].y);
+      node.x = p.x;
+      node.y = p.y;
       node.region = static_cast<int>(r);
       detection.nodes.push_back(node);
     }
@@ -88,7 +92,7 @@ Detection Detector::Detect(const cv::Mat& bgr, std::uint64_t seed) const {
   thread_local internal::FrameAnalysis workspace;
   internal::AnalyseFrame(bgr, options_, seed, workspace);
   const internal::FrameAnalysis& frame = workspace;
-  Detection detection = EmptyDetection(bgr.cols, bgr.rows, frame.regions, &frame.nodes, options_);
+  Detection detection = EmptyDetection(bgr.cols, bgr.rows, options_, &frame);
 
   const auto rewards_start = std::chrono::steady_clock::now();
   const int region_count = static_cast<int>(frame.regions.size());
@@ -119,16 +123,19 @@ Detection DetectFromMask(const cv::Mat& mask, const Options& options) {
   if (mask.type() != CV_8UC1) {
     throw Error("mask: type " + std::to_string(mask.type()) + " is not 8-bit single-channel");
   }
-  const std::vector<cv::Rect> rects =
-      internal::RegionGrid(mask.cols, mask.rows, options.rows, options.cols);
-  Detection detection = EmptyDetection(mask.cols, mask.rows, rects, nullptr, options);
-  const double scale = mask.cols / options.reference_width_px;
+  Detection detection = EmptyDetection(mask.cols, mask.rows, options, nullptr);
+  // the nodes Detect has on an image of this size: laid out where it analyses the image
+  const auto geometry = internal::AnalysisGeometry::Of(mask.size(), options);
+  const std::vector<cv::Rect> rects = internal::RegionGrid(
+      geometry.analysed.width, geometry.analysed.height, options.rows, options.cols);
+  const double scale = geometry.analysed.width / options.reference_width_px;
   const int interior_stride =
       std::max(internal::ScaledLength(options.exterior_stride_px, scale),
                internal::ScaledLength(options.interior_stride_px, scale));
   for (size_t r = 0; r < rects.size(); ++r) {
     Region& region = detection.regions[r];
-    for (const cv::Point& p : internal::InteriorNodePositions(rects[r], interior_stride)) {
+    for (const cv::Point& analysed : internal::InteriorNodePositions(rects[r], interior_stride)) {
+      const cv::Point p = geometry.ToImage(static_cast<float>(analysed.x), static_cast<float>(analysed.y));
       Node node;
       node.x = p.x;
       node.y = p.y;

@@ -39,11 +39,15 @@ FeatureMaps ComputeFeatureMaps(const cv::Mat& bgr, const Options& options) {
   return maps;
 }
 
-void ComputeFeatureMaps(const cv::Mat& bgr, const Options& options, FeatureMaps& maps) {
+void CheckImage(const cv::Mat& bgr) {
   if (bgr.empty()) throw Error("image: empty (0 x 0 pixels)");
   if (bgr.type() != CV_8UC3) {
     throw Error("image: type " + std::to_string(bgr.type()) + " is not 8-bit 3-channel BGR");
   }
+}
+
+void ComputeFeatureMaps(const cv::Mat& bgr, const Options& options, FeatureMaps& maps) {
+  CheckImage(bgr);
   maps.bgr = bgr;
   maps.scale = bgr.cols / options.reference_width_px;
   maps.smooth_radius = ScaledLength(options.smoothing_px, maps.scale) / 2;

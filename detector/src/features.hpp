@@ -33,6 +33,9 @@ struct PointFeatures {
   float highlight_distance = 0;  // reference px
 };
 
+// Throws Error unless `bgr` is a non-empty CV_8UC3 image.
+void CheckImage(const cv::Mat& bgr);
+
 // A length given at the reference width, in pixels of this image; at least min_px.
 int ScaledLength(double reference_px, double scale, int min_px = 1);
 

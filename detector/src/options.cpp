@@ -29,7 +29,8 @@ void RequirePositive(double value, const char* field) {
 constexpr std::array kFields{
     GLASSBOT_FIELD(threads),           GLASSBOT_FIELD(rows),
     GLASSBOT_FIELD(cols),              GLASSBOT_FIELD(detection_ratio_threshold),
-    GLASSBOT_FIELD(reference_width_px), GLASSBOT_FIELD(interior_stride_px),
+    GLASSBOT_FIELD(reference_width_px), GLASSBOT_FIELD(analysis_width_px),
+    GLASSBOT_FIELD(interior_stride_px),
     GLASSBOT_FIELD(exterior_stride_px), GLASSBOT_FIELD(clusters),
     GLASSBOT_FIELD(kmeans_iterations), GLASSBOT_FIELD(kmeans_subsample),
     GLASSBOT_FIELD(k),
@@ -58,6 +59,8 @@ void Options::Validate() const {
   Require(detection_ratio_threshold >= 0.0 && detection_ratio_threshold < 1.0,
           "detection_ratio_threshold", detection_ratio_threshold, "[0, 1)");
   RequirePositive(reference_width_px, "reference_width_px");
+  Require(analysis_width_px == 0 || (analysis_width_px >= 16 && analysis_width_px <= 16384),
+          "analysis_width_px", analysis_width_px, "0 or [16, 16384]");
   RequirePositive(exterior_stride_px, "exterior_stride_px");
   Require(std::isfinite(interior_stride_px) && interior_stride_px >= exterior_stride_px,
           "interior_stride_px", interior_stride_px, ">= exterior_stride_px");

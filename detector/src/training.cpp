@@ -36,8 +36,10 @@ namespace {
 using internal::Distortion;
 using internal::RewardVector;
 
-bool MaskAt(const cv::Mat& mask, const internal::PointNode& node) {
-  return mask.at<std::uint8_t>(static_cast<int>(node.y), static_cast<int>(node.x)) != 0;
+// Whether the mask marks glass under a node of the analysis (in the image's pixels).
+bool MaskAt(const cv::Mat& mask, const internal::FrameAnalysis& frame, int node) {
+  const internal::PointNode& n = frame.nodes.nodes[node];
+  return mask.at<std::uint8_t>(frame.geometry.ToImage(n.x, n.y)) != 0;
 }
 
 // One validation interior node and its connections' distortions, kept for the search.
@@ -59,7 +61,7 @@ void ForEachConnection(const cv::Mat& bgr, const Options& options, std::uint64_t
       const int node = connections.begin + static_cast<int>(n);
       for (int j = 0; j < connections.counts[n]; ++j) {
         const auto& c = connections.connections[n * connections.k + j];
-        visit(frame.nodes, r, node, c);
+        visit(frame, r, node, c);
       }
     }
   }
@@ -161,10 +163,10 @@ RewardModel Train(const std::vector<std::string>& dataset_dirs, const TrainOptio
   for (size_t i = validation_count; i < items.size(); ++i) {
     cv::Mat bgr, mask;
     ReadItem(items[i], bgr, mask);
-    ForEachConnection(bgr, detector_options, seed + i, [&](const internal::NodeSet& nodes, int, int node, const internal::Connection& c) {
-      if (MaskAt(mask, nodes.nodes[c.exterior])) return;
-      const bool transparent = MaskAt(mask, nodes.nodes[node]);
-      const Distortion d = internal::ComputeDistortion(nodes, node, c.exterior);
+    ForEachConnection(bgr, detector_options, seed + i, [&](const internal::FrameAnalysis& frame, int, int node, const internal::Connection& c) {
+      if (MaskAt(mask, frame, c.exterior)) return;
+      const bool transparent = MaskAt(mask, frame, node);
+      const Distortion d = internal::ComputeDistortion(frame.nodes, node, c.exterior);
       cr.Add(d.cr, transparent, c.weight);
       cb.Add(d.cb, transparent, c.weight);
       saturation.Add(d.saturation, transparent, c.weight);
@@ -187,14 +189,14 @@ RewardModel Train(const std::vector<std::string>& dataset_dirs, const TrainOptio
     cv::Mat bgr, mask;
     ReadItem(items[i], bgr, mask);
     int current = -1;
-    ForEachConnection(bgr, detector_options, seed + i, [&](const internal::NodeSet& set, int region, int node, const internal::Connection& c) {
+    ForEachConnection(bgr, detector_options, seed + i, [&](const internal::FrameAnalysis& frame, int region, int node, const internal::Connection& c) {
       if (node != current) {
         current = node;
         nodes.emplace_back();
-        nodes.back().transparent = MaskAt(mask, set.nodes[node]);
+        nodes.back().transparent = MaskAt(mask, frame, node);
         nodes.back().group = static_cast<int>(i) * regions_per_image + region;
       }
-      nodes.back().connections.emplace_back(c.weight, internal::ComputeDistortion(set, node, c.exterior));
+      nodes.back().connections.emplace_back(c.weight, internal::ComputeDistortion(frame.nodes, node, c.exterior));
     });
   }
   std::vector<std::uint8_t> labels;

@@ -7,6 +7,8 @@
 #include <thread>
 #include <tuple>
 
+#include <opencv2/imgproc.hpp>
+
 #include "glassbot/error.hpp"
 #include "synthetic_images.hpp"
 
@@ -72,7 +74,8 @@ TEST(DetectorTest, ReportsTheGridNodesAndTiming) {
 }
 
 TEST(DetectorTest, WorksOnOddAndTinySizes) {
-  for (const cv::Size size : {cv::Size(333, 197), cv::Size(17, 9), cv::Size(3, 2), cv::Size(1, 1)}) {
+  for (const cv::Size size : {cv::Size(333, 197), cv::Size(17, 9), cv::Size(3, 2), cv::Size(1, 1),
+                              cv::Size(640, 3), cv::Size(3, 640), cv::Size(4001, 3)}) {
     const cv::Mat image(size, CV_8UC3, cv::Scalar(30, 120, 200));
     const Detection detection = MakeDetector().Detect(image, 1);
     EXPECT_EQ(detection.regions.size(), 12u) << size;
@@ -83,6 +86,47 @@ TEST(DetectorTest, RejectsEmptyOrNonBgrImages) {
   EXPECT_THROW(MakeDetector().Detect(cv::Mat(), 1), Error);
   EXPECT_THROW(MakeDetector().Detect(cv::Mat(20, 20, CV_8UC1, cv::Scalar(0)), 1), Error);
   EXPECT_THROW(MakeDetector().Detect(cv::Mat(20, 20, CV_32FC3, cv::Scalar(0)), 1), Error);
+  EXPECT_THROW(MakeDetector().Detect(cv::Mat(900, 1200, CV_8UC1, cv::Scalar(0)), 1), Error);  // wide
+}
+
+// A photograph far wider than the reference is analysed at the reference width: its regions
+// and nodes come back in its own pixels, the regions that light up are those of its 640 px
+// version, and DetectFromMask lays out the same nodes (eval and the oracle pair them by index).
+TEST(DetectorTest, ALargeImageIsAnalysedAtTheReferenceWidthAndReportedInItsOwnPixels) {
+  const cv::Rect glass(160, 160, 160, 160);  // region (1, 1)
+  const auto scene = MakeScene(640, 480, Background::kTiles, 7, &glass, nullptr);
+  cv::Mat large;
+  cv::resize(scene.bgr, large, cv::Size(2560, 1920), 0, 0, cv::INTER_CUBIC);
+  const Detection small = MakeDetector().Detect(scene.bgr, 7);
+  const Detection big = MakeDetector().Detect(large, 7);
+  EXPECT_EQ(big.width, 2560);
+  EXPECT_EQ(big.height, 1920);
+  for (const Region& r : big.regions) {
+    EXPECT_EQ(cv::Rect(r.x, r.y, r.w, r.h), cv::Rect(640 * r.col, 640 * r.row, 640, 640));
+  }
+  ASSERT_EQ(big.nodes.size(), small.nodes.size());
+  for (size_t n = 0; n < big.nodes.size(); ++n) {
+    const Node& node = big.nodes[n];
+    const Region& r = big.regions[node.region];
+    EXPECT_TRUE(cv::Rect(r.x, r.y, r.w, r.h).contains(cv::Point(node.x, node.y)));
+    EXPECT_NEAR(node.x, 4 * small.nodes[n].x + 1.5, 2.0);  // pixel centre to pixel centre
+    EXPECT_NEAR(node.y, 4 * small.nodes[n].y + 1.5, 2.0);
+  }
+  int agree = 0;
+  for (size_t r = 0; r < big.regions.size(); ++r) agree += big.regions[r].highlighted == small.regions[r].highlighted;
+  EXPECT_GE(agree, 11);
+  EXPECT_TRUE(big.At(1, 1).highlighted);
+
+  cv::Mat mask = cv::Mat::zeros(large.size(), CV_8U);
+  mask(cv::Rect(640, 640, 640, 640)).setTo(255);
+  const Detection truth = DetectFromMask(mask, Options{});
+  ASSERT_EQ(truth.nodes.size(), big.nodes.size());
+  for (size_t n = 0; n < truth.nodes.size(); ++n) {
+    EXPECT_EQ(truth.nodes[n].x, big.nodes[n].x);
+    EXPECT_EQ(truth.nodes[n].y, big.nodes[n].y);
+  }
+  EXPECT_TRUE(truth.At(1, 1).highlighted);
+  EXPECT_EQ(truth.HighlightedCount(), 1);
 }
 
 TEST(DetectorTest, InvalidOptionsAreRejectedNamingTheField) {
