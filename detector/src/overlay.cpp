@@ -26,16 +26,18 @@ cv::Mat DrawOverlay(const cv::Mat& bgr, const Detection& detection) {
   }
   cv::addWeighted(shade, 0.45, out, 0.55, 0.0, out);
   const double font = std::max(0.3, detection.width / 1600.0);
+  const int line = std::max(1, detection.width / 640);  // lines and node dots grow with a photo
   for (const Region& region : detection.regions) {
     const cv::Rect rect(region.x, region.y, region.w, region.h);
-    cv::rectangle(out, rect, region.highlighted ? cv::Scalar(255, 64, 0) : cv::Scalar(200, 200, 200), 1);
+    cv::rectangle(out, rect, region.highlighted ? cv::Scalar(255, 64, 0) : cv::Scalar(200, 200, 200),
+                  line);
     char label[32];
     std::snprintf(label, sizeof(label), "%.2f", region.ratio);
     cv::putText(out, label, cv::Point(region.x + 3, region.y + static_cast<int>(14 * font / 0.4)),
-                cv::FONT_HERSHEY_SIMPLEX, font, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+                cv::FONT_HERSHEY_SIMPLEX, font, cv::Scalar(255, 255, 255), line, cv::LINE_AA);
   }
   for (const Node& node : detection.nodes) {
-    if (node.transparent) cv::circle(out, cv::Point(node.x, node.y), 1, cv::Scalar(0, 255, 255), cv::FILLED);
+    if (node.transparent) cv::circle(out, cv::Point(node.x, node.y), line, cv::Scalar(0, 255, 255), cv::FILLED);
   }
   return out;
 }
