@@ -44,6 +44,7 @@ void BM_Detect(benchmark::State& state) {
 BENCHMARK(BM_Detect)
     ->ArgNames({"width", "native", "threads"})
     ->ArgsProduct({{320, 640}, {0, 1}, {1, 2}})
+    ->Args({4032, 0, 1})  // a 12-megapixel photo, analysed at Options::analysis_width_px
     ->Unit(benchmark::kMillisecond)
     ->MinTime(0.5);
 
