@@ -261,8 +261,6 @@ EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, controller::Kind ki
   controller::Controller control(options.controller);
   const bool overlap = !on_frame && OverlapsFrames(scene, options);
   Perception perception(scene, kind, options, static_cast<bool>(on_frame), overlap, impl_->shared);
-  std::optional<internal::FrameWorker> worker;  // after perception: ends before it
-  if (overlap && perception.renders()) worker.emplace();
   impl_->setup_ms = MsSince(wall_start);
 
   EpisodeResult result;
@@ -361,6 +359,10 @@ EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, controller::Kind ki
     }
   };
 
+  // declared last: whatever ends the episode (an error too), it first waits for the frame it
+  // may be detecting, while everything that detection reads still exists
+  std::optional<internal::FrameWorker> worker;
+  if (overlap && perception.renders()) worker.emplace();
   capture(0);
   for (int frame = 0; !done; ++frame) {
     const Shot& shot = shots[frame % 2];
