@@ -18,11 +18,12 @@ struct Options {
   double detection_ratio_threshold = 0.25;  // region highlighted when its detection ratio exceeds this, [0, 1)
 
   double reference_width_px = 640;  // width at which the pixel lengths below hold, > 0
-  // Images wider than this are analysed downscaled to this width (area averaging), the width
-  // the lengths below are tuned and the shipped model is trained at (its renders are 320 and
-  // 640 px wide): a 12-megapixel photograph shows its cues at the scale they were learnt at,
-  // and costs what a 640 px frame costs. Regions and nodes are reported in the image's own
-  // pixels. 0 = every image at full resolution; else [16, 16384].
+  // Images wider than this are analysed downscaled to this width (area averaging): the
+  // paper's resolution, at which the lengths below are set (the shipped model's training
+  // images are 320 px wide). A 12-megapixel photograph then shows its cues at about the scale
+  // they were learnt at, without its sensor noise and JPEG blocks at full size, and costs what
+  // a 640 px frame costs. Regions and nodes are reported in the image's own pixels.
+  // 0 = every image at full resolution; else [16, 16384].
   int analysis_width_px = 640;
   double interior_stride_px = 20;   // node spacing inside R (paper: 1 node to 20 px), >= exterior stride
   double exterior_stride_px = 10;   // node spacing outside R (paper: 1 to 10 px), > 0; denser = slower
