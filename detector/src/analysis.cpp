@@ -61,7 +61,17 @@ void AnalyseFrame(const cv::Mat& bgr, const Options& options, std::uint64_t seed
   CheckImage(bgr);
   frame.geometry = AnalysisGeometry::Of(bgr.size(), options);
   if (frame.geometry.scaled) {
-    cv::resize(bgr, frame.resized, frame.geometry.analysed, 0, 0, cv::INTER_AREA);
+    // halve with the Gaussian pyramid while that stays above the analysed size (several times
+    // cheaper than one area resize of a large photo), then average the rest down
+    const cv::Mat* source = &bgr;
+    while (source->cols >= 2 * frame.geometry.analysed.width &&
+           source->rows >= 2 * frame.geometry.analysed.height) {
+      cv::pyrDown(*source, frame.halved);
+      std::swap(frame.halved, frame.resized);
+      source = &frame.resized;
+    }
+    cv::resize(*source, frame.halved, frame.geometry.analysed, 0, 0, cv::INTER_AREA);
+    std::swap(frame.halved, frame.resized);
   } else {
     frame.resized.release();
   }

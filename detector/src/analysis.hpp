@@ -30,6 +30,7 @@ struct AnalysisGeometry {
 struct FrameAnalysis {
   AnalysisGeometry geometry;
   cv::Mat resized;  // the downscaled image when geometry.scaled
+  cv::Mat halved;   // scratch of the downscaling
   FeatureMaps maps;
   std::vector<cv::Rect> regions;  // RegionGrid, row-major
   NodeSet nodes;
