@@ -24,6 +24,9 @@ struct TrainArgs {
   double validation_fraction = detector::TrainOptions{}.validation_fraction;
   double threshold_beta = detector::TrainOptions{}.threshold_beta;
   bool signed_weights = false;  // !TrainOptions::nonnegative_weights
+  std::string ensemble = "logistic";
+  int boosting_rounds = detector::TrainOptions{}.boosting_rounds;
+  int max_validation_images = detector::TrainOptions{}.max_validation_images;
   std::vector<std::string> overrides;  // --option NAME=VALUE
 };
 
@@ -46,6 +49,9 @@ void RunTrain(const TrainArgs& args, const std::string& command_line) {
   options.validation_fraction = args.validation_fraction;
   options.threshold_beta = args.threshold_beta;
   options.nonnegative_weights = !args.signed_weights;
+  options.ensemble = detector::EnsembleKindFromString(args.ensemble);
+  options.boosting_rounds = args.boosting_rounds;
+  options.max_validation_images = args.max_validation_images;
   ApplyDetectorOptions(args.overrides, options.detector);
   for (const std::string& cue : args.without) options.use_cue[static_cast<int>(detector::FeatureFromString(cue))] = false;
   detector::TrainReport report;
@@ -94,6 +100,18 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_flag("--signed-weights", args->signed_weights,
                 "Let ensemble weights go negative (a cue that anti-correlates with glass on the "
                 "validation part is flipped); by default such a cue is left out (weight 0)");
+  cmd->add_option("--ensemble", args->ensemble,
+                  "Strong classifier: logistic (weights and bias) or boosted (Real AdaBoost over "
+                  "one-cue decision stumps)")
+      ->check(CLI::IsMember({"logistic", "boosted"}))
+      ->capture_default_str();
+  cmd->add_option("--boosting-rounds", args->boosting_rounds, "Stumps of a boosted ensemble")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  cmd->add_option("--max-validation-images", args->max_validation_images,
+                  "Validation images the ensemble and the hand-set parameters are fitted on, at most")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   AddDetectorOptionFlag(*cmd, args->overrides);
   cmd->callback([args, cmd] {
     std::string command = "glassbot train";
@@ -102,6 +120,10 @@ void AddTrainCommand(CLI::App& app) {
     for (const std::string& cue : args->without) command += " --without " + cue;
     if (cmd->count("--threshold-beta")) command += " --threshold-beta " + std::to_string(args->threshold_beta);
     if (args->signed_weights) command += " --signed-weights";
+    if (cmd->count("--ensemble")) command += " --ensemble " + args->ensemble;
+    if (cmd->count("--boosting-rounds")) command += " --boosting-rounds " + std::to_string(args->boosting_rounds);
+    if (cmd->count("--max-validation-images"))
+      command += " --max-validation-images " + std::to_string(args->max_validation_images);
     if (cmd->count("--validation-fraction")) command += " --validation-fraction " + std::to_string(args->validation_fraction);
     for (const std::string& text : args->overrides) command += " --option " + text;
     RunTrain(*args, command);

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <numeric>
 
 #include <Eigen/Dense>
 
@@ -12,8 +14,15 @@
 namespace glassbot::detector {
 
 double Ensemble::Score(const std::array<double, kFeatureCount>& rewards) const {
-  double z = bias;
-  for (int f = 0; f < kFeatureCount; ++f) z += weights[f] * rewards[f];
+  double z = 0.0;
+  if (kind == Kind::kBoosted) {
+    for (const Stump& stump : stumps)
+      z += rewards[static_cast<int>(stump.cue)] <= stump.threshold ? stump.below : stump.above;
+    z *= 2.0;
+  } else {
+    z = bias;
+    for (int f = 0; f < kFeatureCount; ++f) z += weights[f] * rewards[f];
+  }
   return 1.0 / (1.0 + std::exp(-z));
 }
 
@@ -78,6 +87,71 @@ Ensemble FitEnsemble(const std::vector<RewardVector>& samples, const std::vector
     if (worst < 0) return ensemble;
     active[worst] = false;
   }
+}
+
+Ensemble FitBoosted(const std::vector<RewardVector>& samples, const std::vector<std::uint8_t>& labels,
+                    const std::array<bool, kFeatureCount>& use_cue, int rounds) {
+  GLASSBOT_CHECK(samples.size() == labels.size() && rounds >= 1);
+  const size_t n = samples.size();
+  const double positives = std::count(labels.begin(), labels.end(), 1);
+  if (positives == 0 || positives == static_cast<double>(n)) {
+    throw Error("training data: needs both transparent and background nodes (has " +
+                std::to_string(static_cast<long>(positives)) + " transparent, " +
+                std::to_string(static_cast<long>(n - positives)) + " background)");
+  }
+  // each cue's samples in increasing order (ties by index, so the fit is fully determined)
+  std::array<std::vector<std::uint32_t>, kFeatureCount> order;
+  for (int f = 0; f < kFeatureCount; ++f) {
+    if (!use_cue[f]) continue;
+    order[f].resize(n);
+    std::iota(order[f].begin(), order[f].end(), 0u);
+    std::stable_sort(order[f].begin(), order[f].end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return samples[a][f] < samples[b][f]; });
+  }
+  std::vector<double> weight(n, 1.0 / static_cast<double>(n));
+  const double epsilon = 1.0 / static_cast<double>(n);  // keeps a pure side's vote finite
+  Ensemble ensemble;
+  ensemble.kind = Ensemble::Kind::kBoosted;
+  for (int round = 0; round < rounds; ++round) {
+    double total_pos = 0.0, total_neg = 0.0;
+    for (size_t i = 0; i < n; ++i) (labels[i] ? total_pos : total_neg) += weight[i];
+    // the split that minimises Z = 2 sum over sides sqrt(W+ W-) (Schapire and Singer)
+    double best_z = std::numeric_limits<double>::infinity();
+    Stump best;
+    double best_pos = 0.0, best_neg = 0.0;
+    for (int f = 0; f < kFeatureCount; ++f) {
+      if (!use_cue[f]) continue;
+      double pos = 0.0, neg = 0.0;  // weight at or below the candidate threshold
+      for (size_t k = 0; k + 1 < n; ++k) {
+        const std::uint32_t i = order[f][k];
+        (labels[i] ? pos : neg) += weight[i];
+        const double here = samples[i][f], next = samples[order[f][k + 1]][f];
+        if (next <= here) continue;  // only between distinct values
+        const double z = std::sqrt(pos * neg) + std::sqrt((total_pos - pos) * (total_neg - neg));
+        if (z < best_z) {
+          best_z = z;
+          best.cue = static_cast<Feature>(f);
+          best.threshold = 0.5 * (here + next);
+          best_pos = pos;
+          best_neg = neg;
+        }
+      }
+    }
+    if (!std::isfinite(best_z)) break;  // every cue constant: nothing to split on
+    best.below = 0.5 * std::log((best_pos + epsilon) / (best_neg + epsilon));
+    best.above = 0.5 * std::log((total_pos - best_pos + epsilon) / (total_neg - best_neg + epsilon));
+    ensemble.stumps.push_back(best);
+    // reweight: the nodes this stump gets wrong count more in the next round
+    double sum = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+      const double vote = samples[i][static_cast<int>(best.cue)] <= best.threshold ? best.below : best.above;
+      weight[i] *= std::exp(labels[i] ? -vote : vote);
+      sum += weight[i];
+    }
+    for (double& w : weight) w /= sum;
+  }
+  if (ensemble.stumps.empty()) throw Error("training data: every cue in use is constant; nothing to boost");
+  return ensemble;
 }
 
 double BestRegionThreshold(const std::vector<double>& scores, const std::vector<std::uint8_t>& labels,

@@ -1,5 +1,6 @@
 // The strong classifier built from the six weak ones (paper III-C): a class-balanced logistic
-// combination of the collective rewards, fitted by Newton's method, and its region-F1-best threshold.
+// combination of the collective rewards fitted by Newton's method, or boosted decision stumps;
+// and its region-F1-best threshold.
 #pragma once
 
 #include <array>
@@ -20,6 +21,13 @@ using RewardVector = std::array<double, kFeatureCount>;
 Ensemble FitEnsemble(const std::vector<RewardVector>& samples, const std::vector<std::uint8_t>& labels,
                      const std::array<bool, kFeatureCount>& use_cue = {true, true, true, true, true, true},
                      bool nonnegative = false, double l2 = 1e-3);
+
+// Real AdaBoost (Schapire and Singer) over one-cue decision stumps on the collective rewards:
+// `rounds` stumps, each the split of one cue in use that minimises the normaliser Z, voting half
+// the weighted log-odds of glass on each side; the samples start with equal weight. The
+// threshold is left at 0.5.
+Ensemble FitBoosted(const std::vector<RewardVector>& samples, const std::vector<std::uint8_t>& labels,
+                    const std::array<bool, kFeatureCount>& use_cue, int rounds);
 
 // The score threshold that maximises region-level F_beta: node n votes in region groups[n]; a
 // region is predicted when more than ratio_threshold of its nodes score above the threshold, and

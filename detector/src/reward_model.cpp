@@ -67,6 +67,22 @@ class Reader {
     return numbers;
   }
 
+  bool Has(const std::string& key) const { return json_.contains(key); }
+
+  // The objects of the array at `key`, each a Reader named key[i].
+  std::vector<Reader> Objects(const std::string& key, size_t min_size, size_t max_size) const {
+    const Json& value = At(key);
+    if (!value.is_array()) Fail(Key(key), "is not an array");
+    if (value.size() < min_size || value.size() > max_size) {
+      Fail(Key(key), "has " + std::to_string(value.size()) + " entries, expected " +
+                         std::to_string(min_size) + " to " + std::to_string(max_size));
+    }
+    std::vector<Reader> readers;
+    for (size_t i = 0; i < value.size(); ++i)
+      readers.emplace_back(value[i], source_, Key(key) + "[" + std::to_string(i) + "]");
+    return readers;
+  }
+
   [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
     throw Error(source_ + ": key '" + key + "' " + what);
   }
@@ -106,6 +122,13 @@ constexpr EnumNames<Feature, 6> kFeatureNames{{
     {Feature::kCrossCorrelation, "ncc"},
 }};
 
+constexpr EnumNames<Ensemble::Kind, 2> kEnsembleKinds{{
+    {Ensemble::Kind::kLogistic, "logistic"},
+    {Ensemble::Kind::kBoosted, "boosted"},
+}};
+
+constexpr std::size_t kMaxStumps = 1000;
+
 Json WriteTable(const RewardTable& table) {
   return Json{{"lo", table.lo}, {"hi", table.hi}, {"values", table.values}};
 }
@@ -113,6 +136,10 @@ Json WriteTable(const RewardTable& table) {
 }  // namespace
 
 std::string ToString(Feature feature) { return EnumName(kFeatureNames, feature); }
+std::string ToString(Ensemble::Kind kind) { return EnumName(kEnsembleKinds, kind); }
+Ensemble::Kind EnsembleKindFromString(const std::string& text) {
+  return EnumFromName(kEnsembleKinds, text, "ensemble");
+}
 Feature FeatureFromString(const std::string& text) { return EnumFromName(kFeatureNames, text, "cue"); }
 
 double RewardTable::operator()(double d) const {
@@ -163,11 +190,36 @@ RewardModel RewardModel::Parse(const std::string& json_text, const std::string& 
   }
 
   const Reader ensemble = root.Child("ensemble");
-  const Reader weights = ensemble.Child("weights");
-  for (int f = 0; f < kFeatureCount; ++f) {
-    model.ensemble.weights[f] = weights.Number(ToString(static_cast<Feature>(f)), -1e4, 1e4);
+  // a model without "kind" is logistic (the files written before boosting existed)
+  if (ensemble.Has("kind")) {
+    const std::string kind = ensemble.String("kind");
+    try {
+      model.ensemble.kind = EnsembleKindFromString(kind);
+    } catch (const Error&) {
+      ensemble.Fail(ensemble.Key("kind"), "value '" + kind + "' is not 'logistic' or 'boosted'");
+    }
   }
-  model.ensemble.bias = ensemble.Number("bias", -1e4, 1e4);
+  if (model.ensemble.kind == Ensemble::Kind::kBoosted) {
+    for (const Reader& stump : ensemble.Objects("stumps", 1, kMaxStumps)) {
+      Stump s;
+      const std::string cue = stump.String("cue");
+      try {
+        s.cue = FeatureFromString(cue);
+      } catch (const Error&) {
+        stump.Fail(stump.Key("cue"), "value '" + cue + "' is not a cue");
+      }
+      s.threshold = stump.Number("threshold", -1e4, 1e4);
+      s.below = stump.Number("below", -1e3, 1e3);
+      s.above = stump.Number("above", -1e3, 1e3);
+      model.ensemble.stumps.push_back(s);
+    }
+  } else {
+    const Reader weights = ensemble.Child("weights");
+    for (int f = 0; f < kFeatureCount; ++f) {
+      model.ensemble.weights[f] = weights.Number(ToString(static_cast<Feature>(f)), -1e4, 1e4);
+    }
+    model.ensemble.bias = ensemble.Number("bias", -1e4, 1e4);
+  }
   model.ensemble.threshold = ensemble.Number("threshold", 0.0, 1.0);
 
   const Reader provenance = root.Child("provenance");
@@ -178,8 +230,18 @@ RewardModel RewardModel::Parse(const std::string& json_text, const std::string& 
 }
 
 std::string RewardModel::ToJson() const {
-  Json weights = Json::object();
-  for (int f = 0; f < kFeatureCount; ++f) weights[ToString(static_cast<Feature>(f))] = ensemble.weights[f];
+  Json ensemble_json = {{"kind", ToString(ensemble.kind)}, {"threshold", ensemble.threshold}};
+  if (ensemble.kind == Ensemble::Kind::kBoosted) {
+    Json stumps = Json::array();
+    for (const Stump& s : ensemble.stumps)
+      stumps.push_back({{"cue", ToString(s.cue)}, {"threshold", s.threshold}, {"below", s.below}, {"above", s.above}});
+    ensemble_json["stumps"] = stumps;
+  } else {
+    Json weights = Json::object();
+    for (int f = 0; f < kFeatureCount; ++f) weights[ToString(static_cast<Feature>(f))] = ensemble.weights[f];
+    ensemble_json["weights"] = weights;
+    ensemble_json["bias"] = ensemble.bias;
+  }
   const Json json = {
       {"format", kFormat},
       {"version", kVersion},
@@ -192,7 +254,7 @@ std::string RewardModel::ToJson() const {
         {"michelson_min_exterior", hand_set.michelson_min_exterior},
         {"ncc_low", hand_set.ncc_low},
         {"ncc_high", hand_set.ncc_high}}},
-      {"ensemble", {{"weights", weights}, {"bias", ensemble.bias}, {"threshold", ensemble.threshold}}},
+      {"ensemble", ensemble_json},
   };
   return json.dump(2) + "\n";
 }

@@ -29,6 +29,7 @@ void TrainOptions::Validate() const {
   if (!(table_smoothing_bins >= 0.0)) fail("table_smoothing_bins", table_smoothing_bins, ">= 0");
   if (max_validation_images < 1) fail("max_validation_images", max_validation_images, ">= 1");
   if (!(threshold_beta > 0.0 && threshold_beta <= 10.0)) fail("threshold_beta", threshold_beta, "(0, 10]");
+  if (boosting_rounds < 1 || boosting_rounds > 1000) fail("boosting_rounds", boosting_rounds, "[1, 1000]");
 }
 
 namespace {
@@ -230,7 +231,9 @@ RewardModel Train(const std::vector<std::string>& dataset_dirs, const TrainOptio
 
   // the strong classifier over the six weak ones, and its F1-best threshold
   const std::vector<RewardVector> rewards = CollectiveRewards(nodes, model);
-  model.ensemble = internal::FitEnsemble(rewards, labels, options.use_cue, options.nonnegative_weights);
+  model.ensemble = options.ensemble == Ensemble::Kind::kBoosted
+                       ? internal::FitBoosted(rewards, labels, options.use_cue, options.boosting_rounds)
+                       : internal::FitEnsemble(rewards, labels, options.use_cue, options.nonnegative_weights);
   std::vector<double> scores;
   for (const RewardVector& r : rewards) scores.push_back(model.ensemble.Score(r));
   // the threshold that serves what the robot acts on: region-level F1 on validation data

@@ -2,6 +2,7 @@ glassbot_add_test(detector_test
   SOURCES
     detection_test.cpp
     detector_test.cpp
+    ensemble_test.cpp
     features_test.cpp
     fitness_test.cpp
     regions_test.cpp

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -34,6 +35,35 @@ TEST(RewardModelTest, SavesAndLoadsEveryField) {
   const RewardModel loaded = RewardModel::Load(path);
   EXPECT_EQ(loaded.ToJson(), model.ToJson());
   std::filesystem::remove(path);
+}
+
+TEST(RewardModelTest, SavesAndLoadsABoostedEnsemble) {
+  RewardModel model;
+  model.ensemble.kind = Ensemble::Kind::kBoosted;
+  model.ensemble.stumps = {{Feature::kSaturation, 0.42, -0.3, 0.8}, {Feature::kCrossCorrelation, 0.1, 0.2, -0.1}};
+  model.ensemble.threshold = 0.3;
+  const RewardModel loaded = RewardModel::Parse(model.ToJson(), "boosted.json");
+  EXPECT_EQ(loaded.ToJson(), model.ToJson());
+  std::array<double, kFeatureCount> rewards{};
+  rewards[static_cast<int>(Feature::kSaturation)] = 0.5;  // above 0.42: +0.8
+  rewards[static_cast<int>(Feature::kCrossCorrelation)] = 0.0;  // at most 0.1: +0.2
+  EXPECT_NEAR(loaded.ensemble.Score(rewards), 1.0 / (1.0 + std::exp(-2.0 * (0.8 + 0.2))), 1e-12);
+
+  nlohmann::json json = nlohmann::json::parse(model.ToJson());
+  json["ensemble"]["stumps"][1]["cue"] = "colour";
+  EXPECT_NE(ErrorOf(json.dump()).find("'ensemble.stumps[1].cue' value 'colour' is not a cue"), std::string::npos)
+      << ErrorOf(json.dump());
+  json = nlohmann::json::parse(model.ToJson());
+  json["ensemble"]["stumps"] = nlohmann::json::array();
+  EXPECT_NE(ErrorOf(json.dump()).find("'ensemble.stumps' has 0 entries"), std::string::npos);
+  json = nlohmann::json::parse(model.ToJson());
+  json["ensemble"]["kind"] = "forest";
+  EXPECT_NE(ErrorOf(json.dump()).find("'ensemble.kind' value 'forest' is not 'logistic' or 'boosted'"),
+            std::string::npos);
+  // a model written before boosting existed has no kind: logistic
+  json = ValidJson();
+  json["ensemble"].erase("kind");
+  EXPECT_EQ(RewardModel::Parse(json.dump(), "old.json").ensemble.kind, Ensemble::Kind::kLogistic);
 }
 
 TEST(RewardModelTest, ShippedDefaultModelLoads) { EXPECT_NO_THROW(RewardModel::Load(DefaultModelPath())); }

@@ -66,6 +66,14 @@ TEST(TrainingTest, LearnsTablesAndAnEnsembleThatFindsGlass) {
                 result.regions.true_negatives,
             48);
   EXPECT_GT(result.regions.Recall(), 0.5);
+
+  // the boosted strong classifier from the same data: stumps, a threshold, and it finds glass
+  options.ensemble = Ensemble::Kind::kBoosted;
+  options.boosting_rounds = 20;
+  const RewardModel boosted = Train({train.string()}, options, 7);
+  EXPECT_EQ(boosted.ensemble.kind, Ensemble::Kind::kBoosted);
+  EXPECT_FALSE(boosted.ensemble.stumps.empty());
+  EXPECT_GT(Evaluate(test.string(), boosted, Options{}, 1).regions.Recall(), 0.5);
   fs::remove_all(train);
   fs::remove_all(test);
 }

@@ -31,14 +31,28 @@ struct HandSetParameters {
   double ncc_high = 0.9;
 };
 
-// Strong classifier over the six collective rewards: score = sigmoid(bias + w . I), node is
-// semi-transparent when score > threshold.
+// One weak classifier of a boosted ensemble: a threshold on one cue's collective reward and
+// the real-valued vote of each side (Real AdaBoost: half the weighted log-odds of glass there).
+struct Stump {
+  Feature cue = Feature::kSaturation;
+  double threshold = 0.0;
+  double below = 0.0, above = 0.0;  // vote when the reward is <= threshold, and when above
+};
+
+// Strong classifier over the six collective rewards; a node is semi-transparent when
+// Score > threshold. kLogistic: score = sigmoid(bias + w . I). kBoosted: score =
+// sigmoid(2 * sum of the stumps' votes), the probability estimate of Real AdaBoost.
 struct Ensemble {
-  std::array<double, kFeatureCount> weights{};
-  double bias = 0.0;
+  enum class Kind { kLogistic, kBoosted };
+  Kind kind = Kind::kLogistic;
+  std::array<double, kFeatureCount> weights{};  // kLogistic
+  double bias = 0.0;                            // kLogistic
+  std::vector<Stump> stumps;                    // kBoosted
   double threshold = 0.5;
   double Score(const std::array<double, kFeatureCount>& rewards) const;
 };
+std::string ToString(Ensemble::Kind kind);  // "logistic", "boosted"
+Ensemble::Kind EnsembleKindFromString(const std::string& text);  // throws Error naming the text
 
 struct Provenance {
   std::string dataset;  // what the model was trained on (directory, and how it was made)

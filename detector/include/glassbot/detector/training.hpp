@@ -34,6 +34,10 @@ struct TrainOptions {
   // evidence points the other way is left out (weight 0), not flipped, so an anti-correlation
   // that holds on the training images is not carried to images from elsewhere.
   bool nonnegative_weights = true;
+  // The strong classifier: kLogistic (weights and bias, the shipped model's) or kBoosted (Real
+  // AdaBoost over one-cue stumps; nonnegative_weights does not apply to it).
+  Ensemble::Kind ensemble = Ensemble::Kind::kLogistic;
+  int boosting_rounds = 50;          // stumps of a boosted ensemble, [1, 1000]
   std::array<bool, kFeatureCount> use_cue{true, true, true, true, true, true};  // a cue left out
                                      // gets ensemble weight 0 (the leave-one-cue-out study)
   void Validate() const;             // throws Error naming the field
