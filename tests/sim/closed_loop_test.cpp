@@ -119,7 +119,7 @@ TEST(ClosedLoopTest, CorridorPaneOracleReachesTheGoal) {
   ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Kind::kOracle, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-14): crba hits the pane after 14.8 s. Bottom-row false
+// DISABLED (not yet managed, 2026-12-15): crba hits the pane after 15.2 s. Bottom-row false
 // positives on the tiled floor turn it at random on the way, and near the pane the bottom row
 // stays clear: once the pane's foot enters the bottom row (< 0.9 m) the pane fills the view and
 // the collective reward has no exterior reference (paper Fig. 4c; frames in results/sweeps.md).
@@ -130,10 +130,10 @@ TEST(ClosedLoopTest, DISABLED_CorridorPaneCrbaReachesTheGoal) {
   ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Kind::kCrba, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-14): crba hits obstacle_right after 13.4 s (seeds 1-5).
-// The same model fitted with signed ensemble weights (train --signed-weights) passes this one
-// layout, yet neither reaches the goal in any of the 150 crba episodes of
-// scenes/sweeps/two_panes_gap.yaml (results/sweeps.md): on renders the detector's bottom-row
+// DISABLED (not yet managed, 2026-12-15): crba hits obstacle_right after 12.3 s. A logistic
+// model fitted with signed ensemble weights (train --ensemble logistic --signed-weights) passed
+// this one layout on 2026-12-14, yet no model reaches the goal in any of the 150 crba episodes
+// of scenes/sweeps/two_panes_gap.yaml (results/sweeps.md): on renders the detector's bottom-row
 // regions follow floor texture about as often as the panes.
 TEST(ClosedLoopTest, DISABLED_TwoPanesGapCrbaPassesBetweenThePanes) {
   REQUIRE_SCENE("two_panes_gap");
@@ -147,7 +147,7 @@ TEST(ClosedLoopTest, TwoPanesGapOraclePassesBetweenThePanes) {
   ExpectThroughTheGap(Kind::kOracle);
 }
 
-// DISABLED (not yet managed, 2026-12-14): crba hits door_frame_right after 15 s, turning at random
+// DISABLED (not yet managed, 2026-12-15): crba hits glass_door after 13.2 s, turning at random
 // on bottom-row false positives on the floor. Even the oracle fails here: after turning away from
 // the door it clips the end of the opaque partition_left with its side while steering back to the
 // goal (the scene's robot has no laser scanner, and one with an 80-degree fan does not see an
@@ -158,18 +158,19 @@ TEST(ClosedLoopTest, DISABLED_GlassDoorCrbaAvoidsTheDoor) {
   ExpectCleanGoal(RunEpisode(Load("glass_door"), Kind::kCrba, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-14): crba enters the spill after 10.4 s; the detector does not
-// single out the spill's bottom-row regions from the floor around it (an earlier model passed by
-// luck, not by seeing the spill).
+// DISABLED (not yet managed, 2026-12-15): with the shipped model crba reaches the goal for seeds
+// 1, 4 and 5 but enters the spill for seeds 2 (14.6 s) and 3 (10.5 s): the detector does not
+// single out the spill's bottom-row regions from the floor around it reliably (an earlier model
+// passed seed 1 by luck, not by seeing the spill).
 TEST(ClosedLoopTest, DISABLED_WaterSpillCrbaAvoidsTheSpill) {
   REQUIRE_SCENE("water_spill");
   REQUIRE_MODEL();
   ExpectCleanGoal(RunEpisode(Load("water_spill"), Kind::kCrba, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-14): the shipped model highlights regions on the opaque
-// objects of opaque_control (false positives on their textured surfaces), and the episode ends
-// hitting the opaque obstacle_right after 10.8 s.
+// DISABLED (not yet managed, 2026-12-15): the shipped model highlights regions on the opaque
+// objects of opaque_control (false positives on their textured surfaces), though the episode
+// now reaches the goal (26.0 s).
 TEST(ClosedLoopTest, DISABLED_OpaqueControlCrbaHighlightsNoRegionOnTheOpaqueObjects) {
   REQUIRE_SCENE("opaque_control");
   REQUIRE_MODEL();
