@@ -50,6 +50,8 @@ void RunTrain(const TrainArgs& args, const std::string& command_line) {
   options.threshold_beta = args.threshold_beta;
   options.nonnegative_weights = !args.signed_weights;
   options.ensemble = detector::EnsembleKindFromString(args.ensemble);
+  if (args.signed_weights && options.ensemble != detector::Ensemble::Kind::kLogistic)
+    throw Error("train: --signed-weights applies to --ensemble logistic only (stumps have no weights)");
   options.boosting_rounds = args.boosting_rounds;
   options.max_validation_images = args.max_validation_images;
   ApplyDetectorOptions(args.overrides, options.detector);
@@ -95,10 +97,10 @@ void AddTrainCommand(CLI::App& app) {
                   "How the data set was made (e.g. the synth2d command), kept in the provenance")
       ->capture_default_str();
   cmd->add_option("--without", args->without,
-                  "Leave a cue out of the ensemble (weight 0), repeatable: highlight, cr, cb, "
+                  "Leave a cue out of the ensemble (weight 0, or no stump on it), repeatable: highlight, cr, cb, "
                   "saturation, intensity, ncc");
   cmd->add_flag("--signed-weights", args->signed_weights,
-                "Let ensemble weights go negative (a cue that anti-correlates with glass on the "
+                "Logistic ensemble: let its weights go negative (a cue that anti-correlates with glass on the "
                 "validation part is flipped); by default such a cue is left out (weight 0)");
   cmd->add_option("--ensemble", args->ensemble,
                   "Strong classifier: logistic (weights and bias) or boosted (Real AdaBoost over "

@@ -105,6 +105,12 @@ TEST_F(DetectCliTest, EvalAndTrainRejectAMissingDataSet) {
   const auto train = RunGlassbot("train " + (dir_ / "nothing").string() + " --out " + (dir_ / "m.json").string());
   EXPECT_EQ(train.exit_code, 2) << train.output;
   EXPECT_FALSE(fs::exists(dir_ / "m.json"));
+  // a flag of the other strong classifier is refused, not ignored
+  const auto signed_boosted = RunGlassbot("train " + (dir_ / "nothing").string() + " --out " +
+                                          (dir_ / "m.json").string() + " --ensemble boosted --signed-weights");
+  EXPECT_EQ(signed_boosted.exit_code, 2) << signed_boosted.output;
+  EXPECT_NE(signed_boosted.output.find("--signed-weights applies to --ensemble logistic only"), std::string::npos)
+      << signed_boosted.output;
 }
 
 }  // namespace
