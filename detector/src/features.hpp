@@ -9,6 +9,15 @@
 
 namespace glassbot::detector::internal {
 
+// The brightest pixel of the ring around each pixel: the band, `band` px thick, just outside the
+// rectangle of half sides half_x, half_y centred on it (the highlight test).
+struct HighlightRing {
+  cv::Mat side_max_x, side_max_y;  // CV_8U: maxima over the top/bottom and left/right sides
+  int offset_x = 0, offset_y = 0;  // from a pixel to the middle of its left/right, top/bottom sides
+  void Compute(const cv::Mat& luma, int half_x, int half_y, int band);
+  int Max(int x, int y) const;
+};
+
 struct FeatureMaps {
   double scale = 1.0;          // image width / Options::reference_width_px
   cv::Mat bgr;                 // the input, CV_8UC3 (shared, not copied)
@@ -22,7 +31,8 @@ struct FeatureMaps {
                                  // (clamped to the image), for Michelson contrast
   int smooth_radius = 1;       // half side of the box that smooths Cr, Cb, saturation at a point
   int patch_radius = 1;        // half side of the Michelson and NCC patches
-  cv::Mat luma, luma_opened;   // CV_8U scratch: Y and its opening (the highlight top-hat)
+  cv::Mat luma;                // CV_8U scratch: Y
+  HighlightRing rings[2];      // scratch: the upright and the lying ring of the highlight test
 };
 
 // The features of one point.

@@ -96,6 +96,39 @@ TEST(HighlightTest, ABrightFlatWallIsNoHighlight) {
   EXPECT_EQ(cv::countNonZero(maps.highlight), 0);
 }
 
+TEST(HighlightTest, BrightTilesBetweenDarkGroutAreNoHighlightButASpotBesideThemIs) {
+  // white tiles between 2 px grout lines on the left half, at every pitch from 8 to 24 px (so
+  // that some cell centre lines up with the ring), a grey wall with one small bright spot on
+  // the right half: each tile pixel is far above its opening (the grout: a top-hat took the
+  // tiles for highlights), yet other tile pixels as bright lie all round it
+  for (int pitch = 8; pitch <= 24; ++pitch) {
+    cv::Mat image(240, 320, CV_8UC3, cv::Scalar(120, 125, 120));
+    cv::rectangle(image, cv::Rect(0, 0, 160, 240), cv::Scalar(236, 238, 234), cv::FILLED);
+    const cv::Scalar grout(90, 110, 95);
+    for (int i = 0; i < 240; i += pitch) {
+      cv::rectangle(image, cv::Rect(0, i, 160, 2), grout, cv::FILLED);
+      if (i < 160) cv::rectangle(image, cv::Rect(i, 0, 2, 240), grout, cv::FILLED);
+    }
+    cv::circle(image, cv::Point(240, 120), 3, cv::Scalar(252, 252, 252), cv::FILLED);
+    const FeatureMaps maps = ComputeFeatureMaps(image, Options{});
+    EXPECT_EQ(cv::countNonZero(maps.highlight(cv::Rect(0, 0, 160, 240))), 0) << "pitch " << pitch;
+    EXPECT_EQ(maps.highlight.at<std::uint8_t>(120, 240), 255) << "pitch " << pitch;
+  }
+}
+
+TEST(HighlightTest, AShortStreakIsAHighlightALongStripeIsNot) {
+  // a reflected tube light: a bright streak 4 x 24 px, upright on the left and lying on the
+  // right, over a grey pane; and a bright stripe of the same width across the whole image
+  cv::Mat image(240, 320, CV_8UC3, cv::Scalar(110, 115, 112));
+  cv::rectangle(image, cv::Rect(60, 60, 4, 24), cv::Scalar(250, 250, 250), cv::FILLED);
+  cv::rectangle(image, cv::Rect(200, 60, 24, 4), cv::Scalar(250, 250, 250), cv::FILLED);
+  cv::rectangle(image, cv::Rect(120, 0, 4, 240), cv::Scalar(250, 250, 250), cv::FILLED);
+  const FeatureMaps maps = ComputeFeatureMaps(image, Options{});
+  EXPECT_EQ(maps.highlight.at<std::uint8_t>(72, 61), 255);
+  EXPECT_EQ(maps.highlight.at<std::uint8_t>(61, 212), 255);
+  EXPECT_EQ(cv::countNonZero(maps.highlight(cv::Rect(110, 0, 24, 240))), 0);
+}
+
 TEST(FeatureMapsTest, RejectsEmptyAndWrongTypeImages) {
   EXPECT_THROW(ComputeFeatureMaps(cv::Mat(), Options{}), Error);
   EXPECT_THROW(ComputeFeatureMaps(cv::Mat(10, 10, CV_8UC1, cv::Scalar(0)), Options{}), Error);

@@ -45,9 +45,14 @@ struct Options {
   int ncc_samples = 5;         // NCC patch samples per side, [2, 15]; more = slower, finer
   double highlight_min_intensity = 215;   // highlight pixel: intensity Y at least this, [0, 255]
   double highlight_max_saturation = 70;   // and HSV saturation at most this, [0, 255]
-  double highlight_min_excess = 35;       // and Y above its opening (white top-hat) by this, [0, 255]
-  double highlight_window_px = 31;        // side of the opening: brighter spots narrower than this
-                                          // are highlights, wider ones (a white wall) are not, > 0
+  double highlight_min_excess = 35;       // and Y above every pixel of a ring around it (just
+                                          // outside a window x 2 window rectangle, upright or
+                                          // lying) by this, [0, 255]
+  double highlight_window_px = 31;        // that window's side, > 0: a spot or a short streak
+                                          // that fits inside and stands out all round is a
+                                          // highlight; a bright area reaching into both rings
+                                          // (a white wall, a long stripe, a white tile between
+                                          // grout lines) is not
 
   // Throws glassbot::Error naming the field and the broken bound.
   void Validate() const;
