@@ -119,10 +119,10 @@ TEST(ClosedLoopTest, CorridorPaneOracleReachesTheGoal) {
   ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Kind::kOracle, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-15): crba hits the pane after 15.2 s. Bottom-row false
-// positives on the tiled floor turn it at random on the way, and near the pane the bottom row
-// stays clear: once the pane's foot enters the bottom row (< 0.9 m) the pane fills the view and
-// the collective reward has no exterior reference (paper Fig. 4c; frames in results/sweeps.md).
+// DISABLED (not yet managed, 2026-12-15): crba hits the pane after 14.5 s without turning once:
+// near the pane the bottom row stays clear. Once the pane's foot enters the bottom row (< 0.9 m)
+// the pane fills the view and the collective reward has no exterior reference (paper Fig. 4c;
+// frames in results/sweeps.md).
 // The oracle (same controller, ground-truth ratios) passes.
 TEST(ClosedLoopTest, DISABLED_CorridorPaneCrbaReachesTheGoal) {
   REQUIRE_SCENE("corridor_pane");
@@ -130,11 +130,11 @@ TEST(ClosedLoopTest, DISABLED_CorridorPaneCrbaReachesTheGoal) {
   ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Kind::kCrba, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-15): crba hits obstacle_right after 12.3 s. A logistic
-// model fitted with signed ensemble weights (train --ensemble logistic --signed-weights) passed
-// this one layout on 2026-12-14, yet no model reaches the goal in any of the 150 crba episodes
-// of scenes/sweeps/two_panes_gap.yaml (results/sweeps.md): on renders the detector's bottom-row
-// regions follow floor texture about as often as the panes.
+// DISABLED (not yet managed, 2026-12-15): crba hits obstacle_right after 11.5 s without turning
+// once (the panel fills the view, as the pane does in corridor_pane). A logistic model fitted
+// with signed ensemble weights (train --ensemble logistic --signed-weights) passed this one
+// layout on 2026-12-14, yet no model reaches the goal in any of the 150 crba episodes of
+// scenes/sweeps/two_panes_gap.yaml (results/sweeps.md).
 TEST(ClosedLoopTest, DISABLED_TwoPanesGapCrbaPassesBetweenThePanes) {
   REQUIRE_SCENE("two_panes_gap");
   REQUIRE_MODEL();
@@ -147,21 +147,22 @@ TEST(ClosedLoopTest, TwoPanesGapOraclePassesBetweenThePanes) {
   ExpectThroughTheGap(Kind::kOracle);
 }
 
-// DISABLED (not yet managed, 2026-12-15): crba hits glass_door after 13.2 s, turning at random
-// on bottom-row false positives on the floor. Even the oracle fails here: after turning away from
-// the door it clips the end of the opaque partition_left with its side while steering back to the
-// goal (the scene's robot has no laser scanner, and one with an 80-degree fan does not see an
-// edge that close beside it either).
+// DISABLED (not yet managed, 2026-12-15): crba hits glass_door after 8.3 s: one turn on a false
+// bottom-row region, then it drives on into the door it does not see. Even the oracle fails
+// here: after turning away from the door it clips the end of the opaque partition_left with its
+// side while steering back to the goal (the scene's robot has no laser scanner, and one with an
+// 80-degree fan does not see an edge that close beside it either).
 TEST(ClosedLoopTest, DISABLED_GlassDoorCrbaAvoidsTheDoor) {
   REQUIRE_SCENE("glass_door");
   REQUIRE_MODEL();
   ExpectCleanGoal(RunEpisode(Load("glass_door"), Kind::kCrba, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-15): with the shipped model crba reaches the goal for seeds
-// 1, 4 and 5 but enters the spill for seeds 2 (14.6 s) and 3 (10.5 s): the detector does not
-// single out the spill's bottom-row regions from the floor around it reliably (an earlier model
-// passed seed 1 by luck, not by seeing the spill).
+// DISABLED (not yet managed, 2026-12-15): with the shipped model crba enters the spill for each
+// of the seeds 1-5 (after 6.9-7.3 s). The spill's sun glare is one long streak, which the
+// highlight map does not take for a highlight (a long stripe), and no other cue singles out the
+// spill's bottom-row regions from the floor; the model before this one, whose top-hat highlights
+// did fire on the glare, reached the goal for seeds 1, 4 and 5.
 TEST(ClosedLoopTest, DISABLED_WaterSpillCrbaAvoidsTheSpill) {
   REQUIRE_SCENE("water_spill");
   REQUIRE_MODEL();
@@ -169,8 +170,8 @@ TEST(ClosedLoopTest, DISABLED_WaterSpillCrbaAvoidsTheSpill) {
 }
 
 // DISABLED (not yet managed, 2026-12-15): the shipped model highlights regions on the opaque
-// objects of opaque_control (false positives on their textured surfaces), though the episode
-// now reaches the goal (26.0 s).
+// objects of opaque_control (128 region-frames: false positives on their textured surfaces),
+// though the episode reaches the goal (24.3 s).
 TEST(ClosedLoopTest, DISABLED_OpaqueControlCrbaHighlightsNoRegionOnTheOpaqueObjects) {
   REQUIRE_SCENE("opaque_control");
   REQUIRE_MODEL();
