@@ -50,7 +50,14 @@ nlohmann::json GroupJson(const detector::GroupResult& g) {
           {"regions", ScoresJson(g.regions)},
           {"highlighted_region_share", g.regions.PositiveRate()},
           {"pixel_iou", g.highlighted.IoU()},
-          {"grid_oracle_pixel_iou", g.grid_oracle.IoU()}};
+          {"grid_oracle_pixel_iou", g.grid_oracle.IoU()},
+          {"highlight_map",
+           {{"pixels", g.highlight_map.pixels},
+            {"glass_images", g.highlight_map.glass_images},
+            {"glass_free_images", g.highlight_map.free_images},
+            {"on_glass_share", g.highlight_map.OnGlassShare()},
+            {"glass_images_found_share", g.highlight_map.FoundShare()},
+            {"glass_free_images_firing_share", g.highlight_map.FiringShare()}}}};
 }
 
 nlohmann::json PrJson(const std::vector<detector::PrPoint>& points) {
@@ -135,6 +142,13 @@ void RunEval(const EvalArgs& args) {
     std::cout << "  time per image: mean " << r.mean_total_ms << " ms, median " << r.median_total_ms
               << " ms\n";
   }
+  // the same map in every mode: the cue is computed before any selection
+  const detector::HighlightMapFigures& h = results[0].highlight_map;
+  std::cout << std::setprecision(1) << "highlight map (cue 1): " << h.pixels << " px, "
+            << 100 * h.OnGlassShare() << " % on glass; on the glass of " << 100 * h.FoundShare()
+            << " % of the images with glass, in " << 100 * h.FiringShare()
+            << " % of the glass-free ones\n"
+            << std::setprecision(3);
   // hl: share of regions highlighted (on glass-free images the false-alarm rate)
   std::cout << "\n                      --- nodes ---------   --- regions --------------\n"
                "                 n    prec   rec    F1      prec   rec    F1     hl       pxIoU"

@@ -55,9 +55,7 @@ FrameAnalysis AnalyseFrame(const cv::Mat& bgr, const Options& options, std::uint
   return frame;
 }
 
-void AnalyseFrame(const cv::Mat& bgr, const Options& options, std::uint64_t seed,
-                  FrameAnalysis& frame) {
-  const auto start = std::chrono::steady_clock::now();
+const cv::Mat& AnalysedImage(const cv::Mat& bgr, const Options& options, FrameAnalysis& frame) {
   CheckImage(bgr);
   frame.geometry = AnalysisGeometry::Of(bgr.size(), options);
   if (frame.geometry.scaled) {
@@ -75,7 +73,13 @@ void AnalyseFrame(const cv::Mat& bgr, const Options& options, std::uint64_t seed
   } else {
     frame.resized.release();
   }
-  const cv::Mat& analysed = frame.geometry.scaled ? frame.resized : bgr;
+  return frame.geometry.scaled ? frame.resized : bgr;
+}
+
+void AnalyseFrame(const cv::Mat& bgr, const Options& options, std::uint64_t seed,
+                  FrameAnalysis& frame) {
+  const auto start = std::chrono::steady_clock::now();
+  const cv::Mat& analysed = AnalysedImage(bgr, options, frame);
   ComputeFeatureMaps(analysed, options, frame.maps);
   frame.regions = RegionGrid(analysed.cols, analysed.rows, options.rows, options.cols);
   BuildNodes(frame.maps, frame.regions, options, frame.nodes);

@@ -39,6 +39,10 @@ struct FrameAnalysis {
   double features_ms = 0.0, clustering_ms = 0.0;
 };
 
+// The image the analysis works on: `bgr` itself, or its downscaled copy in frame.resized; sets
+// frame.geometry. Throws Error on an empty image or one that is not CV_8UC3.
+const cv::Mat& AnalysedImage(const cv::Mat& bgr, const Options& options, FrameAnalysis& frame);
+
 // Analyses `bgr` into `frame`, reusing its buffers (a detector keeps one per thread, so a
 // camera stream allocates nothing per frame). Throws Error on an empty image or one that is not
 // CV_8UC3.

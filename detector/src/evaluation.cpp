@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "analysis.hpp"
 #include "glassbot/detector/dataset.hpp"
 #include "glassbot/detector/detector.hpp"
 #include "glassbot/error.hpp"
@@ -71,6 +72,7 @@ void Add(GroupResult& into, const GroupResult& one) {
     a->intersection_px += b->intersection_px;
     a->union_px += b->union_px;
   }
+  into.highlight_map.Add(one.highlight_map);
 }
 
 }  // namespace
@@ -114,6 +116,43 @@ void PixelOverlap::Add(const cv::Mat& predicted, const cv::Mat& mask) {
   cv::bitwise_or(p, m, either);
   intersection_px += cv::countNonZero(both);
   union_px += cv::countNonZero(either);
+}
+
+double HighlightMapFigures::OnGlassShare() const {
+  return pixels > 0 ? static_cast<double>(on_glass_px) / pixels : 0.0;
+}
+
+double HighlightMapFigures::FoundShare() const {
+  return glass_images > 0 ? static_cast<double>(glass_images_found) / glass_images : 0.0;
+}
+
+double HighlightMapFigures::FiringShare() const {
+  return free_images > 0 ? static_cast<double>(free_images_firing) / free_images : 0.0;
+}
+
+void HighlightMapFigures::Add(const cv::Mat& highlight, const cv::Mat& mask) {
+  GLASSBOT_CHECK(highlight.size() == mask.size() && highlight.type() == CV_8UC1 &&
+                 mask.type() == CV_8UC1);
+  const cv::Mat on_glass = (highlight != 0) & (mask != 0);
+  const int all = cv::countNonZero(highlight), on = cv::countNonZero(on_glass);
+  pixels += all;
+  on_glass_px += on;
+  if (cv::countNonZero(mask) > 0) {
+    ++glass_images;
+    glass_images_found += on > 0;
+  } else {
+    ++free_images;
+    free_images_firing += all > 0;
+  }
+}
+
+void HighlightMapFigures::Add(const HighlightMapFigures& other) {
+  pixels += other.pixels;
+  on_glass_px += other.on_glass_px;
+  glass_images += other.glass_images;
+  glass_images_found += other.glass_images_found;
+  free_images += other.free_images;
+  free_images_firing += other.free_images_firing;
 }
 
 void EvalOptions::Validate() const {
@@ -208,6 +247,8 @@ EvalResult Evaluate(const std::string& dataset_dir, const RewardModel& model,
   result.model_threshold = model.ensemble.threshold;
   std::vector<double> times;
   std::vector<Detection> predictions, truths;
+  internal::FrameAnalysis frame;  // the detector's analysed image and feature maps, again
+  cv::Mat analysed_mask;
   for (size_t i = 0; i < items.size(); ++i) {
     cv::Mat bgr, mask;
     ReadItem(items[i], bgr, mask);
@@ -215,6 +256,11 @@ EvalResult Evaluate(const std::string& dataset_dir, const RewardModel& model,
     Detection truth = DetectFromMask(mask, options);
     GroupResult one;
     Accumulate(predicted, truth, mask, one);
+    internal::ComputeFeatureMaps(internal::AnalysedImage(bgr, options, frame), options,
+                                 frame.maps);
+    if (frame.geometry.scaled)
+      cv::resize(mask, analysed_mask, frame.geometry.analysed, 0, 0, cv::INTER_NEAREST);
+    one.highlight_map.Add(frame.maps.highlight, frame.geometry.scaled ? analysed_mask : mask);
     Add(result, one);
     result.per_image.push_back({items[i].name, one.nodes, one.regions});
     if (!group_of.empty()) {

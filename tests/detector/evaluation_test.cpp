@@ -200,6 +200,50 @@ TEST(EvaluationTest, BreaksTheFiguresDownByTheMetaFamilyAndTheyAddUp) {
   fs::remove_all(dir);
 }
 
+TEST(EvaluationTest, ScoresTheHighlightMapAgainstTheMasksAtTheAnalysisSize) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("glassbot_eval_highlights_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "images");
+  fs::create_directories(dir / "masks");
+  // grey images with a small bright spot: on the glass of a 320 px and of a 1280 px image
+  // (analysed at 640), beside the glass of a third, in a glass-free fourth; a fifth has glass
+  // and no spot
+  struct Item {
+    std::string name;
+    cv::Size size;
+    bool glass, spot_on_glass, spot;
+  };
+  const Item items[] = {{"a", {320, 240}, true, true, true},
+                        {"b", {1280, 960}, true, true, true},
+                        {"c", {320, 240}, true, false, true},
+                        {"d", {320, 240}, false, false, true},
+                        {"e", {320, 240}, true, false, false}};
+  for (const Item& item : items) {
+    cv::Mat bgr(item.size, CV_8UC3, cv::Scalar(110, 115, 112));
+    cv::Mat mask(item.size, CV_8UC1, cv::Scalar(0));
+    const double s = item.size.width / 320.0;
+    const cv::Rect glass(cv::Point(40 * s, 40 * s), cv::Size(100 * s, 100 * s));
+    if (item.glass) mask(glass) = 255;
+    const cv::Point spot = item.spot_on_glass ? cv::Point(90 * s, 90 * s) : cv::Point(240 * s, 180 * s);
+    if (item.spot) cv::circle(bgr, spot, static_cast<int>(3 * s), cv::Scalar(252, 252, 252), cv::FILLED);
+    cv::imwrite((dir / "images" / (item.name + ".png")).string(), bgr);
+    cv::imwrite((dir / "masks" / (item.name + ".png")).string(), mask);
+  }
+  const RewardModel model = RewardModel::Load(DefaultModelPath());
+  const HighlightMapFigures h = Evaluate(dir.string(), model, Options{}, 1).highlight_map;
+  EXPECT_EQ(h.glass_images, 4);
+  EXPECT_EQ(h.glass_images_found, 2);  // a and b; c's spot is beside its glass, e has none
+  EXPECT_EQ(h.free_images, 1);
+  EXPECT_EQ(h.free_images_firing, 1);
+  EXPECT_DOUBLE_EQ(h.FoundShare(), 0.5);
+  EXPECT_DOUBLE_EQ(h.FiringShare(), 1.0);
+  // two of the four spots lie on glass, all of about one size at the analysis resolution
+  EXPECT_GT(h.OnGlassShare(), 0.3);
+  EXPECT_LT(h.OnGlassShare(), 0.7);
+  fs::remove_all(dir);
+}
+
 TEST(EvaluationTest, ThePlotDrawsEachCurveInItsColourAndRefusesTinySizes) {
   PrCurve curve{"nodes", {{0.25, 1.0, 0.0}, {0.5, 0.5, 0.5}, {0.75, 0.0, 1.0}}, 0.5};
   const cv::Mat plot = DrawPrCurves({curve}, 400, 300);

@@ -35,6 +35,21 @@ struct PixelOverlap {
   void Add(const cv::Mat& predicted, const cv::Mat& mask);
 };
 
+// The specular-highlight map (the first cue, as the detector computes it at its analysis size)
+// against the mask: how much of it lies on glass, how often it finds the glass of an image, how
+// often it fires on a glass-free one.
+struct HighlightMapFigures {
+  long pixels = 0, on_glass_px = 0;              // highlight pixels, and those on the mask
+  int glass_images = 0, glass_images_found = 0;  // images with glass; with a highlight on it
+  int free_images = 0, free_images_firing = 0;   // glass-free images; with any highlight
+  double OnGlassShare() const;  // on_glass_px / pixels; 0 when the map is empty everywhere
+  double FoundShare() const;    // glass_images_found / glass_images; 0 without glass images
+  double FiringShare() const;   // free_images_firing / free_images; 0 without glass-free images
+  // Adds one image: `highlight` and `mask` CV_8UC1 of one size, nonzero = set.
+  void Add(const cv::Mat& highlight, const cv::Mat& mask);
+  void Add(const HighlightMapFigures& other);
+};
+
 // The figures of a set of images (the whole data set or one group of it).
 struct GroupResult {
   int images = 0;
@@ -45,6 +60,7 @@ struct GroupResult {
   // highlighted regions (their rectangles) against the mask; `grid_oracle` is the same for the
   // regions the ground truth highlights: the best the region grid can do
   PixelOverlap highlighted, grid_oracle;
+  HighlightMapFigures highlight_map;  // filled by Evaluate
 };
 
 // One operating point of the ensemble threshold.
