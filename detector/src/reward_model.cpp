@@ -142,12 +142,7 @@ Ensemble::Kind EnsembleKindFromString(const std::string& text) {
 }
 Feature FeatureFromString(const std::string& text) { return EnumFromName(kFeatureNames, text, "cue"); }
 
-double RewardTable::operator()(double d) const {
-  GLASSBOT_CHECK(!values.empty());
-  const int bins = static_cast<int>(values.size());
-  const int bin = static_cast<int>(std::floor((d - lo) / (hi - lo) * bins));
-  return values[std::clamp(bin, 0, bins - 1)];
-}
+void RewardTable::ThrowEmpty() { throw Error("reward table: no bins"); }
 
 RewardModel::RewardModel() {
   cr = RewardTable{0.0, 64.0, std::vector<double>(32, 0.5)};

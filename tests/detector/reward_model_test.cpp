@@ -113,6 +113,13 @@ TEST(RewardTableTest, ClampsToTheEndBins) {
   EXPECT_DOUBLE_EQ(table(1.5), 0.2);
   EXPECT_DOUBLE_EQ(table(3.99), 0.4);
   EXPECT_DOUBLE_EQ(table(100.0), 0.4);
+  // bin edges belong to the bin above them; NaN and a value below lo by less than a bin take
+  // the first bin
+  EXPECT_DOUBLE_EQ(table(1.0), 0.2);
+  EXPECT_DOUBLE_EQ(table(3.0), 0.4);
+  EXPECT_DOUBLE_EQ(table(-0.5), 0.1);
+  EXPECT_DOUBLE_EQ(table(std::nan("")), 0.1);
+  EXPECT_THROW(RewardTable{}(0.5), Error);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // provenance of the data it was trained on. Stored as versioned JSON.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -19,7 +20,18 @@ Feature FeatureFromString(const std::string& text);  // throws Error naming the 
 struct RewardTable {
   double lo = 0.0, hi = 1.0;
   std::vector<double> values;  // Rw per bin, each in [0, 1]
-  double operator()(double d) const;
+  // Rw(d): the value of d's bin, equal bins over [lo, hi) (below lo the first bin, from hi on
+  // the last). Inline: three cues look it up on every connection. Throws Error if empty.
+  double operator()(double d) const {
+    if (values.empty()) ThrowEmpty();
+    const int last = static_cast<int>(values.size()) - 1;
+    const double x = (d - lo) / (hi - lo) * (last + 1);
+    // from 0 on, truncation is floor (and the cheap one); below 0, or NaN, is the first bin
+    return values[x >= 0.0 ? static_cast<int>(std::min(x, static_cast<double>(last))) : 0];
+  }
+
+ private:
+  [[noreturn]] static void ThrowEmpty();
 };
 
 // Hand-set feature-reward models (paper III-A); picked by a small search on validation data.
