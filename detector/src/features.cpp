@@ -44,11 +44,16 @@ void HighlightRing::Compute(const cv::Mat& luma, int half_x, int half_y, int ban
 }
 
 int HighlightRing::Max(int x, int y) const {
+  // a side past the image edge has no pixel to count
   int ring = 0;
-  if (y - offset_y >= 0) ring = side_max_x.at<std::uint8_t>(y - offset_y, x);
-  if (y + offset_y < side_max_x.rows) ring = std::max<int>(ring, side_max_x.at<std::uint8_t>(y + offset_y, x));
-  if (x - offset_x >= 0) ring = std::max<int>(ring, side_max_y.at<std::uint8_t>(y, x - offset_x));
-  if (x + offset_x < side_max_y.cols) ring = std::max<int>(ring, side_max_y.at<std::uint8_t>(y, x + offset_x));
+  const auto side = [&ring](const cv::Mat& max, int row, int col) {
+    if (row >= 0 && row < max.rows && col >= 0 && col < max.cols)
+      ring = std::max<int>(ring, max.at<std::uint8_t>(row, col));
+  };
+  side(side_max_x, y - offset_y, x);
+  side(side_max_x, y + offset_y, x);
+  side(side_max_y, y, x - offset_x);
+  side(side_max_y, y, x + offset_x);
   return ring;
 }
 
