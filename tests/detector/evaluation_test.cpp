@@ -19,6 +19,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// An empty data set directory (images/, masks/) of this process in the temporary directory.
+fs::path EmptyDataset(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "images");
+  fs::create_directories(dir / "masks");
+  return dir;
+}
+
 TEST(EvaluationTest, PixelIoUCountsOverlapOverUnionAcrossImages) {
   cv::Mat predicted(10, 10, CV_8UC1, cv::Scalar(0)), mask = predicted.clone();
   predicted(cv::Rect(0, 0, 6, 10)) = 255;  // 60 px
@@ -143,11 +152,7 @@ TEST(EvaluationTest, ThePrecisionRecallSweepMatchesCountsByHand) {
 }
 
 TEST(EvaluationTest, BreaksTheFiguresDownByTheMetaFamilyAndTheyAddUp) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("glassbot_eval_groups_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir / "images");
-  fs::create_directories(dir / "masks");
+  const fs::path dir = EmptyDataset("glassbot_eval_groups");
   // three images of different sizes: two "pane" (one a JPEG), one "none"
   const std::pair<std::string, cv::Size> images[] = {
       {"000000", {160, 120}}, {"000001", {200, 150}}, {"000002", {160, 120}}};
@@ -201,11 +206,7 @@ TEST(EvaluationTest, BreaksTheFiguresDownByTheMetaFamilyAndTheyAddUp) {
 }
 
 TEST(EvaluationTest, ScoresTheHighlightMapAgainstTheMasksAtTheAnalysisSize) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("glassbot_eval_highlights_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir / "images");
-  fs::create_directories(dir / "masks");
+  const fs::path dir = EmptyDataset("glassbot_eval_highlights");
   // grey images with a small bright spot: on the glass of a 320 px and of a 1280 px image
   // (analysed at 640), beside the glass of a third, in a glass-free fourth; a fifth has glass
   // and no spot
