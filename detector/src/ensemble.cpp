@@ -30,10 +30,8 @@ namespace internal {
 
 namespace {
 
-// The unconstrained class-balanced logistic fit (Newton's method) over the cues in use_cue.
-Ensemble FitLogistic(const std::vector<RewardVector>& samples, const std::vector<std::uint8_t>& labels,
-                     const std::array<bool, kFeatureCount>& use_cue, double l2) {
-  constexpr int kDim = kFeatureCount + 1;
+// Throws Error unless both classes are present; returns the number of labels 1.
+double RequireBothClasses(const std::vector<std::uint8_t>& labels) {
   const double positives = std::count(labels.begin(), labels.end(), 1);
   const double negatives = static_cast<double>(labels.size()) - positives;
   if (positives == 0 || negatives == 0) {
@@ -41,6 +39,15 @@ Ensemble FitLogistic(const std::vector<RewardVector>& samples, const std::vector
                 std::to_string(static_cast<long>(positives)) + " transparent, " +
                 std::to_string(static_cast<long>(negatives)) + " background)");
   }
+  return positives;
+}
+
+// The unconstrained class-balanced logistic fit (Newton's method) over the cues in use_cue.
+Ensemble FitLogistic(const std::vector<RewardVector>& samples, const std::vector<std::uint8_t>& labels,
+                     const std::array<bool, kFeatureCount>& use_cue, double l2) {
+  constexpr int kDim = kFeatureCount + 1;
+  const double positives = RequireBothClasses(labels);
+  const double negatives = static_cast<double>(labels.size()) - positives;
   const double w_pos = 0.5 / positives, w_neg = 0.5 / negatives;
   Eigen::Matrix<double, kDim, 1> beta = Eigen::Matrix<double, kDim, 1>::Zero();
   for (int iteration = 0; iteration < 50; ++iteration) {
@@ -93,12 +100,7 @@ Ensemble FitBoosted(const std::vector<RewardVector>& samples, const std::vector<
                     const std::array<bool, kFeatureCount>& use_cue, int rounds) {
   GLASSBOT_CHECK(samples.size() == labels.size() && rounds >= 1);
   const size_t n = samples.size();
-  const double positives = std::count(labels.begin(), labels.end(), 1);
-  if (positives == 0 || positives == static_cast<double>(n)) {
-    throw Error("training data: needs both transparent and background nodes (has " +
-                std::to_string(static_cast<long>(positives)) + " transparent, " +
-                std::to_string(static_cast<long>(n - positives)) + " background)");
-  }
+  RequireBothClasses(labels);
   // each cue's samples in increasing order (ties by index, so the fit is fully determined)
   std::array<std::vector<std::uint32_t>, kFeatureCount> order;
   for (int f = 0; f < kFeatureCount; ++f) {

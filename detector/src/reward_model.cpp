@@ -45,15 +45,19 @@ class Reader {
     return value.get<std::string>();
   }
 
+  // The enumerator of `table` named by the string at `key`; `choices` says which names are.
+  template <typename Enum, std::size_t N>
+  Enum Enumerator(const std::string& key, const EnumNames<Enum, N>& table,
+                  const std::string& choices) const {
+    const std::string text = String(key);
+    for (const auto& [e, name] : table)
+      if (text == name) return e;
+    Fail(Key(key), "value '" + text + "' is not " + choices);
+  }
+
   std::vector<double> Numbers(const std::string& key, size_t min_size, size_t max_size, double lo,
                               double hi) const {
-    const Json& value = At(key);
-    if (!value.is_array()) Fail(Key(key), "is not an array");
-    if (value.size() < min_size || value.size() > max_size) {
-      Fail(Key(key), "has " + std::to_string(value.size()) + " entries, expected " +
-                         (min_size == max_size ? std::to_string(min_size)
-                                               : std::to_string(min_size) + " to " + std::to_string(max_size)));
-    }
+    const Json& value = Array(key, min_size, max_size);
     std::vector<double> numbers;
     for (size_t i = 0; i < value.size(); ++i) {
       const std::string name = Key(key) + "[" + std::to_string(i) + "]";
@@ -71,16 +75,23 @@ class Reader {
 
   // The objects of the array at `key`, each a Reader named key[i].
   std::vector<Reader> Objects(const std::string& key, size_t min_size, size_t max_size) const {
-    const Json& value = At(key);
-    if (!value.is_array()) Fail(Key(key), "is not an array");
-    if (value.size() < min_size || value.size() > max_size) {
-      Fail(Key(key), "has " + std::to_string(value.size()) + " entries, expected " +
-                         std::to_string(min_size) + " to " + std::to_string(max_size));
-    }
+    const Json& value = Array(key, min_size, max_size);
     std::vector<Reader> readers;
     for (size_t i = 0; i < value.size(); ++i)
       readers.emplace_back(value[i], source_, Key(key) + "[" + std::to_string(i) + "]");
     return readers;
+  }
+
+  // The array at `key`, with between min_size and max_size entries.
+  const Json& Array(const std::string& key, size_t min_size, size_t max_size) const {
+    const Json& value = At(key);
+    if (!value.is_array()) Fail(Key(key), "is not an array");
+    if (value.size() < min_size || value.size() > max_size) {
+      Fail(Key(key), "has " + std::to_string(value.size()) + " entries, expected " +
+                         (min_size == max_size ? std::to_string(min_size)
+                                               : std::to_string(min_size) + " to " + std::to_string(max_size)));
+    }
+    return value;
   }
 
   [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
@@ -186,23 +197,12 @@ RewardModel RewardModel::Parse(const std::string& json_text, const std::string& 
 
   const Reader ensemble = root.Child("ensemble");
   // a model without "kind" is logistic (the files written before boosting existed)
-  if (ensemble.Has("kind")) {
-    const std::string kind = ensemble.String("kind");
-    try {
-      model.ensemble.kind = EnsembleKindFromString(kind);
-    } catch (const Error&) {
-      ensemble.Fail(ensemble.Key("kind"), "value '" + kind + "' is not 'logistic' or 'boosted'");
-    }
-  }
+  if (ensemble.Has("kind"))
+    model.ensemble.kind = ensemble.Enumerator("kind", kEnsembleKinds, "'logistic' or 'boosted'");
   if (model.ensemble.kind == Ensemble::Kind::kBoosted) {
     for (const Reader& stump : ensemble.Objects("stumps", 1, kMaxStumps)) {
       Stump s;
-      const std::string cue = stump.String("cue");
-      try {
-        s.cue = FeatureFromString(cue);
-      } catch (const Error&) {
-        stump.Fail(stump.Key("cue"), "value '" + cue + "' is not a cue");
-      }
+      s.cue = stump.Enumerator("cue", kFeatureNames, "a cue");
       s.threshold = stump.Number("threshold", -1e4, 1e4);
       s.below = stump.Number("below", -1e3, 1e3);
       s.above = stump.Number("above", -1e3, 1e3);
