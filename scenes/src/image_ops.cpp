@@ -36,13 +36,18 @@ cv::Mat PeriodicNoise(int width, int height, int cells_x, int cells_y, std::mt19
   if (cells_x == width && cells_y == height) {
     out = small;
   } else {
-    // inverse map dst -> src with pixel centres aligned; BORDER_WRAP closes the torus, so
-    // column `width` samples the same source point as column 0.
+    // inverse map dst -> src with pixel centres aligned, on the cells wrapped by the two cells
+    // a bicubic tap reaches beyond the edge: that closes the torus (column `width` samples the
+    // same source point as column 0), and keeps warpAffine on its fast path, which a tap
+    // outside the source leaves for a per-tap border lookup (every pixel, for a few cells)
+    constexpr int kReach = 2;
+    cv::Mat wrapped;
+    cv::copyMakeBorder(small, wrapped, kReach, kReach, kReach, kReach, cv::BORDER_WRAP);
     const double sx = static_cast<double>(cells_x) / width;
     const double sy = static_cast<double>(cells_y) / height;
-    cv::Matx23d M(sx, 0, 0.5 * sx - 0.5, 0, sy, 0.5 * sy - 0.5);
-    cv::warpAffine(small, out, M, cv::Size(width, height), cv::INTER_CUBIC | cv::WARP_INVERSE_MAP,
-                   cv::BORDER_WRAP);
+    cv::Matx23d M(sx, 0, 0.5 * sx - 0.5 + kReach, 0, sy, 0.5 * sy - 0.5 + kReach);
+    cv::warpAffine(wrapped, out, M, cv::Size(width, height),
+                   cv::INTER_CUBIC | cv::WARP_INVERSE_MAP, cv::BORDER_WRAP);
   }
   NormaliseToUnitStd(out);
   return out;
