@@ -38,15 +38,17 @@ const std::vector<std::string> kObjectFields = {"x", "y", "yaw_deg", "size_x", "
 const std::vector<std::string> kMaterialFields = {"opacity", "ior",      "refraction",
                                                   "blur",    "specular", "shininess"};
 const std::vector<std::string> kRobotFields = {"x", "y", "yaw_deg"};
+const std::vector<std::string> kCameraFields = {"mount_height", "pitch", "hfov"};
 // columns of summary.csv that a parameter name must not shadow
 const std::set<std::string> kReservedNames = {
     "id",     "sample", "scene",         "controller", "seed",   "outcome", "message",
     "time_s", "frames", "glass_in_path", "collisions", "params", "wall_s"};
 
-// The valid interval of a glass field (scene-file units), for messages and checks.
+// The valid interval of a field (scene-file units), for messages and checks.
 struct Bounds {
   double lo, hi;
-  bool open_lo;  // lo itself excluded
+  bool open_lo;          // lo itself excluded
+  bool open_hi = false;  // hi itself excluded
 };
 Bounds FieldBounds(const std::string& field) {
   if (field == "opacity" || field == "specular") return {0.0, 1.0, false};
@@ -54,12 +56,17 @@ Bounds FieldBounds(const std::string& field) {
   if (field == "refraction" || field == "blur") return {0.0, 200.0, false};
   if (field == "shininess") return {0.0, 1e5, true};
   if (field.rfind("size_", 0) == 0) return {0.0, 100.0, true};
+  // the camera's, as the scene file bounds them
+  if (field == "mount_height") return {0.0, 100.0, true};
+  if (field == "pitch") return {-90.0, 90.0, true, true};
+  if (field == "hfov") return {0.0, 180.0, true, true};
   return {-1e6, 1e6, false};  // offsets
 }
 
 // A number for `field`, checked against its bounds.
 double FieldNumber(const Value& v, const std::string& field) {
   const Bounds b = FieldBounds(field);
+  if (b.open_hi) return v.OpenRange(b.lo, b.hi);
   return b.open_lo ? v.OpenRange(b.lo, b.hi + 1e-12) : v.InRange(b.lo, b.hi);
 }
 
@@ -129,8 +136,8 @@ SweepParameter ParseParameter(const Value& v, const Sweep& sweep, SweepSampling 
       if (!FindNamed(scene.materials, name, *mat, "material", sweep).transparent)
         mat->Fail("material '" + name + "' is opaque; sweeps vary glass materials only");
   } else {
-    p.target = SweepTarget::kRobot;
-    m.Required("robot").Choice({"start"});
+    p.target = m.Required("robot").Choice({"start", "camera"}) == 0 ? SweepTarget::kRobot
+                                                                       : SweepTarget::kCamera;
   }
 
   // the field, then exactly one of range / values / variants
@@ -155,7 +162,8 @@ SweepParameter ParseParameter(const Value& v, const Sweep& sweep, SweepSampling 
     const Value field = m.Required("field");
     const std::vector<std::string>& fields = p.target == SweepTarget::kObject     ? kObjectFields
                                              : p.target == SweepTarget::kMaterial ? kMaterialFields
-                                                                                  : kRobotFields;
+                                             : p.target == SweepTarget::kRobot    ? kRobotFields
+                                                                                  : kCameraFields;
     p.field = fields[field.Choice(fields)];
     if (p.field.rfind("size_", 0) == 0)
       for (const std::string& name : p.targets) {
@@ -238,6 +246,13 @@ void Apply(const SweepParameter& p, const ParameterValue& value, scenes::Scene& 
     if (p.field == "x") start.x += v;
     if (p.field == "y") start.y += v;
     if (p.field == "yaw_deg") start.yaw += v * kDegToRad;
+    return;
+  }
+  if (p.target == SweepTarget::kCamera) {
+    scenes::CameraSpec& camera = scene.robot.camera;
+    if (p.field == "mount_height") camera.mount_height = v;
+    if (p.field == "pitch") camera.mount_pitch_deg = v;
+    if (p.field == "hfov") camera.hfov_deg = v;
     return;
   }
   for (const std::string& name : p.targets) {
@@ -339,7 +354,8 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
     top.FailWithoutValue(
         "the sweep file is empty; expected scene, controllers, sampling, "
         "parameters");
-  const Map map(top, {"description", "scene", "controllers", "sampling", "episode", "parameters"});
+  const Map map(top, {"description", "scene", "controllers", "sampling", "episode", "parameters",
+                      "heatmap"});
   sweep.description = map.String("description", "");
 
   // the base scene, loaded now so that every object and material name can be checked
@@ -406,6 +422,21 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
     sweep.parameters.push_back(ParseParameter(item, sweep, sweep.sampling));
     if (!names.insert(sweep.parameters.back().name).second)
       item.FailWithoutValue("parameter name '" + sweep.parameters.back().name + "' given twice");
+  }
+
+  if (auto h = map.Get("heatmap")) {
+    for (const Value& item : h->Items()) {
+      const std::string name = item.String();
+      const auto p = std::find_if(sweep.parameters.begin(), sweep.parameters.end(),
+                                  [&](const SweepParameter& q) { return q.name == name; });
+      if (p == sweep.parameters.end()) item.Fail("is not a parameter of this sweep");
+      if (!p->variants.empty()) item.Fail("has variants, not numbers, to draw along an axis");
+      if (std::find(sweep.heatmap.begin(), sweep.heatmap.end(), name) != sweep.heatmap.end())
+        item.Fail("given twice");
+      sweep.heatmap.push_back(name);
+    }
+    if (sweep.heatmap.empty() || sweep.heatmap.size() > 2)
+      h->Fail("expected one or two parameter names");
   }
 
   constexpr long kMaxEpisodes = 10'000'000;

@@ -242,10 +242,18 @@ SweepReportFiles WriteSweepReport(const std::string& dir) {
   files.summary_csv = (root / "summary.csv").string();
   WriteFileAtomically(files.summary_csv, SummaryCsv(meta, lines));
 
-  // heat maps over the first two placement parameters, one per controller
+  // heat maps over the sweep's heat-map parameters (the first two placement parameters unless
+  // the sweep file names others; a directory written before "heatmap" existed has only the
+  // placement flags), one per controller
   std::vector<Axis> axes;
-  for (const json& p : meta["parameters"])
-    if (p.value("placement", false) && axes.size() < 2) axes.push_back(MakeAxis(p, meta));
+  if (meta.contains("heatmap")) {
+    for (const json& name : meta["heatmap"])
+      for (const json& p : meta["parameters"])
+        if (p["name"] == name) axes.push_back(MakeAxis(p, meta));
+  } else {
+    for (const json& p : meta["parameters"])
+      if (p.value("placement", false) && axes.size() < 2) axes.push_back(MakeAxis(p, meta));
+  }
   if (!axes.empty())
     for (const json& c : meta["controllers"]) {
       const std::string controller = c.get<std::string>();
@@ -272,7 +280,8 @@ SweepReportFiles WriteSweepReport(const std::string& dir) {
   if (!in_path.empty())
     md << "## Episodes with glass in the straight path to the goal\n\n" << in_path << "\n";
   if (!files.heatmaps.empty()) {
-    md << "## Collision rate over the obstacle placement\n\n";
+    md << "## Collision rate over " << axes[0].name
+       << (axes.size() > 1 ? " and " + axes[1].name : std::string()) << "\n\n";
     for (const std::string& path : files.heatmaps)
       md << "![" << fs::path(path).stem().string() << "](" << fs::path(path).filename().string()
          << ")\n";

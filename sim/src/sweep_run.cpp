@@ -192,7 +192,8 @@ json SweepMeta(const Sweep& sweep, int shard_index, int shard_count) {
     json entry = {{"name", p.name},
                   {"target", p.target == SweepTarget::kObject     ? "object"
                              : p.target == SweepTarget::kMaterial ? "material"
-                                                                  : "robot"},
+                             : p.target == SweepTarget::kRobot    ? "robot"
+                                                                  : "camera"},
                   {"targets", p.targets},
                   {"field", p.field},
                   {"levels", p.Levels()},
@@ -208,6 +209,11 @@ json SweepMeta(const Sweep& sweep, int shard_index, int shard_count) {
   }
   json controllers = json::array();
   for (controller::Kind kind : sweep.controllers) controllers.push_back(controller::ToString(kind));
+  // the report's heat-map axes: the file's choice, else the first two placement parameters
+  json heatmap = sweep.heatmap;
+  if (sweep.heatmap.empty())
+    for (const SweepParameter& p : sweep.parameters)
+      if (p.IsPlacement() && heatmap.size() < 2) heatmap.push_back(p.name);
   return {{"format", kSweepFormat},
           {"sweep", sweep.source_path},
           {"fingerprint", sweep.fingerprint},
@@ -218,6 +224,7 @@ json SweepMeta(const Sweep& sweep, int shard_index, int shard_count) {
           {"episodes", sweep.EpisodeCount()},
           {"controllers", controllers},
           {"parameters", parameters},
+          {"heatmap", heatmap},
           {"shard", {{"index", shard_index}, {"count", shard_count}}}};
 }
 

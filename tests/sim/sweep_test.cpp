@@ -143,6 +143,8 @@ parameters:
   - {name: tall, object: glass_pane, field: size_z, values: [2.0]}
   - {name: glass, material: clear_glass, variants: [{label: frosted, opacity: 0.4, tint: [0.5, 0.6, 0.7]}]}
   - {name: start_y, robot: start, field: y, values: [0.2]}
+  - {name: pitch, robot: camera, field: pitch, values: [5]}
+  - {name: mast, robot: camera, field: mount_height, values: [0.8]}
 )");
   const SweepEpisode e = MakeSweepEpisode(sweep, 0);
   const scenes::Object& base = Named(sweep.base, "glass_pane");
@@ -160,6 +162,10 @@ parameters:
   EXPECT_FLOAT_EQ(glass.glass.tint.x(), 0.5f);
   EXPECT_FLOAT_EQ(glass.glass.ior, sweep.base.materials[pane.material].glass.ior);  // unset: kept
   EXPECT_DOUBLE_EQ(e.scene.robot.start.y, sweep.base.robot.start.y + 0.2);
+  // camera fields are set, not offset; the one not swept keeps the scene's value
+  EXPECT_DOUBLE_EQ(e.scene.robot.camera.mount_pitch_deg, 5.0);
+  EXPECT_DOUBLE_EQ(e.scene.robot.camera.mount_height, 0.8);
+  EXPECT_DOUBLE_EQ(e.scene.robot.camera.hfov_deg, sweep.base.robot.camera.hfov_deg);
   EXPECT_EQ(e.scene.goal.position, Eigen::Vector2d(5, 0.5));
   EXPECT_EQ(e.parameters[3].label, "frosted");
   // the base scene is untouched
@@ -218,6 +224,15 @@ TEST(SweepTest, BadSweepFilesNameTheFileLineKeyAndValue) {
        "parameter name 'a' given twice"},
       {params + "{name: outcome, robot: start, field: x, values: [1]}\n",
        "is a column of every episode"},
+      {params + "{name: a, robot: camera, field: pitch, values: [90]}\n",
+       "parameters[0].values[0]: must be in (-90, 90), got '90'"},
+      {params + "{name: a, robot: camera, field: yaw_deg, values: [1]}\n",
+       "expected one of mount_height, pitch, hfov"},
+      {params + "{name: a, robot: mast, field: pitch, values: [1]}\n", "expected one of start, camera"},
+      {params + "{name: a, object: glass_pane, field: x, values: [1]}\nheatmap: [b]\n",
+       "heatmap[0]: is not a parameter of this sweep, got 'b'"},
+      {params + "{name: g, material: clear_glass, variants: [{label: c}]}\nheatmap: [g]\n",
+       "has variants, not numbers"},
       {"scene: scenes/corridor_pane.yaml\ncontrollers: [orcale]\nsampling: {method: grid}\n"
        "parameters: []\n",
        "did you mean 'oracle'?"},
@@ -398,6 +413,33 @@ TEST(SweepTest, TheReportHasATidyCsvRateTablesHeatmapsAndReplayCommands) {
   const cv::Mat heatmap = cv::imread(files.heatmaps[0]);
   EXPECT_FALSE(heatmap.empty());
   EXPECT_THROW(WriteSweepReport((dir.path() / "nothing").string()), Error);
+}
+
+TEST(SweepTest, TheHeatmapKeyChoosesTheAxesOfTheReportsHeatMaps) {
+  // by default the tiny grid's map is one row over pane_x, its only placement parameter; named,
+  // the axes are pane_yaw (2 levels across) and pane_x (3 levels up)
+  const TempDir dir;
+  const Sweep sweep = Parse(R"(sampling: {method: grid, seed: 3}
+episode: {max_time: 1, width: 64, height: 48, goal: [4.0, 0.0]}
+parameters:
+  - {name: pane_x, object: glass_pane, field: x, range: [-2.6, -2.2], steps: 3}
+  - {name: pane_yaw, object: glass_pane, field: yaw_deg, values: [0, 20]}
+heatmap: [pane_yaw, pane_x]
+)", "[blind]");
+  EXPECT_EQ(sweep.heatmap, (std::vector<std::string>{"pane_yaw", "pane_x"}));
+  const std::string out = (dir.path() / "s").string();
+  RunSweep(sweep, out, Quiet());
+  const SweepReportFiles files = WriteSweepReport(out);
+  EXPECT_THAT(ReadFile(files.report_md), HasSubstr("## Collision rate over pane_yaw and pane_x"));
+  ASSERT_EQ(files.heatmaps.size(), 1u);
+  const cv::Mat named = cv::imread(files.heatmaps[0]);
+
+  const std::string default_out = (dir.path() / "d").string();
+  RunSweep(LoadSweep(kTinyGrid), default_out, Quiet());
+  const cv::Mat by_placement = cv::imread(WriteSweepReport(default_out).heatmaps[0]);
+  // cells are 64 px: 2 x 3 cells against 3 x 1
+  EXPECT_EQ(named.cols - by_placement.cols, -64);
+  EXPECT_EQ(named.rows - by_placement.rows, 2 * 64);
 }
 
 }  // namespace

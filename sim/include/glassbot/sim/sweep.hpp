@@ -28,6 +28,8 @@ enum class SweepTarget {
   kObject,    // objects: x, y, yaw_deg (offsets of the pose), size_x, size_y, size_z (m, box/pane)
   kMaterial,  // glass materials: opacity, ior, refraction, blur, specular, shininess, or variants
   kRobot,     // the robot's start: x, y, yaw_deg (offsets)
+  kCamera,    // the robot's camera mount: mount_height (m), pitch, hfov (degrees), set, not
+              // offset (Algorithm 1's bottom row sees the floor from a distance they fix)
 };
 
 // A labelled set of glass-material values (a "glass type"): unset fields keep the base value.
@@ -42,7 +44,7 @@ struct SweepParameter {
   std::string name;  // column name in episodes.jsonl and summary.csv
   SweepTarget target = SweepTarget::kObject;
   std::vector<std::string>
-      targets;        // object or material names (all changed alike); empty for robot
+      targets;        // object or material names (all changed alike); empty for the robot
   std::string field;  // see SweepTarget; "variant" for variants
   // exactly one of: a continuous range (grid: `steps` evenly spaced levels, ends included;
   // Latin hypercube: anywhere in it), a list of numbers, a list of glass variants
@@ -72,6 +74,9 @@ struct Sweep {
   EpisodeOptions episode;  // max_time, resolution, camera rate, ... of every episode
   std::optional<Eigen::Vector2d> goal;  // replaces the base scene's goal position
   std::vector<SweepParameter> parameters;
+  // the one or two numeric parameters `sweep report` draws the collision rate over; empty:
+  // the first two placement parameters (SweepParameter::IsPlacement)
+  std::vector<std::string> heatmap;
   // Latin hypercube: unit coordinates [sample * parameters.size() + parameter] in [0, 1),
   // drawn at load time from `seed`; empty for a grid.
   std::vector<double> unit_samples;
