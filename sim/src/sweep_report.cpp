@@ -190,10 +190,10 @@ cv::Mat Heatmap(const std::string& controller, const Axis& x, const std::optiona
     ++trials[cy * nx + cx];
     if (r.value("outcome", "") == "collision") ++hits[cy * nx + cx];
   }
-  constexpr int kCell = 64, kLeft = 90, kTop = 44, kBottom = 56, kRight = 20;
+  constexpr int kCell = 64, kLeft = 90, kTop = 52, kBottom = 56, kRight = 20;
   cv::Mat image(kTop + ny * kCell + kBottom, kLeft + nx * kCell + kRight, CV_8UC3,
                 cv::Scalar(255, 255, 255));
-  Text(image, "collision rate: " + controller, {kLeft, 26}, 0.6);
+  Text(image, "collision rate: " + controller, {kLeft, 22}, 0.6);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       // the y axis grows upwards, as in a plot
