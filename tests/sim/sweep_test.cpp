@@ -134,6 +134,25 @@ parameters:
   EXPECT_NE(MakeSweepEpisode(other, 17).parameters[0].number, again.parameters[0].number);
 }
 
+TEST(SweepTest, EveryShippedSweepFileLoads) {
+  // what results/sweeps.md was made with; a renamed object or material in a base scene shows here
+  const std::map<std::string, int> expected_episodes = {
+      {"camera_mount.yaml", 5 * 3 * 2 * 3 * 3 * 2},
+      {"corridor_pane.yaml", 150 * 3},
+      {"two_panes_gap.yaml", 150 * 3}};
+  std::map<std::string, int> found;
+  for (const auto& entry : std::filesystem::directory_iterator("scenes/sweeps"))
+    if (entry.path().extension() == ".yaml")
+      found[entry.path().filename().string()] = LoadSweep(entry.path().string()).EpisodeCount();
+  EXPECT_EQ(found, expected_episodes);
+  const Sweep mount = LoadSweep("scenes/sweeps/camera_mount.yaml");
+  EXPECT_EQ(mount.heatmap, (std::vector<std::string>{"pitch", "mount_height"}));
+  // the grid's first sample: the level camera at the lowest mount
+  const SweepEpisode first = MakeSweepEpisode(mount, 0);
+  EXPECT_DOUBLE_EQ(first.scene.robot.camera.mount_pitch_deg, 0.0);
+  EXPECT_DOUBLE_EQ(first.scene.robot.camera.mount_height, 0.35);
+}
+
 TEST(SweepTest, TheSampledParametersChangeTheScene) {
   const Sweep sweep = Parse(R"(sampling: {method: grid}
 episode: {goal: [5, 0.5]}
