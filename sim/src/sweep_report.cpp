@@ -242,9 +242,8 @@ SweepReportFiles WriteSweepReport(const std::string& dir) {
   files.summary_csv = (root / "summary.csv").string();
   WriteFileAtomically(files.summary_csv, SummaryCsv(meta, lines));
 
-  // heat maps over the sweep's heat-map parameters (the first two placement parameters unless
-  // the sweep file names others; a directory written before "heatmap" existed has only the
-  // placement flags), one per controller
+  // heat maps over the parameters the sweep file names, else over the first two placement
+  // parameters, one per controller
   std::vector<Axis> axes;
   if (meta.contains("heatmap")) {
     for (const json& name : meta["heatmap"])

@@ -209,12 +209,7 @@ json SweepMeta(const Sweep& sweep, int shard_index, int shard_count) {
   }
   json controllers = json::array();
   for (controller::Kind kind : sweep.controllers) controllers.push_back(controller::ToString(kind));
-  // the report's heat-map axes: the file's choice, else the first two placement parameters
-  json heatmap = sweep.heatmap;
-  if (sweep.heatmap.empty())
-    for (const SweepParameter& p : sweep.parameters)
-      if (p.IsPlacement() && heatmap.size() < 2) heatmap.push_back(p.name);
-  return {{"format", kSweepFormat},
+  json meta = {{"format", kSweepFormat},
           {"sweep", sweep.source_path},
           {"fingerprint", sweep.fingerprint},
           {"model", ModelIdentity(sweep)},
@@ -224,8 +219,10 @@ json SweepMeta(const Sweep& sweep, int shard_index, int shard_count) {
           {"episodes", sweep.EpisodeCount()},
           {"controllers", controllers},
           {"parameters", parameters},
-          {"heatmap", heatmap},
           {"shard", {{"index", shard_index}, {"count", shard_count}}}};
+  // the report's heat-map axes when the file names them (else it takes the placement ones)
+  if (!sweep.heatmap.empty()) meta["heatmap"] = sweep.heatmap;
+  return meta;
 }
 
 json ReadSweepMeta(const std::string& dir) {
