@@ -650,6 +650,24 @@ void ApplyHighlights(cv::Mat dst, cv::Mat h, const cv::Mat& alpha, double px, Ra
   out.copyTo(dst);
 }
 
+// Glints on the background (before any patch, so glass shows them refracted like the rest):
+// near-white spots and short streaks of a few px at the 640 px reference, each with its glow.
+int PaintGlints(Canvas& c, const Synth2dOptions& o, Random& r) {
+  const int n = r.Int(1, o.max_glints);
+  const double px = c.px;
+  cv::Mat h = cv::Mat::zeros(c.img.size(), CV_32F);
+  for (int k = 0; k < n; ++k) {
+    const cv::Point2d at(r.Uniform(0, c.img.cols), r.Uniform(0, c.img.rows));
+    const double length = px * r.Uniform(1.5, 9.0);
+    const double width = std::max(0.75, length * r.Uniform(0.2, 1.0));
+    cv::ellipse(h, cv::Point(std::lround(at.x * 16), std::lround(at.y * 16)),
+                cv::Size(std::lround(length * 16), std::lround(width * 16)), r.Uniform(0, 180), 0,
+                360, r.Uniform(0.7, 1.8), cv::FILLED, cv::LINE_AA, kPolyShift);
+  }
+  ApplyHighlights(c.img, h, cv::Mat::ones(h.size(), CV_32F), px, r);
+  return n;
+}
+
 void PaintGlass(Canvas& c, const Item& it, int id, const Synth2dOptions& o, Random& r,
                 Synth2dPatch& patch) {
   const double px = c.px;
@@ -965,6 +983,8 @@ void Synth2dOptions::Validate() const {
   range("desaturation", desaturation, 0, 1);
   range("p_highlight", p_highlight, 0, 1);
   range("p_opaque_highlight", p_opaque_highlight, 0, 1);
+  range("p_glints", p_glints, 0, 1);
+  range("max_glints", max_glints, 1, 64);
   range("noise_sigma", noise_sigma, 0, 20);
   range("p_jpeg", p_jpeg, 0, 1);
 }
@@ -1005,6 +1025,11 @@ Synth2dSample GenerateSynth2d(const Synth2dOptions& options, std::uint64_t seed,
   Background bg = PaintBackground(c, options, r);
   sample.layout = bg.layout;
   sample.surfaces = bg.surfaces;
+  {
+    // an engine of its own, so the rest of the image is drawn as it was before glints existed
+    Random glint_r(Mix64(seed ^ Mix64(static_cast<std::uint64_t>(index) + 0x611E7000ull)));
+    if (glint_r.Chance(options.p_glints)) sample.glints = PaintGlints(c, options, glint_r);
+  }
   if (options.keep_glass_free) c.clean = c.img.clone();
 
   // the patches, then painted far to near (by where they meet the floor)
@@ -1100,6 +1125,7 @@ std::string Synth2dMetaJson(const Synth2dSample& sample) {
   for (TextureKind k : sample.surfaces) surfaces.push_back(ToString(k));
   j["surfaces"] = surfaces;
   j["glass_px"] = cv::countNonZero(sample.mask);
+  j["glints"] = sample.glints;
   nlohmann::json patches = nlohmann::json::array();
   for (const auto& p : sample.patches) {
     nlohmann::json q;

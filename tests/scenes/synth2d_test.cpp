@@ -132,6 +132,31 @@ TEST(Synth2dTest, HighlightsAreNearWhiteAndOnGlass) {
   EXPECT_GT(brightened, 0.9 * total);  // highlights sit on the glass
 }
 
+TEST(Synth2dTest, GlintsAreSmallBrightSpotsThatChangeNothingElse) {
+  Synth2dOptions with, without;
+  with.p_glints = 1;
+  without.p_glints = 0;
+  with.p_jpeg = without.p_jpeg = 0;  // JPEG blocks would spread a change
+  for (int i = 0; i < 6; ++i) {
+    const Synth2dSample a = GenerateSynth2d(with, 5, i);
+    const Synth2dSample b = GenerateSynth2d(without, 5, i);
+    EXPECT_GE(a.glints, 1);
+    EXPECT_LE(a.glints, with.max_glints);
+    EXPECT_EQ(b.glints, 0);
+    // the same scene and the same glass: glints are background, never in the mask
+    EXPECT_TRUE(Identical(a.mask, b.mask)) << i;
+    EXPECT_EQ(a.patches.size(), b.patches.size());
+    cv::Mat gray_a, gray_b;
+    cv::cvtColor(a.bgr, gray_a, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(b.bgr, gray_b, cv::COLOR_BGR2GRAY);
+    cv::Mat changed = cv::abs(gray_a - gray_b) > 2;  // saturating: brighter in `a`
+    cv::Mat darker = (gray_b - gray_a) > 2;
+    EXPECT_GT(cv::countNonZero(changed), 0) << i;
+    EXPECT_LT(cv::countNonZero(changed), 0.03 * a.bgr.total()) << i;  // small spots
+    EXPECT_EQ(cv::countNonZero(darker), 0) << i;                     // that only brighten
+  }
+}
+
 TEST(Synth2dTest, GlassChangesOnlyPixelsOfItsPatches) {
   Synth2dOptions o;
   o.p_no_glass = 0;
@@ -243,6 +268,9 @@ TEST(Synth2dTest, ValidateNamesTheField) {
   o = {};
   o.p_jpeg = std::nan("");
   EXPECT_NE(message(o).find("p_jpeg"), std::string::npos);
+  o = {};
+  o.max_glints = 0;
+  EXPECT_NE(message(o).find("max_glints"), std::string::npos);
   o = {};
   o.weight_pane = o.weight_bottle = o.weight_ellipse = o.weight_spill = 0;
   EXPECT_NE(message(o).find("weight"), std::string::npos);

@@ -45,6 +45,12 @@ struct Synth2dOptions {
   double p_highlight = 0.75;   // probability that a glass patch carries specular highlights, [0, 1]
   double p_opaque_highlight = 0.35;  // same for shiny opaque objects (so highlights alone do not
                                      // mean glass), [0, 1]
+  // Probability that the background carries glints: small bright spots and short streaks that
+  // are not glass (a lamp, a shiny fitting, sky between leaves, a white star on a flag), which
+  // real photographs are full of. Without them a highlight-like spot is glass in almost every
+  // training image, and the ensemble learns that a highlight alone means glass. [0, 1]
+  double p_glints = 0.5;
+  int max_glints = 8;  // glints in an image that has them: uniform in [1, max_glints], [1, 64]
   double noise_sigma = 2.5;  // largest sensor noise sigma (8-bit levels), per image uniform in
                              // [0.3, noise_sigma], [0, 20]
   double p_jpeg = 0.5;       // probability of a JPEG round trip (quality 55..95), [0, 1]
@@ -78,6 +84,7 @@ struct Synth2dSample {
   std::string layout;                 // floor, wall, floor_wall or corner
   std::vector<TextureKind> surfaces;  // family of each background surface
   std::vector<Synth2dPatch> patches;  // in painting order (far to near)
+  int glints = 0;                     // background glints (Synth2dOptions::p_glints)
 };
 
 // Parses "tiles,wood,..." into families; throws Error naming any unknown or non-procedural name.
@@ -89,7 +96,7 @@ std::vector<TextureKind> ParseTextureFamilies(const std::string& list);
 Synth2dSample GenerateSynth2d(const Synth2dOptions& options, std::uint64_t seed, int index);
 
 // The meta.jsonl line of a sample (no trailing newline): index, layout, family (of the first
-// surface: the floor if there is one), surfaces, glass_px, and the patches (kind, glass, bbox,
+// surface: the floor if there is one), surfaces, glass_px, glints, and the patches (kind, glass, bbox,
 // visible_px, highlights; for glass also strength and the applied cue magnitudes).
 std::string Synth2dMetaJson(const Synth2dSample& sample);
 
