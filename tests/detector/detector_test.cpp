@@ -7,6 +7,7 @@
 #include <thread>
 #include <tuple>
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "glassbot/error.hpp"
@@ -206,6 +207,41 @@ TEST_P(UnseenImagesTest, GlassFreeImageHighlightsAlmostNothing) {
 INSTANTIATE_TEST_SUITE_P(Families, UnseenImagesTest,
                          ::testing::Values(Background::kTiles, Background::kStripes, Background::kBlobs,
                                            Background::kBricks));
+
+// A photograph no generator of ours made. The spectacles are its only glass; regions (0, 1),
+// (0, 2), (1, 1) and (1, 2) hold them (tests/data/photos/README.md).
+cv::Mat GraceHopper() {
+  cv::Mat bgr = cv::imread(GLASSBOT_SOURCE_DIR "/tests/data/photos/grace_hopper.jpg", cv::IMREAD_COLOR);
+  EXPECT_FALSE(bgr.empty());
+  return bgr;
+}
+bool HoldsSpectacles(const Region& r) { return r.row <= 1 && (r.col == 1 || r.col == 2); }
+
+TEST(DetectorTest, RunsOnAPhotographAndRepeatsItself) {
+  const cv::Mat photo = GraceHopper();
+  ASSERT_FALSE(photo.empty());
+  const Detection a = MakeDetector().Detect(photo, 7);
+  const Detection b = MakeDetector().Detect(photo, 7);
+  ASSERT_EQ(a.regions.size(), 12u);
+  EXPECT_EQ(a.regions.back().x + a.regions.back().w, photo.cols);  // in the photo's own pixels
+  EXPECT_EQ(a.regions.back().y + a.regions.back().h, photo.rows);
+  for (size_t r = 0; r < a.regions.size(); ++r) EXPECT_EQ(a.regions[r].ratio, b.regions[r].ratio) << r;
+}
+
+// Known failure, kept as the target: the shipped model highlights 10 regions, 6 of the 8
+// without glass (results/quality.md, "Photographs"). The highlight cue does it: with the
+// highlight map off (--option highlight_min_intensity=255 --option highlight_min_excess=255) no
+// region is. The flag's white stars and the cap's insignia are small, bright, unsaturated spots
+// the map takes for specular highlights, and a highlight's reward reaches tens of pixels around
+// it; in the renders and synth2d images the model learnt from, most such spots lie on glass.
+TEST(DetectorTest, DISABLED_RegionsOfAPhotographWithoutGlassStayClear) {
+  const cv::Mat photo = GraceHopper();
+  ASSERT_FALSE(photo.empty());
+  int false_regions = 0;
+  for (const Region& r : MakeDetector().Detect(photo, 1).regions)
+    false_regions += r.highlighted && !HoldsSpectacles(r);
+  EXPECT_LE(false_regions, 1);  // of 8
+}
 
 TEST(DetectorTest, FastAndNativeAgreeOnMostRegions) {
   int agree = 0, total = 0;
