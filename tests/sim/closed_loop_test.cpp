@@ -119,7 +119,7 @@ TEST(ClosedLoopTest, CorridorPaneOracleReachesTheGoal) {
   ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Kind::kOracle, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-15): crba hits the pane after 14.7 s without turning once:
+// DISABLED (not yet managed, 2026-12-15): crba hits the pane after 14.6 s without turning once:
 // near the pane the bottom row stays clear. Once the pane's foot enters the bottom row (< 0.9 m)
 // the pane fills the view and the collective reward has no exterior reference (paper Fig. 4c;
 // frames in results/sweeps.md).
@@ -130,9 +130,9 @@ TEST(ClosedLoopTest, DISABLED_CorridorPaneCrbaReachesTheGoal) {
   ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Kind::kCrba, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-15): crba turns right once, briefly, on a bottom-row region
-// 1.7 m before obstacle_right, steers back to the goal and hits the panel after 12.2 s: close up,
-// the panel fills the view, as the pane does in corridor_pane, and is not seen. A logistic model fitted
+// DISABLED (not yet managed, 2026-12-15): crba slows down for the glass, never turns and hits
+// obstacle_right after 12.3 s: close up, the panel fills the view, as the pane does in
+// corridor_pane, and is not seen. A logistic model fitted
 // with signed ensemble weights (train --ensemble logistic --signed-weights) passed this one
 // layout on 2026-12-14, yet no model reaches the goal in any of the 150 crba episodes of
 // scenes/sweeps/two_panes_gap.yaml (results/sweeps.md).
@@ -148,9 +148,9 @@ TEST(ClosedLoopTest, TwoPanesGapOraclePassesBetweenThePanes) {
   ExpectThroughTheGap(Kind::kOracle);
 }
 
-// DISABLED (not yet managed, 2026-12-15): crba turns right on false bottom-row regions 1.4 m
-// before the partition (the door's foot is not yet in the bottom row), away from the opening on
-// the left, four times, and meets wall_right after 11.6 s. Even the oracle fails
+// DISABLED (not yet managed, 2026-12-15): crba turns right once, for 0.3 s, 0.8 m before the
+// door (away from the opening on the left), drives on and hits the door after 8.3 s. Even the
+// oracle fails
 // here: after turning away from the door it clips the end of the opaque partition_left with its
 // side while steering back to the goal (the scene's robot has no laser scanner, and one with an
 // 80-degree fan does not see an edge that close beside it either).
@@ -161,7 +161,7 @@ TEST(ClosedLoopTest, DISABLED_GlassDoorCrbaAvoidsTheDoor) {
 }
 
 // DISABLED (not yet managed, 2026-12-15): with the shipped model crba enters the spill for each
-// of the seeds 1-5 (after 7.1-7.4 s). The spill's sun glare is one long streak, which the
+// of the seeds 1-5 (after 6.9-7.0 s). The spill's sun glare is one long streak, which the
 // highlight map does not take for a highlight (a long stripe), and no other cue singles out the
 // spill's bottom-row regions from the floor; the model before this one, whose top-hat highlights
 // did fire on the glare, reached the goal for seeds 1, 4 and 5.
@@ -172,8 +172,8 @@ TEST(ClosedLoopTest, DISABLED_WaterSpillCrbaAvoidsTheSpill) {
 }
 
 // DISABLED (not yet managed, 2026-12-15): the shipped model highlights regions on the opaque
-// objects of opaque_control (181 region-frames: false positives on their textured surfaces),
-// turns on them and, with no laser on this robot, meets obstacle_left after 15.3 s.
+// objects of opaque_control (158 region-frames: false positives on their textured surfaces);
+// it turns on them and still reaches the goal, after 20.8 s.
 TEST(ClosedLoopTest, DISABLED_OpaqueControlCrbaHighlightsNoRegionOnTheOpaqueObjects) {
   REQUIRE_SCENE("opaque_control");
   REQUIRE_MODEL();
