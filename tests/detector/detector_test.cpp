@@ -211,7 +211,8 @@ INSTANTIATE_TEST_SUITE_P(Families, UnseenImagesTest,
 // A photograph no generator of ours made. The spectacles are its only glass; regions (0, 1),
 // (0, 2), (1, 1) and (1, 2) hold them (tests/data/photos/README.md).
 cv::Mat GraceHopper() {
-  cv::Mat bgr = cv::imread(GLASSBOT_SOURCE_DIR "/tests/data/photos/grace_hopper.jpg", cv::IMREAD_COLOR);
+  cv::Mat bgr =
+      cv::imread(GLASSBOT_SOURCE_DIR "/tests/data/photos/grace_hopper.jpg", cv::IMREAD_COLOR);
   EXPECT_FALSE(bgr.empty());
   return bgr;
 }
@@ -225,7 +226,8 @@ TEST(DetectorTest, RunsOnAPhotographAndRepeatsItself) {
   ASSERT_EQ(a.regions.size(), 12u);
   EXPECT_EQ(a.regions.back().x + a.regions.back().w, photo.cols);  // in the photo's own pixels
   EXPECT_EQ(a.regions.back().y + a.regions.back().h, photo.rows);
-  for (size_t r = 0; r < a.regions.size(); ++r) EXPECT_EQ(a.regions[r].ratio, b.regions[r].ratio) << r;
+  for (size_t r = 0; r < a.regions.size(); ++r)
+    EXPECT_EQ(a.regions[r].ratio, b.regions[r].ratio) << r;
 }
 
 // Known failure, kept as the target: the shipped model highlights 10 regions, 6 of the 8

@@ -149,10 +149,10 @@ TEST(Synth2dTest, GlintsAreSmallBrightSpotsThatChangeNothingElse) {
     cv::Mat gray_a, gray_b;
     cv::cvtColor(a.bgr, gray_a, cv::COLOR_BGR2GRAY);
     cv::cvtColor(b.bgr, gray_b, cv::COLOR_BGR2GRAY);
-    cv::Mat changed = cv::abs(gray_a - gray_b) > 2;  // saturating: brighter in `a`
-    cv::Mat darker = (gray_b - gray_a) > 2;
-    EXPECT_GT(cv::countNonZero(changed), 0) << i;
-    EXPECT_LT(cv::countNonZero(changed), 0.03 * a.bgr.total()) << i;  // small spots
+    const cv::Mat brighter = (gray_a - gray_b) > 2;  // 8-bit differences saturate at 0
+    const cv::Mat darker = (gray_b - gray_a) > 2;
+    EXPECT_GT(cv::countNonZero(brighter), 0) << i;
+    EXPECT_LT(cv::countNonZero(brighter), 0.03 * a.bgr.total()) << i;  // small spots
     EXPECT_EQ(cv::countNonZero(darker), 0) << i;                     // that only brighten
   }
 }

@@ -134,8 +134,8 @@ TEST(ClosedLoopTest, DISABLED_CorridorPaneCrbaReachesTheGoal) {
 // obstacle_right after 12.3 s: close up, the panel fills the view, as the pane does in
 // corridor_pane, and is not seen. A logistic model fitted
 // with signed ensemble weights (train --ensemble logistic --signed-weights) passed this one
-// layout on 2026-12-14, yet no model reaches the goal in any of the 150 crba episodes of
-// scenes/sweeps/two_panes_gap.yaml (results/sweeps.md).
+// layout on 2026-12-14; the shipped model reaches the goal in no crba episode of
+// scenes/sweeps/two_panes_gap.yaml that puts glass in its lane (results/sweeps.md).
 TEST(ClosedLoopTest, DISABLED_TwoPanesGapCrbaPassesBetweenThePanes) {
   REQUIRE_SCENE("two_panes_gap");
   REQUIRE_MODEL();

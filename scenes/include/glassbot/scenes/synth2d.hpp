@@ -96,8 +96,8 @@ std::vector<TextureKind> ParseTextureFamilies(const std::string& list);
 Synth2dSample GenerateSynth2d(const Synth2dOptions& options, std::uint64_t seed, int index);
 
 // The meta.jsonl line of a sample (no trailing newline): index, layout, family (of the first
-// surface: the floor if there is one), surfaces, glass_px, glints, and the patches (kind, glass, bbox,
-// visible_px, highlights; for glass also strength and the applied cue magnitudes).
+// surface: the floor if there is one), surfaces, glass_px, glints, and the patches (kind, glass,
+// bbox, visible_px, highlights; for glass also strength and the applied cue magnitudes).
 std::string Synth2dMetaJson(const Synth2dSample& sample);
 
 // Writes samples 0..count-1 as DIR/images/NNNNN.png, DIR/masks/NNNNN.png and DIR/meta.jsonl
