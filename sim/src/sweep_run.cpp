@@ -210,16 +210,16 @@ json SweepMeta(const Sweep& sweep, int shard_index, int shard_count) {
   json controllers = json::array();
   for (controller::Kind kind : sweep.controllers) controllers.push_back(controller::ToString(kind));
   json meta = {{"format", kSweepFormat},
-          {"sweep", sweep.source_path},
-          {"fingerprint", sweep.fingerprint},
-          {"model", ModelIdentity(sweep)},
-          {"scene", sweep.base.name},
-          {"sampling", ToString(sweep.sampling)},
-          {"samples", sweep.samples},
-          {"episodes", sweep.EpisodeCount()},
-          {"controllers", controllers},
-          {"parameters", parameters},
-          {"shard", {{"index", shard_index}, {"count", shard_count}}}};
+               {"sweep", sweep.source_path},
+               {"fingerprint", sweep.fingerprint},
+               {"model", ModelIdentity(sweep)},
+               {"scene", sweep.base.name},
+               {"sampling", ToString(sweep.sampling)},
+               {"samples", sweep.samples},
+               {"episodes", sweep.EpisodeCount()},
+               {"controllers", controllers},
+               {"parameters", parameters},
+               {"shard", {{"index", shard_index}, {"count", shard_count}}}};
   // the report's heat-map axes when the file names them (else it takes the placement ones)
   if (!sweep.heatmap.empty()) meta["heatmap"] = sweep.heatmap;
   return meta;
