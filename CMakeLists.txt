@@ -16,6 +16,7 @@ option(GLASSBOT_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
 include(cmake/GlassbotDependencies.cmake)
 include(cmake/GlassbotTargets.cmake)
 
+add_subdirectory(base)
 add_subdirectory(detector)
 add_subdirectory(scenes)
 add_subdirectory(render)

@@ -1,4 +1,5 @@
-// The detector's result: the 3x4 region grid with detection ratios, and the classified nodes.
+// The detector's result: the 3x4 region grid with detection ratios, the classified nodes and,
+// where the detector has one, a per-pixel glass probability map.
 // Plain types without OpenCV, so the controller and the simulator can use them freely.
 #pragma once
 
@@ -43,11 +44,23 @@ struct Timing {
   double total_ms = 0.0;
 };
 
+// Per-pixel glass probability in [0, 1] at the analysed image's size, row-major. Empty for a
+// detector that has none (the collective-reward detector classifies point nodes, not pixels).
+struct ProbabilityMap {
+  int width = 0, height = 0;
+  std::vector<float> values;  // width * height entries, row-major; empty = no map
+
+  bool empty() const { return values.empty(); }
+  // Precondition: 0 <= x < width, 0 <= y < height (not checked).
+  float At(int x, int y) const { return values[static_cast<std::size_t>(y) * width + x]; }
+};
+
 struct Detection {
   int width = 0, height = 0;
   int rows = 0, cols = 0;        // the region grid, rows x cols
   std::vector<Region> regions;   // row-major, rows * cols entries
   std::vector<Node> nodes;       // every interior node of every region
+  ProbabilityMap probability;    // where the detector has one (see ProbabilityMap)
   Timing timing;
 
   const Region& At(int row, int col) const { return regions[row * cols + col]; }

@@ -1,5 +1,5 @@
 // glassbot::Error for bad input met at a boundary, and GLASSBOT_CHECK for our own invariants.
-// Header-only and dependency-free so every library (the detector is the lowest) can use it.
+// Header-only and dependency-free so every library can use it (glassbot::base).
 #pragma once
 
 #include <sstream>
