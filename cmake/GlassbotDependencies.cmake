@@ -1,7 +1,7 @@
 # Every third-party dependency, found once for the whole build; all come from Debian packages
 # that scripts/setup installs.
 find_package(Threads REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio dnn)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(assimp REQUIRED)
 find_package(yaml-cpp REQUIRED)

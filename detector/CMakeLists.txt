@@ -1,4 +1,5 @@
-# glassbot::detector: the collective-reward based detector of semi-transparent objects.
+# glassbot::detector: the detector interface, the collective-reward based detector of
+# semi-transparent objects and the learned segmenter (ONNX through OpenCV dnn).
 glassbot_add_library(detector
   SOURCES
     src/analysis.cpp
@@ -12,7 +13,10 @@ glassbot_add_library(detector
     src/evaluation.cpp
     src/features.cpp
     src/fitness.cpp
+    src/glass_detector.cpp
+    src/net_detector.cpp
     src/nodes.cpp
+    src/onnx_info.cpp
     src/options.cpp
     src/overlay.cpp
     src/regions.cpp

@@ -1,17 +1,18 @@
-// `glassbot detect IMAGE...`: runs the detector on image files and writes, per image,
-// DIR/STEM.json (regions, ratios, timing) and DIR/STEM_overlay.png (the paper's Fig. 5 view).
+// `glassbot detect IMAGE...`: runs a detector on image files and writes, per image,
+// DIR/STEM.json (regions, ratios, timing, the model's provenance) and DIR/STEM_overlay.png (the
+// paper's Fig. 5 view).
 #include <filesystem>
 #include <iostream>
-#include <vector>
-
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <vector>
 
 #include "commands.hpp"
 #include "detector_flags.hpp"
 #include "glassbot/detector/dataset.hpp"
-#include "glassbot/detector/detector.hpp"
+#include "glassbot/detector/glass_detector.hpp"
+#include "glassbot/detector/overlay.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
 
@@ -27,8 +28,15 @@ struct DetectArgs {
   std::string out = "out/detect";
 };
 
+nlohmann::json ProvenanceJson(const detector::GlassDetector& detector) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [key, value] : detector.Provenance()) out[key] = value;
+  return out;
+}
+
 std::string DetectionJson(const std::string& image, const detector::Detection& detection,
-                          const detector::Options& options, std::uint64_t seed) {
+                          const detector::GlassDetector& detector, const detector::Options& options,
+                          std::uint64_t seed) {
   nlohmann::json regions = nlohmann::json::array();
   for (const detector::Region& r : detection.regions) {
     regions.push_back({{"row", r.row}, {"col", r.col}, {"x", r.x}, {"y", r.y}, {"w", r.w}, {"h", r.h},
@@ -39,6 +47,8 @@ std::string DetectionJson(const std::string& image, const detector::Detection& d
       {"image", image},
       {"width", detection.width},
       {"height", detection.height},
+      {"detector", detector.name()},
+      {"model", ProvenanceJson(detector)},
       {"mode", detector::ToString(options.mode)},
       {"seed", seed},
       {"rows", detection.rows},
@@ -56,7 +66,13 @@ std::string DetectionJson(const std::string& image, const detector::Detection& d
 
 void RunDetect(const DetectArgs& args) {
   const detector::Options options = args.detector.ToOptions();
-  const detector::Detector detector(detector::RewardModel::Load(args.detector.model), options);
+  const std::unique_ptr<detector::GlassDetector> detector = args.detector.Make();
+  if (detector->needs().truth)
+    throw Error("--detector " + detector->name() +
+                ": reads the ground-truth mask of a rendered frame, and detect is given images "
+                "alone; score it on a data set with glassbot eval");
+  for (const auto& [key, value] : detector->Provenance())
+    std::cout << detector->name() << " " << key << ": " << value << "\n";
   // read and check every input before writing anything, so bad input leaves no output
   std::vector<cv::Mat> images;
   for (const std::string& path : args.images) images.push_back(detector::ReadImage(path));
@@ -64,7 +80,10 @@ void RunDetect(const DetectArgs& args) {
   fs::create_directories(args.out, ec);
   if (ec || !fs::is_directory(args.out)) throw Error(args.out + ": cannot create output directory");
   for (size_t i = 0; i < images.size(); ++i) {
-    const detector::Detection detection = detector.Detect(images[i], args.detector.seed);
+    detector::DetectorInput input;
+    input.bgr = images[i];
+    input.size = images[i].size();
+    const detector::Detection detection = detector->Detect(input, args.detector.seed);
     const std::string stem = fs::path(args.images[i]).stem().string();
     std::vector<std::uint8_t> png;
     if (!cv::imencode(".png", detector::DrawOverlay(images[i], detection), png)) {
@@ -73,7 +92,8 @@ void RunDetect(const DetectArgs& args) {
     const fs::path json_path = fs::path(args.out) / (stem + ".json");
     const fs::path overlay_path = fs::path(args.out) / (stem + "_overlay.png");
     WriteFileAtomically(overlay_path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-    WriteFileAtomically(json_path, DetectionJson(args.images[i], detection, options, args.detector.seed));
+    WriteFileAtomically(json_path, DetectionJson(args.images[i], detection, *detector, options,
+                                                 args.detector.seed));
     std::cout << args.images[i] << ": " << detection.HighlightedCount() << " of "
               << detection.regions.size() << " regions highlighted, " << detection.timing.total_ms
               << " ms -> " << json_path.string() << ", " << overlay_path.string() << "\n";

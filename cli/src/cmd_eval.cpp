@@ -1,6 +1,7 @@
-// `glassbot eval DATASET`: node-level and region-level precision / recall / F1 of a reward model
-// on a labelled data set, pixel IoU of the highlighted regions, a per-family breakdown from
-// meta.jsonl, fast and native side by side, the precision-recall curve as a PNG, and JSON.
+// `glassbot eval DATASET`: node-level and region-level precision / recall / F1 / MCC of a detector
+// on a labelled data set, pixel IoU of the highlighted regions (and of its probability map where
+// it has one), a per-family breakdown from meta.jsonl, crba's fast and native side by side, the
+// precision-recall curve as a PNG, and JSON.
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
@@ -30,8 +31,13 @@ struct EvalArgs {
 };
 
 nlohmann::json ScoresJson(const detector::Scores& s) {
-  return {{"precision", s.Precision()}, {"recall", s.Recall()},    {"f1", s.F1()},
-          {"tp", s.true_positives},     {"fp", s.false_positives}, {"fn", s.false_negatives},
+  return {{"precision", s.Precision()},
+          {"recall", s.Recall()},
+          {"f1", s.F1()},
+          {"mcc", s.Mcc()},
+          {"tp", s.true_positives},
+          {"fp", s.false_positives},
+          {"fn", s.false_negatives},
           {"tn", s.true_negatives}};
 }
 
@@ -50,6 +56,8 @@ nlohmann::json GroupJson(const detector::GroupResult& g) {
           {"regions", ScoresJson(g.regions)},
           {"highlighted_region_share", g.regions.PositiveRate()},
           {"pixel_iou", g.highlighted.IoU()},
+          {"probability_pixel_iou",
+           g.probability_images > 0 ? nlohmann::json(g.probability.IoU()) : nlohmann::json()},
           {"grid_oracle_pixel_iou", g.grid_oracle.IoU()},
           {"highlight_map",
            {{"pixels", g.highlight_map.pixels},
@@ -72,11 +80,14 @@ void PrintRow(const std::string& label, const detector::GroupResult& g, double m
   char time[16] = "";
   if (ms >= 0) std::snprintf(time, sizeof(time), "%8.1f", ms);
   char line[256];
+  char map_iou[16] = "     -";
+  if (g.probability_images > 0)
+    std::snprintf(map_iou, sizeof(map_iou), "%6.3f", g.probability.IoU());
   std::snprintf(line, sizeof(line),
-                "%-14s %5d  %6.3f %6.3f %6.3f   %6.3f %6.3f %6.3f %6.3f   %6.3f  %s", label.c_str(),
-                g.images, g.nodes.Precision(), g.nodes.Recall(), g.nodes.F1(),
-                g.regions.Precision(), g.regions.Recall(), g.regions.F1(), g.regions.PositiveRate(),
-                g.highlighted.IoU(), time);
+                "%-14s %5d  %6.3f %6.3f %6.3f   %6.3f %6.3f %6.3f %6.3f %6.3f   %6.3f %s %s",
+                label.c_str(), g.images, g.nodes.Precision(), g.nodes.Recall(), g.nodes.F1(),
+                g.regions.Precision(), g.regions.Recall(), g.regions.F1(), g.regions.Mcc(),
+                g.regions.PositiveRate(), g.highlighted.IoU(), map_iou, time);
   std::cout << line << "\n";
 }
 
@@ -110,23 +121,33 @@ void RunEval(const EvalArgs& args) {
   if (args.detector.mode != "fast" && args.detector.mode != "native" &&
       args.detector.mode != "both")
     throw Error("--mode: '" + args.detector.mode + "' is not one of fast, native, both");
+  const bool crba =
+      detector::ParseDetectorName(args.detector.name).kind == detector::DetectorKind::kCrba;
+  if (args.detector.mode == "both" && !crba)
+    throw Error("--mode both: compares crba's fast and native selection; --detector " +
+                args.detector.name + " has no modes");
   args.eval.Validate();
   if (!args.pr_curve.empty() && !cv::haveImageWriter(args.pr_curve))
     throw Error("--pr-curve: '" + args.pr_curve + "' has no image extension OpenCV writes (.png)");
   const std::vector<std::string> modes = args.detector.mode == "both"
                                              ? std::vector<std::string>{"fast", "native"}
                                              : std::vector<std::string>{args.detector.mode};
-  const detector::RewardModel model = detector::RewardModel::Load(args.detector.model);
   std::vector<detector::EvalResult> results;
+  detector::EvalOptions eval = args.eval;
+  eval.highlight_map = crba;  // crba's own cue
+  std::vector<std::pair<std::string, std::string>> provenance;
   for (const std::string& mode : modes) {
     DetectorFlags flags = args.detector;
     flags.mode = mode;
+    const std::unique_ptr<detector::GlassDetector> detector = flags.Make();
+    provenance = detector->Provenance();
     results.push_back(
-        detector::Evaluate(args.dataset, model, flags.ToOptions(), args.detector.seed, args.eval));
+        detector::Evaluate(args.dataset, *detector, flags.ToOptions(), args.detector.seed, eval));
   }
 
   std::cout << std::fixed << std::setprecision(3) << args.dataset << ": " << results[0].images
-            << " images, model " << args.detector.model << "\n";
+            << " images, detector " << args.detector.name << "\n";
+  for (const auto& [key, value] : provenance) std::cout << "  " << key << ": " << value << "\n";
   for (size_t m = 0; m < modes.size(); ++m) {
     const detector::EvalResult& r = results[m];
     const auto print = [](const char* what, const detector::Scores& s) {
@@ -137,24 +158,30 @@ void RunEval(const EvalArgs& args) {
     std::cout << "mode " << modes[m] << ":\n";
     print("  nodes:  ", r.nodes);
     print("  regions:", r.regions);
+    std::cout << "  region MCC " << r.regions.Mcc() << "\n";
     std::cout << "  pixel IoU of the highlighted regions " << r.highlighted.IoU()
               << " (the ground truth's regions reach " << r.grid_oracle.IoU() << ")\n";
+    if (r.probability_images > 0)
+      std::cout << "  pixel IoU of the probability map (>= 0.5) " << r.probability.IoU() << "\n";
     std::cout << "  time per image: mean " << r.mean_total_ms << " ms, median " << r.median_total_ms
               << " ms\n";
   }
   // the same map in every mode: the cue is computed before any selection
-  const detector::HighlightMapFigures& h = results[0].highlight_map;
-  std::cout << std::setprecision(1) << "highlight map (cue 1): " << h.pixels << " px, "
-            << 100 * h.OnGlassShare() << " % on glass; on the glass of " << 100 * h.FoundShare()
-            << " % of the images with glass, in " << 100 * h.FiringShare()
-            << " % of the glass-free ones\n"
-            << std::setprecision(3);
-  // hl: share of regions highlighted (on glass-free images the false-alarm rate)
-  std::cout << "\n                      --- nodes ---------   --- regions --------------\n"
-               "                 n    prec   rec    F1      prec   rec    F1     hl       pxIoU"
-               "   ms/img\n";
+  if (crba) {
+    const detector::HighlightMapFigures& h = results[0].highlight_map;
+    std::cout << std::setprecision(1) << "highlight map (cue 1): " << h.pixels << " px, "
+              << 100 * h.OnGlassShare() << " % on glass; on the glass of " << 100 * h.FoundShare()
+              << " % of the images with glass, in " << 100 * h.FiringShare()
+              << " % of the glass-free ones\n"
+              << std::setprecision(3);
+  }
+  // hl: share of regions highlighted (on glass-free images the false-alarm rate); pxIoU: of the
+  // highlighted regions; mapIoU: of the probability map
+  std::cout << "\n                      --- nodes ---------   --- regions ---------------------\n"
+               "                 n    prec   rec    F1      prec   rec    F1     MCC    hl       "
+               "pxIoU mapIoU  ms/img\n";
   for (size_t m = 0; m < modes.size(); ++m)
-    PrintRow(modes[m], results[m], results[m].mean_total_ms);
+    PrintRow(crba ? modes[m] : args.detector.name, results[m], results[m].mean_total_ms);
   std::optional<detector::EvalResult> baseline;
   detector::SaturationBaseline fitted;
   if (!args.baseline_from.empty()) {
@@ -199,11 +226,14 @@ void RunEval(const EvalArgs& args) {
     WriteFileAtomically(args.per_image, csv.str());
   }
   if (!args.json.empty()) {
+    nlohmann::json model = nlohmann::json::object();
+    for (const auto& [key, value] : provenance) model[key] = value;
     nlohmann::json json = {{"dataset", args.dataset},
-                           {"model", args.detector.model},
+                           {"detector", args.detector.name},
+                           {"model", model},
                            {"seed", args.detector.seed},
                            {"images", results[0].images}};
-    if (modes.size() == 1) json["mode"] = modes[0];
+    if (modes.size() == 1 && crba) json["mode"] = modes[0];
     for (size_t m = 0; m < modes.size(); ++m) {
       const detector::EvalResult& r = results[m];
       nlohmann::json j = GroupJson(r);
@@ -235,12 +265,12 @@ void RunEval(const EvalArgs& args) {
 void AddEvalCommand(CLI::App& app) {
   auto args = std::make_shared<EvalArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "eval", "Precision, recall, F1, pixel IoU of the detector on DIR/images + DIR/masks");
+      "eval", "Precision, recall, F1, MCC, pixel IoU of a detector on DIR/images + DIR/masks");
   cmd->add_option("dataset", args->dataset,
                   "Data set directory (images/ and masks/, any size, png/jpg)")
       ->required();
   args->detector.AddTo(*cmd);
-  cmd->get_option("--mode")->description("fast, native, or both (side by side)");
+  cmd->get_option("--mode")->description("crba: fast, native, or both (side by side)");
   cmd->add_option("--json", args->json, "Also write the figures to this JSON file")
       ->capture_default_str();
   cmd->add_option("--pr-curve", args->pr_curve,

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "detector_flags.hpp"
@@ -21,7 +22,8 @@ namespace {
 
 struct RunArgs {
   std::string scene;
-  std::string controller = "crba";
+  std::vector<std::string> detectors;    // --detector (one, or with --sweep the sweep's list)
+  std::vector<std::string> controllers;  // --controller (likewise)
   std::uint64_t seed = 1;
   double max_time = 0.0;
   std::string out = "out/run";
@@ -35,33 +37,54 @@ struct RunArgs {
   std::vector<std::string> controller_overrides;  // --controller-option NAME=VALUE
   std::string sweep;  // replay an episode of a sweep: its varied scene, controller and seed
   int episode = -1;
-  bool controller_given = false, seed_given = false;
+  bool seed_given = false;
+  const CLI::Option* model_flag = nullptr;
 };
+
+// The one name of a repeatable flag outside a sweep replay (`fallback` when not given).
+std::string OneName(const std::vector<std::string>& names, const std::string& flag,
+                    const std::string& fallback) {
+  if (names.size() > 1)
+    throw Error(flag + ": given " + std::to_string(names.size()) +
+                " times; one episode has one (several only with --sweep, as the sweep ran them)");
+  return names.empty() ? fallback : names[0];
+}
 
 void Run(const RunArgs& args) {
   scenes::Scene scene;
-  controller::Kind kind = controller::Kind::kCrba;
+  sim::Agent agent;
   std::uint64_t seed = args.seed;
   sim::EpisodeOptions options;
   if (!args.sweep.empty()) {
     if (!args.scene.empty()) throw Error("run: give a scene file or --sweep, not both");
     if (args.episode < 0) throw Error("run: --sweep needs --episode ID");
-    if (args.controller_given || args.seed_given)
-      throw Error(
-          "run: --sweep --episode fixes the controller and the seed; drop --controller "
-          "and --seed");
-    const sim::Sweep sweep = sim::LoadSweep(args.sweep);
+    if (args.seed_given) throw Error("run: --sweep --episode fixes the seed; drop --seed");
+    // --detector and --controller replace the sweep's lists, as they did when it ran
+    sim::Sweep sweep = sim::LoadSweep(args.sweep);
+    sim::OverrideAgents(sweep, args.detectors, args.controllers);
     sim::SweepEpisode episode = sim::MakeSweepEpisode(sweep, args.episode);
     scene = std::move(episode.scene);
-    kind = episode.controller;
+    agent = episode.agent;
     seed = episode.seed;
     options = sweep.episode;
   } else {
     if (args.scene.empty()) throw Error("run: give a scene file (or --sweep FILE --episode ID)");
     if (args.episode >= 0) throw Error("run: --episode needs --sweep FILE");
+    agent.detector = OneName(args.detectors, "--detector", agent.detector);
+    agent.controller = OneName(args.controllers, "--controller", agent.controller);
+    try {
+      detector::ParseDetectorName(agent.detector);
+    } catch (const Error& e) {
+      throw Error("--detector " + agent.detector + ": " + e.what());
+    }
+    try {
+      sim::CheckControllerName(agent.controller);
+    } catch (const Error& e) {
+      throw Error("--controller " + agent.controller + ": " + e.what());
+    }
     scene = scenes::LoadScene(args.scene);
-    kind = controller::KindFromString(args.controller);
   }
+  DetectorFlags::CheckModelFlag(agent.detector, args.model_flag, "--model");
   if (args.max_time > 0) options.max_time_s = args.max_time;
   options.threads = args.threads;
   // flags add to what a replayed sweep episode sets, never undo it
@@ -95,7 +118,7 @@ void Run(const RunArgs& args) {
   // overlapped, the detector works beside the renderer, whose rasteriser threads would only
   // compete with it: llvmpipe rasterises in the rendering thread then (measured faster)
   if (!on_frame && sim::OverlapsFrames(scene, options)) render::UseWorkerThreadRasterisation(2);
-  const sim::EpisodeResult result = sim::RunEpisode(scene, kind, seed, options, on_frame);
+  const sim::EpisodeResult result = sim::RunEpisode(scene, agent, seed, options, on_frame);
   sim::WriteEpisode(out.string(), result);
   if (video) {
     video->Close();
@@ -104,9 +127,9 @@ void Run(const RunArgs& args) {
 
   const sim::EpisodeSummary& s = result.summary;
   std::printf(
-      "%s: %s %s seed %llu, %s after %.1f s, %zu collision(s), path %.2f m, %d frames, "
+      "%s: %s %s/%s seed %llu, %s after %.1f s, %zu collision(s), path %.2f m, %d frames, "
       "%.1fx real time -> %s\n",
-      sim::ToString(s.outcome).c_str(), s.scene.c_str(), s.controller.c_str(),
+      sim::ToString(s.outcome).c_str(), s.scene.c_str(), s.detector.c_str(), s.controller.c_str(),
       static_cast<unsigned long long>(s.seed), s.message.c_str(), s.time_s, s.collisions.size(),
       s.path_length_m, s.frames, s.real_time_factor, args.out.c_str());
 }
@@ -117,14 +140,17 @@ void AddRunCommand(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "Run one closed-loop episode in a scene");
   cmd->add_option("scene", args->scene, "Scene file (YAML)");
-  CLI::Option* controller = cmd->add_option("--controller", args->controller,
-                                            "crba (the detector), oracle (ground truth) or blind")
-                                ->capture_default_str();
+  cmd->add_option("--detector", args->detectors,
+                  DetectorFlagHelp() + "; default crba. With --sweep: replaces the sweep's list");
+  cmd->add_option("--controller", args->controllers,
+                  "Controller: " + sim::ControllerChoices() +
+                      " (Algorithm 1, the turn maneuver); default turn. With --sweep: replaces "
+                      "the sweep's list");
   CLI::Option* seed = cmd->add_option("--seed", args->seed,
                                       "Seed of the episode (renderer noise, detector, odometry)")
                           ->capture_default_str();
   cmd->add_option("--sweep", args->sweep,
-                  "Replay an episode of this sweep file (its scene, controller and seed)");
+                  "Replay an episode of this sweep file (its scene, detector, controller, seed)");
   cmd->add_option("--episode", args->episode, "Episode id in the sweep (see its report)");
   cmd->add_option("--max-time", args->max_time,
                   "Simulated time limit in seconds (0 = the scene's time_limit_s)")
@@ -142,13 +168,13 @@ void AddRunCommand(CLI::App& app) {
                   "Capture-to-actuation delay of commands (s); from one camera period on, each "
                   "frame is detected while the next renders")
       ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--model", args->model, "Reward model file for crba (default: the shipped one)");
+  args->model_flag = cmd->add_option("--model", args->model,
+                                     "Reward model file for crba (default: the shipped one)");
   AddDetectorOptionFlag(*cmd, args->overrides);
   AddOverrideFlag<controller::Options>(*cmd, "--controller-option", "controller (turn maneuver)",
                                        "controller/include/glassbot/controller/controller.hpp",
                                        args->controller_overrides);
-  cmd->callback([args, controller, seed] {
-    args->controller_given = controller->count() > 0;
+  cmd->callback([args, seed] {
     args->seed_given = seed->count() > 0;
     Run(*args);
   });

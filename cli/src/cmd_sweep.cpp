@@ -26,6 +26,7 @@ struct SweepArgs {
   std::vector<std::string> merge_dirs;
   std::string merge_out;
   std::string report_dir;
+  std::vector<std::string> detectors, controllers;  // replace the file's lists
 };
 
 // "I/N" with 0 <= I < N.
@@ -48,7 +49,8 @@ void RunSweepCommand(const SweepArgs& args) {
   options.resume = args.resume;
   options.progress = !args.quiet;
   options.Validate();
-  const sim::Sweep sweep = sim::LoadSweep(args.sweep);
+  sim::Sweep sweep = sim::LoadSweep(args.sweep);
+  sim::OverrideAgents(sweep, args.detectors, args.controllers);
   // each job renders in a thread of its own, and so does one whose frames overlap detection
   render::UseWorkerThreadRasterisation(
       sim::OverlapsFrames(sweep.base, sweep.episode) ? 2 * args.jobs : args.jobs);
@@ -80,6 +82,11 @@ void AddSweepCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--shard", args->shard, "Run only ids with id mod N = I (I/N)")
       ->capture_default_str();
+  cmd->add_option("--detector", args->detectors,
+                  "Run these detectors instead of the file's (repeatable; replay with the same "
+                  "flags)");
+  cmd->add_option("--controller", args->controllers,
+                  "Run these controllers instead of the file's (repeatable)");
   cmd->add_flag("--resume", args->resume, "Skip the episodes already in DIR/episodes.jsonl");
   cmd->add_flag("--quiet", args->quiet, "No progress output");
 

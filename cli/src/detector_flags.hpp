@@ -1,15 +1,17 @@
-// Flags shared by the detector subcommands (detect, eval): model, mode, seed, threads, and
+// Flags shared by the detector subcommands (detect, eval): detector, model, mode, seed, threads,
+// and
 // `--option NAME=VALUE` overrides of any numeric detector option (also used by train and run);
 // the same override flag for any Options struct with Set (run's `--controller-option`).
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
 #include "glassbot/detector/detection.hpp"
+#include "glassbot/detector/glass_detector.hpp"
 #include "glassbot/detector/options.hpp"
 #include "glassbot/detector/reward_model.hpp"
 #include "glassbot/error.hpp"
@@ -48,15 +50,27 @@ inline void ApplyDetectorOptions(const std::vector<std::string>& overrides, dete
   ApplyOverrides("--option", overrides, options);
 }
 
+// `--detector NAME`: the help text every subcommand that runs a detector shows.
+inline std::string DetectorFlagHelp() {
+  return "Detector: " + detector::DetectorChoices() +
+         " (crba = the paper's collective-reward detector, net = the shipped glass segmenter, "
+         "onnx:FILE = your own ONNX segmentation model, contract in detector/models/README.md, "
+         "truth = the ground-truth mask of a rendered frame, none = sees nothing)";
+}
+
 struct DetectorFlags {
+  std::string name = "crba";  // --detector
   std::string model = detector::DefaultModelPath();
+  CLI::Option* model_flag = nullptr;
   std::string mode = "fast";
   std::uint64_t seed = 1;
   int threads = 1;
   std::vector<std::string> overrides;  // --option NAME=VALUE
 
   void AddTo(CLI::App& cmd) {
-    cmd.add_option("--model", model, "Reward-model file (JSON)")->capture_default_str();
+    cmd.add_option("--detector", name, DetectorFlagHelp())->capture_default_str();
+    model_flag =
+        cmd.add_option("--model", model, "Reward-model file (JSON) of crba")->capture_default_str();
     cmd.add_option("--mode", mode, "fast (random selection) or native (exhaustive best k)")
         ->capture_default_str();
     cmd.add_option("--seed", seed, "Seed of every random draw; same seed, same result")
@@ -75,6 +89,28 @@ struct DetectorFlags {
     ApplyDetectorOptions(overrides, options);
     options.Validate();
     return options;
+  }
+
+  // The detector the flags name, its model loaded and checked. Throws Error naming the flag.
+  std::unique_ptr<detector::GlassDetector> Make() const {
+    CheckModelFlag(name, model_flag, "--model");  // the name is checked here too
+    detector::DetectorConfig config;
+    config.options = ToOptions();
+    config.reward_model_path = model;
+    try {
+      return detector::MakeDetector(name, config);
+    } catch (const Error& e) {
+      throw Error("--detector " + name + ": " + e.what());
+    }
+  }
+
+  // `--model` is crba's reward model: given with another detector it would be ignored.
+  static void CheckModelFlag(const std::string& name, const CLI::Option* model_flag,
+                             const std::string& flag) {
+    if (model_flag == nullptr || model_flag->count() == 0) return;
+    if (detector::ParseDetectorName(name).kind != detector::DetectorKind::kCrba)
+      throw Error(flag + ": is the reward model of crba, and --detector " + name +
+                  " reads none; drop " + flag);
   }
 };
 

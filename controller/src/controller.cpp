@@ -15,11 +15,6 @@
 namespace glassbot::controller {
 namespace {
 
-constexpr EnumNames<Kind, 3> kKinds{{
-    {Kind::kCrba, "crba"},
-    {Kind::kOracle, "oracle"},
-    {Kind::kBlind, "blind"},
-}};
 constexpr EnumNames<State, 6> kStates{{
     {State::kCruise, "cruise"},
     {State::kSlow, "slow"},
@@ -51,8 +46,6 @@ bool IsTurn(State s) { return s == State::kTurnLeft || s == State::kTurnRight; }
 
 }  // namespace
 
-std::string ToString(Kind kind) { return EnumName(kKinds, kind); }
-Kind KindFromString(const std::string& text) { return EnumFromName(kKinds, text, "controller"); }
 std::string ToString(State state) { return EnumName(kStates, state); }
 State StateFromString(const std::string& text) { return EnumFromName(kStates, text, "state"); }
 

@@ -7,6 +7,7 @@
 
 #include "analysis.hpp"
 #include "collective.hpp"
+#include "glassbot/detector/glass_detector.hpp"
 #include "glassbot/error.hpp"
 #include "nodes.hpp"
 #include "regions.hpp"
@@ -117,15 +118,18 @@ Detection Detector::Detect(const cv::Mat& bgr, std::uint64_t seed) const {
   return detection;
 }
 
-Detection DetectFromMask(const cv::Mat& mask, const Options& options) {
+Detection DetectFromGlassPixels(const cv::Mat& glass, const cv::Mat& probability,
+                                const Options& options) {
   options.Validate();
-  if (mask.empty()) throw Error("mask: empty (0 x 0 pixels)");
-  if (mask.type() != CV_8UC1) {
-    throw Error("mask: type " + std::to_string(mask.type()) + " is not 8-bit single-channel");
+  if (glass.empty()) throw Error("mask: empty (0 x 0 pixels)");
+  if (glass.type() != CV_8UC1) {
+    throw Error("mask: type " + std::to_string(glass.type()) + " is not 8-bit single-channel");
   }
-  Detection detection = EmptyDetection(mask.cols, mask.rows, options, nullptr);
+  const bool scored = !probability.empty();
+  GLASSBOT_CHECK(!scored || (probability.type() == CV_32FC1 && probability.size() == glass.size()));
+  Detection detection = EmptyDetection(glass.cols, glass.rows, options, nullptr);
   // the nodes Detect has on an image of this size: laid out where it analyses the image
-  const auto geometry = internal::AnalysisGeometry::Of(mask.size(), options);
+  const auto geometry = internal::AnalysisGeometry::Of(glass.size(), options);
   const std::vector<cv::Rect> rects = internal::RegionGrid(
       geometry.analysed.width, geometry.analysed.height, options.rows, options.cols);
   const double scale = geometry.analysed.width / options.reference_width_px;
@@ -140,16 +144,30 @@ Detection DetectFromMask(const cv::Mat& mask, const Options& options) {
       node.x = p.x;
       node.y = p.y;
       node.region = static_cast<int>(r);
-      node.transparent = mask.at<std::uint8_t>(p) != 0;
-      node.score = node.transparent ? 1.0 : 0.0;
+      node.transparent = glass.at<std::uint8_t>(p) != 0;
+      node.score = scored ? probability.at<float>(p) : node.transparent ? 1.0 : 0.0;
       detection.nodes.push_back(node);
       ++region.interior_nodes;
       region.transparent_nodes += node.transparent ? 1 : 0;
     }
-    region.ratio = internal::DetectionRatio(region.transparent_nodes, region.interior_nodes);
+    // the region's share of glass pixels (in the image's own pixels), not of its nodes
+    const cv::Rect rect(region.x, region.y, region.w, region.h);
+    region.ratio =
+        rect.area() > 0 ? static_cast<double>(cv::countNonZero(glass(rect))) / rect.area() : 0.0;
     region.highlighted = region.ratio > options.detection_ratio_threshold;
   }
+  if (scored) {
+    detection.probability.width = probability.cols;
+    detection.probability.height = probability.rows;
+    detection.probability.values.resize(probability.total());
+    cv::Mat values(probability.size(), CV_32FC1, detection.probability.values.data());
+    probability.copyTo(values);  // same size and type: written in place
+  }
   return detection;
+}
+
+Detection DetectFromMask(const cv::Mat& mask, const Options& options) {
+  return DetectFromGlassPixels(mask, cv::Mat(), options);
 }
 
 }  // namespace glassbot::detector

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -68,10 +69,12 @@ void Add(GroupResult& into, const GroupResult& one) {
   for (size_t row = 0; row < one.region_rows.size(); ++row)
     Add(into.region_rows[row], one.region_rows[row]);
   for (auto [a, b] : {std::pair{&into.highlighted, &one.highlighted},
-                      std::pair{&into.grid_oracle, &one.grid_oracle}}) {
+                      std::pair{&into.grid_oracle, &one.grid_oracle},
+                      std::pair{&into.probability, &one.probability}}) {
     a->intersection_px += b->intersection_px;
     a->union_px += b->union_px;
   }
+  into.probability_images += one.probability_images;
   into.highlight_map.Add(one.highlight_map);
 }
 
@@ -95,6 +98,12 @@ double Scores::F1() const {
 double Scores::PositiveRate() const {
   const long all = true_positives + false_positives + false_negatives + true_negatives;
   return all > 0 ? static_cast<double>(true_positives + false_positives) / all : 0.0;
+}
+
+double Scores::Mcc() const {
+  const double tp = true_positives, fp = false_positives, fn = false_negatives, tn = true_negatives;
+  const double denominator = (tp + fp) * (tp + fn) * (tn + fp) * (tn + fn);
+  return denominator > 0 ? (tp * tn - fp * fn) / std::sqrt(denominator) : 0.0;
 }
 
 void Scores::Add(bool predicted, bool truth) {
@@ -199,6 +208,13 @@ void Accumulate(const Detection& predicted, const Detection& truth, const cv::Ma
   }
   result.highlighted.Add(HighlightedMap(predicted), mask);
   result.grid_oracle.Add(HighlightedMap(truth), mask);
+  if (!predicted.probability.empty()) {
+    const ProbabilityMap& p = predicted.probability;
+    GLASSBOT_CHECK(p.width == mask.cols && p.height == mask.rows);
+    const cv::Mat map(p.height, p.width, CV_32FC1, const_cast<float*>(p.values.data()));
+    result.probability.Add(map >= 0.5f, mask);
+    ++result.probability_images;
+  }
   ++result.images;
 }
 
@@ -237,14 +253,20 @@ void PrecisionRecallCurves(const std::vector<Detection>& predicted,
 
 EvalResult Evaluate(const std::string& dataset_dir, const RewardModel& model,
                     const Options& options, std::uint64_t seed, const EvalOptions& eval) {
+  const std::unique_ptr<GlassDetector> detector = MakeCrbaDetector(model, options);
+  return Evaluate(dataset_dir, *detector, options, seed, eval);
+}
+
+EvalResult Evaluate(const std::string& dataset_dir, GlassDetector& detector, const Options& options,
+                    std::uint64_t seed, const EvalOptions& eval) {
   eval.Validate();
+  options.Validate();
   const std::vector<DatasetItem> items = ListDataset(dataset_dir);
   const std::map<std::string, std::string> group_of =
       GroupsFromMeta(dataset_dir, eval.group_key, items);
-  const Detector detector(model, options);
   EvalResult result;
   result.group_key = group_of.empty() ? "" : eval.group_key;
-  result.model_threshold = model.ensemble.threshold;
+  result.model_threshold = detector.score_threshold();
   std::vector<double> times;
   std::vector<Detection> predictions, truths;
   internal::FrameAnalysis frame;  // the detector's analysed image and feature maps, again
@@ -252,15 +274,18 @@ EvalResult Evaluate(const std::string& dataset_dir, const RewardModel& model,
   for (size_t i = 0; i < items.size(); ++i) {
     cv::Mat bgr, mask;
     ReadItem(items[i], bgr, mask);
-    Detection predicted = detector.Detect(bgr, seed + i);
+    Detection predicted =
+        detector.Detect({.bgr = bgr, .truth = mask, .size = bgr.size()}, seed + i);
     Detection truth = DetectFromMask(mask, options);
     GroupResult one;
     Accumulate(predicted, truth, mask, one);
-    internal::ComputeFeatureMaps(internal::AnalysedImage(bgr, options, frame), options,
-                                 frame.maps);
-    if (frame.geometry.scaled)
-      cv::resize(mask, analysed_mask, frame.geometry.analysed, 0, 0, cv::INTER_NEAREST);
-    one.highlight_map.Add(frame.maps.highlight, frame.geometry.scaled ? analysed_mask : mask);
+    if (eval.highlight_map) {
+      internal::ComputeFeatureMaps(internal::AnalysedImage(bgr, options, frame), options,
+                                   frame.maps);
+      if (frame.geometry.scaled)
+        cv::resize(mask, analysed_mask, frame.geometry.analysed, 0, 0, cv::INTER_NEAREST);
+      one.highlight_map.Add(frame.maps.highlight, frame.geometry.scaled ? analysed_mask : mask);
+    }
     Add(result, one);
     result.per_image.push_back({items[i].name, one.nodes, one.regions});
     if (!group_of.empty()) {

@@ -3,7 +3,7 @@
 # 15 degrees down, the shipped scenes' mount, from 0.44 to 0.81 m): the band decides how early
 # the robot turns and whether glass there still has floor beside it to be compared with. The
 # corridor pane at two depths and three lateral places, in three glass types, seen from 15
-# mounts; crba and oracle drive every one.
+# mounts; crba and truth drive every one (turn maneuver).
 # Run: glassbot sweep scenes/sweeps/camera_mount.yaml --out out/sweeps/camera_mount --jobs 2
 # Format: scenes/sweeps/README.md.
 description: >-
@@ -11,7 +11,8 @@ description: >-
   lane, clear, frosted or tinted; camera pitch 0-25 degrees down and height 0.35-0.9 m;
   20 s episodes towards a goal 6 m ahead.
 scene: ../corridor_pane.yaml
-controllers: [crba, oracle]
+detectors: [crba, truth]
+controllers: [turn]
 sampling: {method: grid, seed: 3}
 episode: {max_time: 20, goal: [6.0, 0.0]}
 heatmap: [pitch, mount_height]

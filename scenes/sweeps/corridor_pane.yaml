@@ -1,6 +1,7 @@
 # How robust is the avoidance of one glass pane in a corridor? The pane is moved over the width
 # of the corridor and 1-3 m ahead of the robot, turned by up to 30 degrees either way, and made of
-# three glass types; crba (the detector), oracle (ground truth) and blind drive every placement.
+# three glass types; the detectors crba (the paper), truth (ground truth) and none (no camera)
+# drive every placement with the turn maneuver.
 # Run: glassbot sweep scenes/sweeps/corridor_pane.yaml --out out/sweeps/corridor --jobs 2
 # Format: scenes/sweeps/README.md.
 description: >-
@@ -8,7 +9,8 @@ description: >-
   within 0.65 m of the axis, so it stays inside the walls), yaw within 30 degrees, clear, frosted
   or tinted glass; 20 s episodes towards a goal 6 m ahead.
 scene: ../corridor_pane.yaml
-controllers: [crba, oracle, blind]
+detectors: [crba, truth, none]
+controllers: [turn]
 sampling: {method: latin_hypercube, samples: 150, seed: 1}
 episode: {max_time: 20, goal: [6.0, 0.0]}
 parameters:

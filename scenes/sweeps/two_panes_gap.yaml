@@ -1,6 +1,7 @@
 # Two staggered panels with a gap between them (the paper's Fig. 1(a)): the pair is moved across
 # the hall and 1-3 m ahead, each panel turned by up to 30 degrees, in three glass types;
-# crba, oracle and blind drive every placement.
+# the detectors crba, truth (ground truth) and none (no camera) drive every placement with the
+# turn maneuver.
 # Run: glassbot sweep scenes/sweeps/two_panes_gap.yaml --out out/sweeps/two_panes --jobs 2
 # Format: scenes/sweeps/README.md.
 description: >-
@@ -8,7 +9,8 @@ description: >-
   the 3.5 m hall (both stay inside the walls), each panel's yaw within 30 degrees, clear,
   frosted or tinted acrylic; 20 s episodes towards a goal 6.5 m ahead.
 scene: ../two_panes_gap.yaml
-controllers: [crba, oracle, blind]
+detectors: [crba, truth, none]
+controllers: [turn]
 sampling: {method: latin_hypercube, samples: 150, seed: 2}
 episode: {max_time: 20, goal: [6.5, 0.5]}
 parameters:

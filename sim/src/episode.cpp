@@ -17,13 +17,12 @@
 #include <sstream>
 #include <utility>
 
-#include "glassbot/detector/detector.hpp"
-#include "glassbot/detector/reward_model.hpp"
+#include "frame_worker.hpp"
+#include "glassbot/detector/glass_detector.hpp"
 #include "glassbot/enum_names.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
 #include "glassbot/render/camera.hpp"
-#include "frame_worker.hpp"
 #include "summary_json.hpp"
 
 namespace glassbot::sim {
@@ -53,7 +52,13 @@ void Require(bool ok, const char* field, const std::string& bound, double value)
 // What a runner keeps from one episode to the next.
 struct Shared {
   std::unique_ptr<render::Renderer> renderer;
-  std::map<std::string, detector::RewardModel> models;  // loaded reward models by path
+  // the detectors made so far, by name and configuration (a model loads once)
+  struct Made {
+    std::string name;
+    detector::DetectorConfig config;
+    std::unique_ptr<detector::GlassDetector> detector;
+  };
+  std::vector<Made> detectors;
 
   // The renderer switched to `scene` and this episode's render options (sensor model): SetScene
   // keeps the context and the cached programs and textures whatever the options.
@@ -65,40 +70,44 @@ struct Shared {
     return *renderer;
   }
 
-  const detector::RewardModel& Model(const std::string& path) {
-    auto it = models.find(path);
-    if (it == models.end()) it = models.emplace(path, detector::RewardModel::Load(path)).first;
-    return it->second;
+  detector::GlassDetector& Detector(const std::string& name,
+                                    const detector::DetectorConfig& config) {
+    for (Made& made : detectors)
+      if (made.name == name && made.config.options == config.options &&
+          made.config.reward_model_path == config.reward_model_path)
+        return *made.detector;
+    detectors.push_back({name, config, detector::MakeDetector(name, config)});
+    return *detectors.back().detector;
   }
 };
 
-// The camera and the perception that turns its frames into detections, per controller kind.
-// Renders only the buffers its kind needs: colour for crba, labels for oracle, nothing for
-// blind; colour and labels for everything when a frame callback wants to see the frames.
-// A frame is captured into one of two input slots and detected from there: with
-// `double_buffered`, a slot holds a copy of what the detector reads, so the next frame can be
-// rendered into the other while this one is detected.
+// The camera and the detector that turns its frames into detections. Renders only the buffers
+// the detector reads: colour for crba, labels for truth, nothing for none; colour and labels
+// for everything when a frame callback wants to see the frames. A frame is captured into one of
+// two input slots and detected from there: with `double_buffered`, a slot holds a copy of what
+// the detector reads, so the next frame can be rendered into the other while this one is
+// detected.
 class Perception {
  public:
-  Perception(const scenes::Scene& scene, controller::Kind kind, const EpisodeOptions& options,
-             bool render_always, bool double_buffered, Shared& shared)
-      : kind_(kind), double_buffered_(double_buffered) {
+  Perception(const scenes::Scene& scene, const std::string& detector_name,
+             const EpisodeOptions& options, bool render_always, bool double_buffered,
+             Shared& shared)
+      : double_buffered_(double_buffered) {
     const scenes::CameraSpec& spec = scene.robot.camera;
     camera_ = render::CameraModel::FromFov(options.width > 0 ? options.width : spec.width,
                                            options.height > 0 ? options.height : spec.height,
                                            spec.hfov_deg);
-    detector_options_ = options.detector;
-    detector_options_.threads = options.threads;
-    detector_options_.Validate();
-    outputs_.color = kind == controller::Kind::kCrba || render_always;
-    outputs_.labels = kind == controller::Kind::kOracle || render_always;
+    detector::DetectorConfig config;
+    config.options = options.detector;
+    config.options.threads = options.threads;
+    config.reward_model_path = options.model_path;
+    detector_ = &shared.Detector(detector_name, config);
+    needs_ = detector_->needs();
+    outputs_.color = needs_.color || render_always;
+    outputs_.labels = needs_.truth || render_always;
     outputs_.depth = false;
     if (outputs_.Any()) renderer_ = &shared.RendererFor(scene, options.render);
-    if (kind == controller::Kind::kCrba) {
-      const std::string path =
-          options.model_path.empty() ? detector::DefaultModelPath() : options.model_path;
-      detector_.emplace(shared.Model(path), detector_options_);
-    }
+    for (detector::DetectorInput& input : input_) input.size = {camera_.width, camera_.height};
   }
 
   bool renders() const { return renderer_ != nullptr; }
@@ -111,14 +120,14 @@ class Perception {
     const auto start = Clock::now();
     const render::Frame& frame =
         renderer_->Render(camera_, X_WR * spec.X_RC(), state.X_WO, Mix(frame_seed, 0), outputs_);
-    if (kind_ == controller::Kind::kCrba) {
+    detector::DetectorInput& input = input_[slot];
+    if (needs_.color) {
       if (double_buffered_)
-        frame.bgr.copyTo(input_[slot]);
+        frame.bgr.copyTo(input.bgr);
       else
-        input_[slot] = frame.bgr;  // read before the next frame is rendered over it
-    } else if (kind_ == controller::Kind::kOracle) {
-      cv::compare(frame.labels, render::kLabelTransparent, input_[slot], cv::CMP_EQ);
+        input.bgr = frame.bgr;  // read before the next frame is rendered over it
     }
+    if (needs_.truth) cv::compare(frame.labels, render::kLabelTransparent, input.truth, cv::CMP_EQ);
     render_ms += MsSince(start);
     if (outputs_.color) view.bgr = &frame.bgr;
     if (outputs_.labels) {
@@ -127,31 +136,22 @@ class Perception {
     }
   }
 
-  // Detects in the frame captured in `slot`; null for blind. The detection is valid until the
-  // next Detect.
+  // Detects in the frame captured in `slot`. The detection is valid until the next Detect.
   const detector::Detection* Detect(int slot, std::uint64_t frame_seed, double& detect_ms) {
     const auto start = Clock::now();
-    const detector::Detection* result = nullptr;
-    if (kind_ == controller::Kind::kCrba) {
-      detection_ = detector_->Detect(input_[slot], Mix(frame_seed, 1));
-      result = &detection_;
-    } else if (kind_ == controller::Kind::kOracle) {
-      detection_ = detector::DetectFromMask(input_[slot], detector_options_);
-      result = &detection_;
-    }
+    detection_ = detector_->Detect(input_[slot], Mix(frame_seed, 1));
     detect_ms += MsSince(start);
-    return result;
+    return &detection_;
   }
 
  private:
-  controller::Kind kind_;
   bool double_buffered_;
   render::CameraModel camera_;
   render::Outputs outputs_;
-  detector::Options detector_options_;
+  detector::GlassDetector* detector_ = nullptr;
+  detector::DetectorNeeds needs_;
   render::Renderer* renderer_ = nullptr;
-  std::optional<detector::Detector> detector_;
-  cv::Mat input_[2];  // crba: the colour image; oracle: the transparent pixels
+  detector::DetectorInput input_[2];
   detector::Detection detection_;
 };
 
@@ -203,6 +203,23 @@ std::string Fixed(double value, int digits) {
 
 std::string ToString(Outcome outcome) { return EnumName(kOutcomes, outcome); }
 
+std::string ControllerChoices() { return "turn"; }
+
+void CheckControllerName(const std::string& name) {
+  if (name == "turn") return;
+  const std::map<std::string, std::string> detectors = {
+      {"crba", "crba"}, {"oracle", "truth"}, {"blind", "none"}};
+  if (const auto old = detectors.find(name); old != detectors.end())
+    throw Error("controller: '" + name + "' is a detector now: write detector " + old->second +
+                " and controller turn (perception and control are named apart)");
+  throw Error("controller: '" + name + "' is not one of " + ControllerChoices());
+}
+
+void CheckAgent(const Agent& agent) {
+  detector::ParseDetectorName(agent.detector);
+  CheckControllerName(agent.controller);
+}
+
 Outcome OutcomeFromString(const std::string& text) {
   return EnumFromName(kOutcomes, text, "outcome");
 }
@@ -224,9 +241,9 @@ void EpisodeOptions::Validate() const {
   render.Validate();
 }
 
-EpisodeResult RunEpisode(const scenes::Scene& scene, controller::Kind kind, std::uint64_t seed,
+EpisodeResult RunEpisode(const scenes::Scene& scene, const Agent& agent, std::uint64_t seed,
                          const EpisodeOptions& options, const FrameCallback& on_frame) {
-  return EpisodeRunner().Run(scene, kind, seed, options, on_frame);
+  return EpisodeRunner().Run(scene, agent, seed, options, on_frame);
 }
 
 bool OverlapsFrames(const scenes::Scene& scene, const EpisodeOptions& options) {
@@ -246,9 +263,9 @@ EpisodeRunner::EpisodeRunner() : impl_(std::make_unique<Impl>()) {}
 EpisodeRunner::~EpisodeRunner() = default;
 double EpisodeRunner::last_setup_ms() const { return impl_->setup_ms; }
 
-EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, controller::Kind kind,
-                                 std::uint64_t seed, const EpisodeOptions& options,
-                                 const FrameCallback& on_frame) {
+EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, const Agent& agent, std::uint64_t seed,
+                                 const EpisodeOptions& options, const FrameCallback& on_frame) {
+  CheckAgent(agent);
   options.Validate();
   const auto wall_start = Clock::now();
   const scenes::CameraSpec& camera = scene.robot.camera;
@@ -260,14 +277,16 @@ EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, controller::Kind ki
   World world(scene, options.world, Mix(seed, 100));
   controller::Controller control(options.controller);
   const bool overlap = !on_frame && OverlapsFrames(scene, options);
-  Perception perception(scene, kind, options, static_cast<bool>(on_frame), overlap, impl_->shared);
+  Perception perception(scene, agent.detector, options, static_cast<bool>(on_frame), overlap,
+                        impl_->shared);
   impl_->setup_ms = MsSince(wall_start);
 
   EpisodeResult result;
   result.trajectory.reserve(static_cast<std::size_t>(max_steps / steps_per_frame + 2));
   EpisodeSummary& summary = result.summary;
   summary.scene = scene.name;
-  summary.controller = controller::ToString(kind);
+  summary.detector = agent.detector;
+  summary.controller = agent.controller;
   summary.seed = seed;
 
   // clearance is tracked for the placed obstacles (and hazards), not for walls
@@ -440,6 +459,7 @@ nlohmann::ordered_json internal::SummaryJson(const EpisodeSummary& s) {
   for (const ObstacleClearance& c : s.min_clearance)
     clearance[c.obstacle] = std::isfinite(c.min_clearance_m) ? json(c.min_clearance_m) : json();
   json j = {{"scene", s.scene},
+            {"detector", s.detector},
             {"controller", s.controller},
             {"seed", s.seed},
             {"outcome", ToString(s.outcome)},

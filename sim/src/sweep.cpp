@@ -13,6 +13,7 @@
 #include <set>
 
 #include "footprint.hpp"
+#include "glassbot/detector/glass_detector.hpp"
 #include "glassbot/enum_names.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
@@ -41,8 +42,8 @@ const std::vector<std::string> kRobotFields = {"x", "y", "yaw_deg"};
 const std::vector<std::string> kCameraFields = {"mount_height", "pitch", "hfov"};
 // columns of summary.csv that a parameter name must not shadow
 const std::set<std::string> kReservedNames = {
-    "id",     "sample", "scene",         "controller", "seed",   "outcome", "message",
-    "time_s", "frames", "glass_in_path", "collisions", "params", "wall_s"};
+    "id",      "sample", "scene",  "detector",      "controller", "seed",   "outcome",
+    "message", "time_s", "frames", "glass_in_path", "collisions", "params", "wall_s"};
 
 // The valid interval of a field (scene-file units), for messages and checks.
 struct Bounds {
@@ -315,6 +316,25 @@ bool GlassInPath(const scenes::Scene& scene) {
   return false;
 }
 
+// A non-empty list of distinct names, each checked by `check` (whose Error fails at the item).
+template <typename Check>
+std::vector<std::string> AgentNames(const Value& list, const std::string& what, Check check) {
+  std::vector<std::string> names;
+  for (const Value& item : list.Items()) {
+    const std::string name = item.String();
+    try {
+      check(name);
+    } catch (const Error& e) {
+      item.Fail(e.what());
+    }
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      item.Fail(what + " given twice");
+    names.push_back(name);
+  }
+  if (names.empty()) list.Fail("expected at least one " + what);
+  return names;
+}
+
 // `NAME: number` entries that set fields of an Options struct with Set (controller::Options,
 // detector::Options); an unknown name fails at its key, a bad number at its value.
 template <typename Options>
@@ -352,10 +372,10 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
   const Value top = scenes::yaml::ParseYaml(yaml_text, &source_name);
   if (!top.node().IsDefined() || top.node().IsNull())
     top.FailWithoutValue(
-        "the sweep file is empty; expected scene, controllers, sampling, "
+        "the sweep file is empty; expected scene, detectors, controllers, sampling, "
         "parameters");
-  const Map map(top, {"description", "scene", "controllers", "sampling", "episode", "parameters",
-                      "heatmap"});
+  const Map map(top, {"description", "scene", "detectors", "controllers", "sampling", "episode",
+                      "parameters", "heatmap"});
   sweep.description = map.String("description", "");
 
   // the base scene, loaded now so that every object and material name can be checked
@@ -372,16 +392,10 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
                                   scene_dir.empty() ? "." : scene_dir.string());
   sweep.scene_path = sweep.base.source_path;
 
-  const Value controllers = map.Required("controllers");
-  const std::vector<std::string> kinds = {"crba", "oracle", "blind"};
-  for (const Value& item : controllers.Items()) {
-    const controller::Kind kind = controller::KindFromString(kinds[item.Choice(kinds)]);
-    if (std::find(sweep.controllers.begin(), sweep.controllers.end(), kind) !=
-        sweep.controllers.end())
-      item.Fail("controller given twice");
-    sweep.controllers.push_back(kind);
-  }
-  if (sweep.controllers.empty()) controllers.Fail("expected at least one controller");
+  // the controllers first: an old file names its detectors there, and is told what to write
+  sweep.controllers = AgentNames(map.Required("controllers"), "controller", CheckControllerName);
+  sweep.detectors = AgentNames(map.Required("detectors"), "detector",
+                               [](const std::string& name) { detector::ParseDetectorName(name); });
 
   const Map sampling(map.Required("sampling"), {"method", "samples", "repeats", "seed"});
   const std::vector<std::string> methods = {"grid", "latin_hypercube"};
@@ -444,20 +458,44 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
     long count = sweep.repeats;
     for (const SweepParameter& p : sweep.parameters) {
       count *= p.Levels();
-      if (count * static_cast<long>(sweep.controllers.size()) > kMaxEpisodes)
+      if (count * sweep.AgentCount() > kMaxEpisodes)
         parameters.FailWithoutValue("the grid has more than " + std::to_string(kMaxEpisodes) +
                                     " episodes");
     }
     sweep.samples = static_cast<int>(count);
   } else {
-    if (static_cast<long>(sweep.samples) * static_cast<long>(sweep.controllers.size()) >
-        kMaxEpisodes)
+    if (static_cast<long>(sweep.samples) * sweep.AgentCount() > kMaxEpisodes)
       sampling.Required("samples").Fail("more than " + std::to_string(kMaxEpisodes) + " episodes");
     sweep.unit_samples =
         LatinHypercube(sweep.samples, static_cast<int>(sweep.parameters.size()), sweep.seed);
   }
   sweep.fingerprint = Hex(Fnv1a(scene_text, Fnv1a(yaml_text)));
   return sweep;
+}
+
+void OverrideAgents(Sweep& sweep, const std::vector<std::string>& detectors,
+                    const std::vector<std::string>& controllers) {
+  const auto replace = [&](const std::vector<std::string>& names, const std::string& flag,
+                           std::vector<std::string>& into, auto check) {
+    if (names.empty()) return;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      try {
+        check(names[i]);
+      } catch (const Error& e) {
+        throw Error(flag + " " + names[i] + ": " + e.what());
+      }
+      if (std::find(names.begin(), names.begin() + i, names[i]) != names.begin() + i)
+        throw Error(flag + " " + names[i] + ": given twice");
+    }
+    into = names;
+    for (const std::string& name : names)
+      sweep.agent_flags += (sweep.agent_flags.empty() ? "" : " ") + flag + " " + name;
+  };
+  replace(detectors, "--detector", sweep.detectors,
+          [](const std::string& name) { detector::ParseDetectorName(name); });
+  replace(controllers, "--controller", sweep.controllers, CheckControllerName);
+  if (!sweep.agent_flags.empty())
+    sweep.fingerprint = Hex(Fnv1a(sweep.agent_flags, Fnv1a(sweep.fingerprint)));
 }
 
 Sweep LoadSweep(const std::string& path) {
@@ -473,9 +511,10 @@ SweepEpisode MakeSweepEpisode(const Sweep& sweep, int id) {
   SweepEpisode episode;
   episode.id = id;
   const int controllers = static_cast<int>(sweep.controllers.size());
-  episode.sample = id / controllers;
-  episode.controller = sweep.controllers[id % controllers];
-  // one seed per sample: every controller meets the same scene and the same noise
+  episode.sample = id / sweep.AgentCount();
+  episode.agent.detector = sweep.detectors[(id / controllers) % sweep.detectors.size()];
+  episode.agent.controller = sweep.controllers[id % controllers];
+  // one seed per sample: every detector and controller meet the same scene and the same noise
   episode.seed = sweep.seed * 1'000'000ULL + static_cast<std::uint64_t>(episode.sample);
 
   // grid: mixed radix over the parameters (the first varies slowest), repeats innermost

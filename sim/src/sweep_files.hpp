@@ -10,7 +10,7 @@
 
 namespace glassbot::sim::internal {
 
-inline constexpr const char* kSweepFormat = "glassbot-sweep/1";
+inline constexpr const char* kSweepFormat = "glassbot-sweep/2";
 
 // sweep.json of a directory holding shard `index` of `count` of the sweep.
 nlohmann::ordered_json SweepMeta(const Sweep& sweep, int shard_index, int shard_count);

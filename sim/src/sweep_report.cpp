@@ -3,6 +3,7 @@
 #include "glassbot/sim/sweep_report.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <opencv2/imgproc.hpp>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
@@ -59,17 +61,30 @@ std::string Percent(int k, int n) {
          Fixed(100.0 * ci.hi, 1) + "]";
 }
 
+// "detector / controller": who drove an episode, as the report's tables name it.
+std::string AgentOf(const json& record) {
+  return record.value("detector", "") + " / " + record.value("controller", "");
+}
+
+// A name as part of a file name: letters, digits, '-' and '.' kept, anything else '_'.
+std::string FileSafe(const std::string& name) {
+  std::string out;
+  for (char c : name)
+    out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' ? c : '_';
+  return out;
+}
+
 std::string SummaryCsv(const json& meta, const std::vector<internal::EpisodeLine>& lines) {
   std::ostringstream out;
-  out << "id,sample,scene,controller,seed";
+  out << "id,sample,scene,detector,controller,seed";
   for (const json& p : meta["parameters"]) out << "," << p["name"].get<std::string>();
   out << ",glass_in_path,outcome,time_s,path_length_m,collisions,first_obstacle,"
          "min_clearance_m,frames,highlighted_frames,real_time_factor,message\n";
   for (const internal::EpisodeLine& line : lines) {
     const json& r = line.record;
     out << r["id"].get<int>() << "," << r.value("sample", 0) << ","
-        << CsvField(r.value("scene", "")) << "," << r.value("controller", "") << ","
-        << r.value("seed", std::uint64_t{0});
+        << CsvField(r.value("scene", "")) << "," << CsvField(r.value("detector", "")) << ","
+        << r.value("controller", "") << "," << r.value("seed", std::uint64_t{0});
     for (const json& p : meta["parameters"]) {
       const std::string name = p["name"].get<std::string>();
       out << "," << (r["params"].contains(name) ? CsvField(ParamText(r["params"][name])) : "");
@@ -88,23 +103,25 @@ std::string SummaryCsv(const json& meta, const std::vector<internal::EpisodeLine
   return out.str();
 }
 
-// Outcome counts per (controller, scene), optionally only where glass is in the path.
+// Outcome counts per (detector, controller, scene), optionally only where glass is in the path.
 std::string RateTable(const std::vector<internal::EpisodeLine>& lines, bool in_path_only) {
-  std::map<std::pair<std::string, std::string>, std::map<std::string, int>> counts;
+  std::map<std::tuple<std::string, std::string, std::string>, std::map<std::string, int>> counts;
   for (const internal::EpisodeLine& line : lines) {
     const json& r = line.record;
     if (in_path_only && !r.value("glass_in_path", false)) continue;
-    auto& c = counts[{r.value("controller", ""), r.value("scene", "")}];
+    auto& c = counts[{r.value("detector", ""), r.value("controller", ""), r.value("scene", "")}];
     ++c[r.value("outcome", "")];
     ++c[""];
   }
   if (counts.empty()) return "";
   std::ostringstream out;
-  out << "| controller | scene | episodes | goal | collision | timeout | error | collision-free |\n"
-         "|---|---|---:|---:|---:|---:|---:|---:|\n";
+  out << "| detector | controller | scene | episodes | goal | collision | timeout | error | "
+         "collision-free |\n"
+         "|---|---|---|---:|---:|---:|---:|---:|---:|\n";
   for (auto& [key, c] : counts) {
     const int n = c[""];
-    out << "| " << key.first << " | " << key.second << " | " << n;
+    out << "| " << std::get<0>(key) << " | " << std::get<1>(key) << " | " << std::get<2>(key)
+        << " | " << n;
     for (const std::string& o : kOutcomes) out << " | " << Percent(c[o], n);
     out << " | " << Percent(n - c["collision"] - c["error"], n) << " |\n";
   }
@@ -174,15 +191,15 @@ void Text(cv::Mat& image, const std::string& text, cv::Point at, double scale,
               cv::LINE_AA);
 }
 
-// Collision rate of one controller over the first two placement parameters.
-cv::Mat Heatmap(const std::string& controller, const Axis& x, const std::optional<Axis>& y,
+// Collision rate of one agent ("detector / controller") over the heat map's axes.
+cv::Mat Heatmap(const std::string& agent, const Axis& x, const std::optional<Axis>& y,
                 const std::vector<internal::EpisodeLine>& lines) {
   const int nx = static_cast<int>(x.centres.size()),
             ny = y ? static_cast<int>(y->centres.size()) : 1;
   std::vector<int> hits(nx * ny, 0), trials(nx * ny, 0);
   for (const internal::EpisodeLine& line : lines) {
     const json& r = line.record;
-    if (r.value("controller", "") != controller) continue;
+    if (AgentOf(r) != agent) continue;
     const json& params = r["params"];
     if (!params.contains(x.name) || (y && !params.contains(y->name))) continue;
     const int cx = x.Cell(params[x.name].get<double>());
@@ -193,7 +210,7 @@ cv::Mat Heatmap(const std::string& controller, const Axis& x, const std::optiona
   constexpr int kCell = 64, kLeft = 90, kTop = 52, kBottom = 56, kRight = 20;
   cv::Mat image(kTop + ny * kCell + kBottom, kLeft + nx * kCell + kRight, CV_8UC3,
                 cv::Scalar(255, 255, 255));
-  Text(image, "collision rate: " + controller, {kLeft, 22}, 0.6);
+  Text(image, "collision rate: " + agent, {kLeft, 22}, 0.6);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       // the y axis grows upwards, as in a plot
@@ -243,7 +260,7 @@ SweepReportFiles WriteSweepReport(const std::string& dir) {
   WriteFileAtomically(files.summary_csv, SummaryCsv(meta, lines));
 
   // heat maps over the parameters the sweep file names, else over the first two placement
-  // parameters, one per controller
+  // parameters, one per detector and controller
   std::vector<Axis> axes;
   if (meta.contains("heatmap")) {
     for (const json& name : meta["heatmap"])
@@ -254,17 +271,20 @@ SweepReportFiles WriteSweepReport(const std::string& dir) {
       if (p.value("placement", false) && axes.size() < 2) axes.push_back(MakeAxis(p, meta));
   }
   if (!axes.empty())
-    for (const json& c : meta["controllers"]) {
-      const std::string controller = c.get<std::string>();
-      const cv::Mat image =
-          Heatmap(controller, axes[0],
-                  axes.size() > 1 ? std::optional<Axis>(axes[1]) : std::nullopt, lines);
-      std::vector<std::uint8_t> png;
-      cv::imencode(".png", image, png, {cv::IMWRITE_PNG_COMPRESSION, 9});
-      const std::string path = (root / ("heatmap_" + controller + ".png")).string();
-      WriteFileAtomically(path, std::string(png.begin(), png.end()));
-      files.heatmaps.push_back(path);
-    }
+    for (const json& d : meta["detectors"])
+      for (const json& c : meta["controllers"]) {
+        const std::string detector = d.get<std::string>(), controller = c.get<std::string>();
+        const cv::Mat image =
+            Heatmap(detector + " / " + controller, axes[0],
+                    axes.size() > 1 ? std::optional<Axis>(axes[1]) : std::nullopt, lines);
+        std::vector<std::uint8_t> png;
+        cv::imencode(".png", image, png, {cv::IMWRITE_PNG_COMPRESSION, 9});
+        const std::string path =
+            (root / ("heatmap_" + FileSafe(detector) + "_" + FileSafe(controller) + ".png"))
+                .string();
+        WriteFileAtomically(path, std::string(png.begin(), png.end()));
+        files.heatmaps.push_back(path);
+      }
 
   // report.md
   const int total = meta.value("episodes", 0);
@@ -273,7 +293,7 @@ SweepReportFiles WriteSweepReport(const std::string& dir) {
      << lines.size() << " of " << total << " episodes finished; scene `" << meta.value("scene", "?")
      << "`, " << meta.value("sampling", "?") << " sampling, " << meta.value("samples", 0)
      << " samples. Rates in % with Wilson 95 % intervals.\n\n"
-     << "## Outcomes per controller and scene\n\n"
+     << "## Outcomes per detector, controller and scene\n\n"
      << RateTable(lines, false) << "\n";
   const std::string in_path = RateTable(lines, true);
   if (!in_path.empty())
@@ -301,21 +321,22 @@ SweepReportFiles WriteSweepReport(const std::string& dir) {
   });
   md << "## Worst episodes\n\n";
   if (worst.empty()) md << "None: every episode reached the goal.\n";
-  // at most five per controller, so that every controller's failures show
+  // at most five per detector and controller, so that every pair's failures show
   std::map<std::string, int> shown;
-  md << "| id | controller | parameters | outcome | message | replay "
+  md << "| id | detector / controller | parameters | outcome | message | replay "
         "|\n|---:|---|---|---|---|---|\n";
+  const std::string agent_flags = meta.value("agent_flags", "");
   for (const json* r : worst) {
-    const std::string controller = r->value("controller", "");
-    if (++shown[controller] > 5) continue;
+    const std::string agent = AgentOf(*r);
+    if (++shown[agent] > 5) continue;
     std::string params;
     for (const auto& [name, value] : (*r)["params"].items())
       params += (params.empty() ? "" : ", ") + name + "=" + ParamText(value);
     const int id = (*r)["id"].get<int>();
-    md << "| " << id << " | " << controller << " | " << params << " | " << r->value("outcome", "")
+    md << "| " << id << " | " << agent << " | " << params << " | " << r->value("outcome", "")
        << " | " << r->value("message", "") << " | `glassbot run --sweep "
-       << meta.value("sweep", "?") << " --episode " << id << " --video --out out/replay-" << id
-       << "` |\n";
+       << meta.value("sweep", "?") << (agent_flags.empty() ? "" : " " + agent_flags)
+       << " --episode " << id << " --video --out out/replay-" << id << "` |\n";
   }
   files.report_md = (root / "report.md").string();
   WriteFileAtomically(files.report_md, md.str());

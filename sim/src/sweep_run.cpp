@@ -18,7 +18,7 @@
 #include <sstream>
 #include <thread>
 
-#include "glassbot/detector/reward_model.hpp"
+#include "glassbot/detector/glass_detector.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
 #include "glassbot/hash.hpp"
@@ -49,7 +49,8 @@ json EpisodeHead(const SweepEpisode& episode, const Sweep& sweep) {
   return {{"id", episode.id},
           {"sample", episode.sample},
           {"scene", sweep.base.name},
-          {"controller", controller::ToString(episode.controller)},
+          {"detector", episode.agent.detector},
+          {"controller", episode.agent.controller},
           {"seed", episode.seed},
           {"params", params},
           {"glass_in_path", episode.glass_in_path}};
@@ -169,21 +170,25 @@ void CreateDirectory(const std::string& dir) {
 
 namespace internal {
 
-// The reward model the crba episodes load: its path and the FNV-1a of its text, so that a sweep
-// is not resumed or merged across a retrain. Null without crba; no hash when the file cannot
-// be read (those episodes then fail and are recorded as errors).
+// The model files the sweep's detectors load: per detector with one, its path and the FNV-1a of
+// its text, so that a sweep is not resumed or merged across a retrain. Null when no detector has
+// a model; no hash when the file cannot be read (those episodes then fail and are recorded as
+// errors).
 json ModelIdentity(const Sweep& sweep) {
-  if (std::find(sweep.controllers.begin(), sweep.controllers.end(), controller::Kind::kCrba) ==
-      sweep.controllers.end())
-    return nullptr;
-  const std::string path =
-      sweep.episode.model_path.empty() ? detector::DefaultModelPath() : sweep.episode.model_path;
-  json identity = {{"path", path}};
-  try {
-    identity["hash"] = Hex(Fnv1a(ReadFile(path)));
-  } catch (const Error&) {
+  detector::DetectorConfig config;
+  config.reward_model_path = sweep.episode.model_path;
+  json models = json::object();
+  for (const std::string& name : sweep.detectors) {
+    const std::string path = detector::DetectorModelPath(name, config);
+    if (path.empty()) continue;
+    json identity = {{"path", path}};
+    try {
+      identity["hash"] = Hex(Fnv1a(ReadFile(path)));
+    } catch (const Error&) {
+    }
+    models[name] = identity;
   }
-  return identity;
+  return models.empty() ? json() : models;
 }
 
 json SweepMeta(const Sweep& sweep, int shard_index, int shard_count) {
@@ -207,8 +212,6 @@ json SweepMeta(const Sweep& sweep, int shard_index, int shard_count) {
     }
     parameters.push_back(entry);
   }
-  json controllers = json::array();
-  for (controller::Kind kind : sweep.controllers) controllers.push_back(controller::ToString(kind));
   json meta = {{"format", kSweepFormat},
                {"sweep", sweep.source_path},
                {"fingerprint", sweep.fingerprint},
@@ -217,7 +220,9 @@ json SweepMeta(const Sweep& sweep, int shard_index, int shard_count) {
                {"sampling", ToString(sweep.sampling)},
                {"samples", sweep.samples},
                {"episodes", sweep.EpisodeCount()},
-               {"controllers", controllers},
+               {"detectors", sweep.detectors},
+               {"controllers", sweep.controllers},
+               {"agent_flags", sweep.agent_flags},
                {"parameters", parameters},
                {"shard", {{"index", shard_index}, {"count", shard_count}}}};
   // the report's heat-map axes when the file names them (else it takes the placement ones)
@@ -283,10 +288,9 @@ SweepRunSummary RunSweep(const Sweep& sweep, const std::string& out_dir,
     ids.push_back(id);
   summary.episodes = static_cast<int>(ids.size());
   // every sample's scene is built once up front: a bad value fails before any episode runs
-  const int controllers = static_cast<int>(sweep.controllers.size());
   std::set<int> checked;
   for (int id : ids)
-    if (checked.insert(id / controllers).second) MakeSweepEpisode(sweep, id);
+    if (checked.insert(id / sweep.AgentCount()).second) MakeSweepEpisode(sweep, id);
 
   // the directory: new, or (resume) one of this very sweep and shard
   CreateDirectory(out_dir);
@@ -296,7 +300,7 @@ SweepRunSummary RunSweep(const Sweep& sweep, const std::string& out_dir,
   if (fs::exists(meta_path)) {
     const json existing = internal::ReadSweepMeta(out_dir);
     if (existing.value("model", json()) != meta["model"])
-      throw Error(out_dir + " was swept with the reward model " + existing.value("model", json()).dump() +
+      throw Error(out_dir + " was swept with the models " + existing.value("model", json()).dump() +
                   ", which is now " + meta["model"].dump() + " (retrained?); use another --out");
     if (existing.value("fingerprint", "") != sweep.fingerprint ||
         existing["shard"] != meta["shard"])
@@ -335,7 +339,7 @@ SweepRunSummary RunSweep(const Sweep& sweep, const std::string& out_dir,
       std::string line, outcome;
       try {
         const EpisodeResult result =
-            runner->Run(episode->scene, episode->controller, episode->seed, episode_options);
+            runner->Run(episode->scene, episode->agent, episode->seed, episode_options);
         line = EpisodeRecord(*episode, sweep, result.summary);
         outcome = ToString(result.summary.outcome);
       } catch (const std::exception& e) {
@@ -378,7 +382,7 @@ int MergeSweeps(const std::vector<std::string>& dirs, const std::string& out_dir
                   "): not shards of one sweep");
     }
     if (meta.value("model", json()) != first.value("model", json()))
-      throw Error("sweep merge: " + dir + " was swept with the reward model " +
+      throw Error("sweep merge: " + dir + " was swept with the models " +
                   meta.value("model", json()).dump() + ", " + dirs.front() + " with " +
                   first.value("model", json()).dump());
     for (internal::EpisodeLine& line : internal::ReadEpisodeLines(dir, false)) {

@@ -28,7 +28,7 @@ void BM_BlindEpisode(benchmark::State& bench) {
   scenes::Scene scene = testing::EmptyScene();
   scene.goal.position = {5.0, 0.0};
   double rtf = 0;
-  for (auto _ : bench) rtf = RunEpisode(scene, controller::Kind::kBlind, 1).summary.real_time_factor;
+  for (auto _ : bench) rtf = RunEpisode(scene, Agent{"none"}, 1).summary.real_time_factor;
   bench.counters["real_time_factor"] = rtf;
 }
 BENCHMARK(BM_BlindEpisode)->Unit(benchmark::kMillisecond);
@@ -49,11 +49,11 @@ void BM_ClosedLoopEpisode(benchmark::State& bench) {
   const bool warm = bench.range(1) == 1;
   options.latency_s = static_cast<double>(bench.range(2)) / 1000.0;
   EpisodeRunner runner;
-  if (warm) runner.Run(scene, controller::Kind::kCrba, 1, options);
+  if (warm) runner.Run(scene, Agent{"crba"}, 1, options);
   EpisodeSummary s;
   for (auto _ : bench) {
-    s = warm ? runner.Run(scene, controller::Kind::kCrba, 1, options).summary
-             : RunEpisode(scene, controller::Kind::kCrba, 1, options).summary;
+    s = warm ? runner.Run(scene, Agent{"crba"}, 1, options).summary
+             : RunEpisode(scene, Agent{"crba"}, 1, options).summary;
   }
   bench.counters["real_time_factor"] = s.real_time_factor;
   bench.counters["sim_s"] = s.time_s;

@@ -1,6 +1,6 @@
 // Sweep throughput: episodes per hour of the shipped corridor sweep (the first 45 episodes:
-// crba, oracle and blind alike) with 1 and 2 jobs, with the per-frame split of each controller;
-// and what a reused EpisodeRunner saves in set-up against a fresh RunEpisode.
+// detectors crba, truth and none alike) with 1 and 2 jobs, with the per-frame split of each
+// detector; and what a reused EpisodeRunner saves in set-up against a fresh RunEpisode.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -19,7 +19,7 @@ namespace {
 
 const char* const kCorridor = GLASSBOT_SOURCE_DIR "/scenes/sweeps/corridor_pane.yaml";
 
-// arg = jobs. The sweep is cut to its first 45 episodes (15 samples x 3 controllers).
+// arg = jobs. The sweep is cut to its first 45 episodes (15 samples x 3 detectors).
 void BM_CorridorSweep(benchmark::State& bench) {
   Sweep sweep = LoadSweep(kCorridor);
   sweep.samples = 15;
@@ -34,13 +34,13 @@ void BM_CorridorSweep(benchmark::State& bench) {
     summary = RunSweep(sweep, dir.string(), options);
   }
   bench.counters["episodes_per_hour"] = summary.EpisodesPerHour();
-  // per-frame split by controller, from the records
+  // per-frame split by detector, from the records
   std::map<std::string, std::map<std::string, double>> split;
   std::map<std::string, int> frames;
   std::istringstream lines(ReadFile(dir / "episodes.jsonl"));
   for (std::string line; std::getline(lines, line);) {
     const nlohmann::json r = nlohmann::json::parse(line);
-    const std::string c = r["controller"];
+    const std::string c = r["detector"];
     const int n = r["frames"];
     frames[c] += n;
     for (const char* stage : {"physics", "render", "detect"})
@@ -62,15 +62,15 @@ void BM_EpisodeSetup(benchmark::State& bench) {
   EpisodeOptions options = sweep.episode;
   options.max_time_s = 0.05;  // one frame: the set-up dominates
   EpisodeRunner runner;
-  runner.Run(episode.scene, episode.controller, episode.seed, options);
+  runner.Run(episode.scene, episode.agent, episode.seed, options);
   double setup_ms = 0;
   for (auto _ : bench) {
     if (bench.range(0) == 1) {
-      runner.Run(episode.scene, episode.controller, episode.seed, options);
+      runner.Run(episode.scene, episode.agent, episode.seed, options);
       setup_ms = runner.last_setup_ms();
     } else {
       EpisodeRunner fresh;
-      fresh.Run(episode.scene, episode.controller, episode.seed, options);
+      fresh.Run(episode.scene, episode.agent, episode.seed, options);
       setup_ms = fresh.last_setup_ms();
     }
   }

@@ -45,6 +45,9 @@ TEST_F(DetectCliTest, WritesJsonAndOverlayPerImage) {
   EXPECT_EQ(json["width"], 320);
   EXPECT_EQ(json["height"], 240);
   EXPECT_EQ(json["mode"], "fast");
+  EXPECT_EQ(json["detector"], "crba");
+  EXPECT_TRUE(json["model"]["model"].get<std::string>().ends_with("detector/models/default.json"));
+  EXPECT_EQ(json["model"]["hash"].get<std::string>().size(), 16u);
   EXPECT_EQ(json["seed"], 3);
   for (const char* key : {"features", "clustering", "rewards", "total"}) EXPECT_TRUE(json["timing_ms"].contains(key));
   ASSERT_EQ(json["regions"].size(), 12u);
@@ -81,6 +84,11 @@ TEST_F(DetectCliTest, BadInputExitsTwoWithOneLineAndNoOutput) {
       {"detect " + image_ + " --model /nonexistent.json", "/nonexistent.json"},
       {"detect " + image_ + " " + text, "notes.png"},  // one bad image of two: nothing written
       {"detect", "images is required"},
+      {"detect " + image_ + " --detector yolo", "detector: 'yolo' is not one of crba, net, onnx:FILE, truth, none"},
+      {"detect " + image_ + " --detector oracle", "'oracle' is now called truth"},
+      {"detect " + image_ + " --detector truth", "--detector truth: reads the ground-truth mask"},
+      {"detect " + image_ + " --detector none --model " + bad_model,
+       "--model: is the reward model of crba"},
   };
   for (const auto& [args, message] : cases) {
     const auto r = RunGlassbot(args + " --out " + out_);
@@ -93,7 +101,8 @@ TEST_F(DetectCliTest, BadInputExitsTwoWithOneLineAndNoOutput) {
 TEST_F(DetectCliTest, HelpDescribesEveryFlagWithItsDefault) {
   const auto r = RunGlassbot("detect --help");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* flag : {"--model", "--mode", "--seed", "--out", "--threads", "out/detect", "default.json"}) {
+  for (const char* flag : {"--detector", "crba, net, onnx:FILE, truth, none", "--model", "--mode", "--seed",
+                           "--out", "--threads", "out/detect", "default.json"}) {
     EXPECT_NE(r.output.find(flag), std::string::npos) << flag << "\n" << r.output;
   }
 }

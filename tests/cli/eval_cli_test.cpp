@@ -16,6 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 TEST(EvalCliTest, BothModesSideBySideWithFamiliesPlotAndJson) {
   const fs::path dir =
@@ -53,6 +54,51 @@ TEST(EvalCliTest, BothModesSideBySideWithFamiliesPlotAndJson) {
       RunGlassbot("eval " + (dir / "set").string() + " --pr-curve " + (dir / "pr.txt").string());
   EXPECT_EQ(bad_plot.exit_code, 2);
   EXPECT_FALSE(fs::exists(dir / "pr.txt"));
+  fs::remove_all(dir);
+}
+
+// Any detector is scored alike: the ground truth scores 1 everywhere, with its probability map;
+// a detector without modes refuses --mode both.
+TEST(EvalCliTest, TheGroundTruthDetectorScoresOneAndNoneScoresZero) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("glassbot_eval_cli_truth_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  ASSERT_EQ(
+      RunGlassbot("synth2d --out " + (dir / "set").string() + " --count 4 --seed 3").exit_code, 0);
+  const std::string json = (dir / "t.json").string();
+  const CliResult truth =
+      RunGlassbot("eval " + (dir / "set").string() + " --detector truth --json " + json);
+  ASSERT_EQ(truth.exit_code, 0) << truth.output;
+  EXPECT_THAT(truth.output, HasSubstr("detector truth"));
+  EXPECT_THAT(truth.output, HasSubstr("pixel IoU of the probability map (>= 0.5) 1.000"));
+  EXPECT_THAT(truth.output, Not(HasSubstr("highlight map (cue 1)")));
+  const nlohmann::json j = nlohmann::json::parse(ReadFile(json));
+  EXPECT_EQ(j["detector"], "truth");
+  EXPECT_EQ(j["regions"]["f1"], 1.0);
+  EXPECT_EQ(j["regions"]["mcc"], 1.0);
+  EXPECT_EQ(j["nodes"]["f1"], 1.0);
+  EXPECT_EQ(j["probability_pixel_iou"], 1.0);
+  EXPECT_FALSE(j.contains("mode"));
+
+  const CliResult none =
+      RunGlassbot("eval " + (dir / "set").string() + " --detector none --json " + json);
+  ASSERT_EQ(none.exit_code, 0) << none.output;
+  const nlohmann::json n = nlohmann::json::parse(ReadFile(json));
+  EXPECT_EQ(n["regions"]["tp"], 0);
+  EXPECT_EQ(n["regions"]["fp"], 0);
+  EXPECT_TRUE(n["probability_pixel_iou"].is_null());
+
+  const CliResult both =
+      RunGlassbot("eval " + (dir / "set").string() + " --detector truth --mode both");
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_THAT(both.output, HasSubstr("--detector truth has no modes"));
+  const CliResult unknown = RunGlassbot("eval " + (dir / "set").string() + " --detector crbaa");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_THAT(unknown.output, HasSubstr("'crbaa' is not one of crba, net, onnx:FILE, truth, none"));
+  const CliResult model =
+      RunGlassbot("eval " + (dir / "set").string() + " --detector none --model x.json");
+  EXPECT_EQ(model.exit_code, 2);
+  EXPECT_THAT(model.output, HasSubstr("--model: is the reward model of crba"));
   fs::remove_all(dir);
 }
 

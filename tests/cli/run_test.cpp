@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include "cli_runner.hpp"
 #include "glassbot/file_io.hpp"
@@ -40,27 +41,29 @@ class RunCommandTest : public ::testing::Test {
   std::filesystem::path dir_;
 };
 
-TEST_F(RunCommandTest, BlindRunPrintsTheOutcomeAndWritesTheFiles) {
-  auto r = RunGlassbot("run " + Path("crate.yaml") + " --controller blind --seed 3 --out " +
-                       Path("out"));
+TEST_F(RunCommandTest, ARunWithoutDetectorPrintsTheOutcomeAndWritesTheFiles) {
+  auto r =
+      RunGlassbot("run " + Path("crate.yaml") + " --detector none --seed 3 --out " + Path("out"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(r.output.rfind("collision: crate blind seed 3", 0), 0u) << r.output;
+  EXPECT_EQ(r.output.rfind("collision: crate none/turn seed 3", 0), 0u) << r.output;
   EXPECT_NE(r.output.find("hit crate"), std::string::npos) << r.output;
   const std::string summary = ReadFile(dir_ / "out" / "summary.json");
   EXPECT_NE(summary.find("\"outcome\": \"collision\""), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"obstacle\": \"crate\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"detector\": \"none\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"controller\": \"turn\""), std::string::npos) << summary;
   EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / "trajectory.csv"));
 }
 
 TEST_F(RunCommandTest, SameSeedWritesTheSameTrajectory) {
-  const std::string base = "run " + Path("crate.yaml") + " --controller blind --max-time 3 ";
+  const std::string base = "run " + Path("crate.yaml") + " --detector none --max-time 3 ";
   ASSERT_EQ(RunGlassbot(base + "--out " + Path("a")).exit_code, 0);
   ASSERT_EQ(RunGlassbot(base + "--out " + Path("b")).exit_code, 0);
   EXPECT_EQ(ReadFile(dir_ / "a" / "trajectory.csv"), ReadFile(dir_ / "b" / "trajectory.csv"));
 }
 
 TEST_F(RunCommandTest, ControllerOptionsChangeTheManeuver) {
-  const std::string base = "run " + Path("crate.yaml") + " --controller blind --max-time 2 ";
+  const std::string base = "run " + Path("crate.yaml") + " --detector none --max-time 2 ";
   ASSERT_EQ(RunGlassbot(base + "--out " + Path("default")).exit_code, 0);
   const auto r = RunGlassbot(base + "--controller-option cruise_speed=0.2 --controller-option slow_speed=0.1 --out " +
                              Path("slow"));
@@ -76,6 +79,10 @@ TEST_F(RunCommandTest, ControllerOptionsChangeTheManeuver) {
 TEST_F(RunCommandTest, BadInputExitsWithTwoAndWritesNothing) {
   for (const std::string& args :
        {"run " + Path("missing.yaml"), "run " + Path("crate.yaml") + " --controller lidar",
+        "run " + Path("crate.yaml") + " --controller blind",
+        "run " + Path("crate.yaml") + " --detector lidar",
+        "run " + Path("crate.yaml") + " --detector none --detector truth",
+        "run " + Path("crate.yaml") + " --detector none --model " + Path("crate.yaml"),
         "run " + Path("crate.yaml") + " --controller-option drive_on=1",
         "run " + Path("crate.yaml") + " --controller-option cruise_speed=0.1",  // < slow_speed
         "run " + Path("crate.yaml") + " --option k=0",
@@ -89,6 +96,19 @@ TEST_F(RunCommandTest, BadInputExitsWithTwoAndWritesNothing) {
   EXPECT_NE(r.output.find("missing.yaml"), std::string::npos) << r.output;
   r = RunGlassbot("run " + Path("crate.yaml") + " --controller lidar --out " + Path("bad"));
   EXPECT_NE(r.output.find("lidar"), std::string::npos) << r.output;
+  // the controller kinds of old: each says which detector it became
+  for (const auto& [old, now] :
+       {std::pair{"crba", "crba"}, {"oracle", "truth"}, {"blind", "none"}}) {
+    r = RunGlassbot("run " + Path("crate.yaml") + " --controller " + old + " --out " + Path("bad"));
+    EXPECT_NE(r.output.find(std::string("is a detector now: write detector ") + now +
+                            " and controller turn"),
+              std::string::npos)
+        << r.output;
+  }
+  r = RunGlassbot("run " + Path("crate.yaml") + " --detector lidar --out " + Path("bad"));
+  EXPECT_NE(r.output.find("--detector lidar: detector: 'lidar' is not one of crba"),
+            std::string::npos)
+      << r.output;
   r = RunGlassbot("run " + Path("crate.yaml") + " --controller-option drive_on=1 --out " + Path("bad"));
   EXPECT_NE(r.output.find("controller option 'drive_on' is unknown"), std::string::npos) << r.output;
 }

@@ -88,11 +88,12 @@ TEST_F(SweepCommandTest, AKilledSweepResumedHasEveryEpisodeOnceAndTheUninterrupt
 TEST_F(SweepCommandTest, BadSweepFilesFailBeforeAnyEpisodeWithExitCodeTwo) {
   WriteFileAtomically(dir_ / "bad.yaml",
                       "scene: " + std::filesystem::absolute("scenes/corridor_pane.yaml").string() +
-                          "\ncontrollers: [oracle]\nsampling: {method: grid}\nparameters:\n"
+                          "\ndetectors: [truth]\ncontrollers: [turn]\nsampling: {method: grid}\n"
+                          "parameters:\n"
                           "  - {name: a, object: glass_pane, field: yaw, values: [10]}\n");
   const auto r = RunGlassbot("sweep " + Path("bad.yaml") + " --out " + Path("out"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("bad.yaml:5:"));
+  EXPECT_THAT(r.output, HasSubstr("bad.yaml:6:"));
   EXPECT_THAT(r.output, HasSubstr("parameters[0].field: expected one of x, y, yaw_deg"));
   EXPECT_FALSE(std::filesystem::exists(Path("out")));
 
@@ -102,6 +103,15 @@ TEST_F(SweepCommandTest, BadSweepFilesFailBeforeAnyEpisodeWithExitCodeTwo) {
   const auto shard = RunGlassbot("sweep " + kTiny + " --out " + Path("out") + " --shard 3/3");
   EXPECT_EQ(shard.exit_code, 2) << shard.output;
   EXPECT_THAT(shard.output, HasSubstr("--shard: '3/3' is not I/N"));
+  const auto detector =
+      RunGlassbot("sweep " + kTiny + " --out " + Path("out") + " --detector oracle");
+  EXPECT_EQ(detector.exit_code, 2) << detector.output;
+  EXPECT_THAT(detector.output,
+              HasSubstr("--detector oracle: detector: 'oracle' is now called truth"));
+  const auto controller =
+      RunGlassbot("sweep " + kTiny + " --out " + Path("out") + " --controller blind");
+  EXPECT_EQ(controller.exit_code, 2) << controller.output;
+  EXPECT_THAT(controller.output, HasSubstr("'blind' is a detector now: write detector none"));
   EXPECT_FALSE(std::filesystem::exists(Path("out")));
 }
 
@@ -120,7 +130,7 @@ TEST_F(SweepCommandTest, ShardsMergeAndReportAndTheReportedCommandReplaysAnEpiso
   const auto report = RunGlassbot("sweep report " + Path("all"));
   ASSERT_EQ(report.exit_code, 0) << report.output;
   EXPECT_TRUE(std::filesystem::exists(Path("all") + "/summary.csv"));
-  EXPECT_TRUE(std::filesystem::exists(Path("all") + "/heatmap_oracle.png"));
+  EXPECT_TRUE(std::filesystem::exists(Path("all") + "/heatmap_truth_turn.png"));
   const std::string md = ReadFile(Path("all") + "/report.md");
   const std::string command = "glassbot run --sweep " + kTiny + " --episode ";
   ASSERT_THAT(md, HasSubstr(command));
@@ -133,7 +143,8 @@ TEST_F(SweepCommandTest, ShardsMergeAndReportAndTheReportedCommandReplaysAnEpiso
   ASSERT_EQ(replay.exit_code, 0) << replay.output;
   json summary = json::parse(ReadFile(Path("replay") + "/summary.json"));
   const json recorded = SweepEpisodes(Path("all")).at(id);
-  for (const char* key : {"outcome", "controller", "seed", "time_s", "path_length_m", "frames"})
+  for (const char* key :
+       {"outcome", "detector", "controller", "seed", "time_s", "path_length_m", "frames"})
     EXPECT_EQ(summary[key], recorded[key]) << key;
   const auto both = RunGlassbot("run scenes/corridor_pane.yaml --sweep " + kTiny + " --episode 1");
   EXPECT_EQ(both.exit_code, 2) << both.output;

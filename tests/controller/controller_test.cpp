@@ -43,20 +43,16 @@ const Eigen::Vector2d kGoal(5.0, 0.0);
 const Pose kStart{0.0, 0.0, 0.0};
 
 TEST(ControllerTest, EnumsRoundTripAndRejectUnknownNames) {
-  for (Kind k : {Kind::kCrba, Kind::kOracle, Kind::kBlind})
-    EXPECT_EQ(KindFromString(ToString(k)), k);
   for (State s : {State::kCruise, State::kSlow, State::kTurnLeft, State::kTurnRight,
                   State::kDriveOn, State::kReturnToGoal})
     EXPECT_EQ(StateFromString(ToString(s)), s);
-  EXPECT_EQ(ToString(Kind::kCrba), "crba");
   try {
-    KindFromString("lidar");
+    StateFromString("spin");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("'lidar'"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("oracle"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("'spin'"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("turn_left"), std::string::npos);
   }
-  EXPECT_THROW(StateFromString("spin"), Error);
 }
 
 TEST(ControllerTest, InvalidOptionsNameTheField) {

@@ -5,6 +5,8 @@ glassbot_add_test(detector_test
     ensemble_test.cpp
     features_test.cpp
     fitness_test.cpp
+    glass_detector_test.cpp
+    net_detector_test.cpp
     regions_test.cpp
     reward_model_test.cpp
     rewards_test.cpp

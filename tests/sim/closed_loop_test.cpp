@@ -1,5 +1,5 @@
 // The closed loop on the shipped scenes, headless at 320x240: the paper's maneuver avoids the
-// glass that the blind baseline hits, and opaque objects raise no alarm.
+// glass that the camera-less baseline (detector none) hits, and opaque objects raise no alarm.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -13,8 +13,6 @@
 
 namespace glassbot::sim {
 namespace {
-
-using controller::Kind;
 
 std::string ScenePath(const std::string& name) {
   return std::string(GLASSBOT_SOURCE_DIR) + "/scenes/" + name + ".yaml";
@@ -39,8 +37,8 @@ EpisodeOptions Small() {
 }
 
 std::string Describe(const EpisodeSummary& s) {
-  std::string out = s.scene + " " + s.controller + ": " + ToString(s.outcome) + " (" + s.message +
-                    ") at t = " + std::to_string(s.time_s) + " s";
+  std::string out = s.scene + " " + s.detector + "/" + s.controller + ": " + ToString(s.outcome) +
+                    " (" + s.message + ") at t = " + std::to_string(s.time_s) + " s";
   for (const CollisionEvent& e : s.collisions) out += "; hit " + e.obstacle;
   return out;
 }
@@ -81,17 +79,17 @@ bool PassedBetween(const scenes::Scene& scene, const EpisodeResult& r) {
   return false;
 }
 
-void ExpectThroughTheGap(Kind kind) {
+void ExpectThroughTheGap(const Agent& agent) {
   const scenes::Scene scene = Load("two_panes_gap");
-  const EpisodeResult r = RunEpisode(scene, kind, 1, Small());
+  const EpisodeResult r = RunEpisode(scene, agent, 1, Small());
   ExpectCleanGoal(r);
   EXPECT_TRUE(PassedBetween(scene, r)) << "the path did not cross the gap between the panes";
 }
 
-TEST(ClosedLoopTest, CorridorPaneBlindHitsThePane) {
+TEST(ClosedLoopTest, CorridorPaneNoneHitsThePane) {
   REQUIRE_SCENE("corridor_pane");
   const scenes::Scene scene = Load("corridor_pane");
-  const EpisodeResult r = RunEpisode(scene, Kind::kBlind, 1, Small());
+  const EpisodeResult r = RunEpisode(scene, Agent{"none"}, 1, Small());
   ASSERT_EQ(r.summary.outcome, Outcome::kCollision) << Describe(r.summary);
   const std::string& hit = r.summary.collisions.front().obstacle;
   bool is_glass = false;
@@ -99,35 +97,35 @@ TEST(ClosedLoopTest, CorridorPaneBlindHitsThePane) {
   EXPECT_TRUE(is_glass) << hit << " is not a glass obstacle of " << scene.name;
 }
 
-// The corridor's laser scanner: with an opaque crate in place of the pane, blind (no camera)
-// hits the crate without the scanner and goes round it to the goal with it.
+// The corridor's laser scanner: with an opaque crate in place of the pane, detector none (no
+// camera) hits the crate without the scanner and goes round it to the goal with it.
 TEST(ClosedLoopTest, TheRangeSensorKeepsTheRobotOffOpaqueObstacles) {
   REQUIRE_SCENE("corridor_pane");
   scenes::Scene scene = Load("corridor_pane");
   ASSERT_TRUE(scene.robot.range_sensor.enabled);
   std::erase_if(scene.objects, [](const scenes::Object& o) { return o.name == "glass_pane"; });
   testing::AddBox(scene, "crate", 3.0, 0.0, {0.4, 0.6, 0.5});  // floor material: opaque
-  ExpectCleanGoal(RunEpisode(scene, Kind::kBlind, 1, Small()));
+  ExpectCleanGoal(RunEpisode(scene, Agent{"none"}, 1, Small()));
   scene.robot.range_sensor.enabled = false;
-  const EpisodeResult r = RunEpisode(scene, Kind::kBlind, 1, Small());
+  const EpisodeResult r = RunEpisode(scene, Agent{"none"}, 1, Small());
   ASSERT_EQ(r.summary.outcome, Outcome::kCollision) << Describe(r.summary);
   EXPECT_EQ(r.summary.collisions.front().obstacle, "crate");
 }
 
-TEST(ClosedLoopTest, CorridorPaneOracleReachesTheGoal) {
+TEST(ClosedLoopTest, CorridorPaneTruthReachesTheGoal) {
   REQUIRE_SCENE("corridor_pane");
-  ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Kind::kOracle, 1, Small()));
+  ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Agent{"truth"}, 1, Small()));
 }
 
 // DISABLED (not yet managed, 2026-12-15): crba hits the pane after 14.6 s without turning once:
 // near the pane the bottom row stays clear. Once the pane's foot enters the bottom row (< 0.9 m)
 // the pane fills the view and the collective reward has no exterior reference (paper Fig. 4c;
 // frames in results/sweeps.md).
-// The oracle (same controller, ground-truth ratios) passes.
+// truth (same controller, ground-truth ratios) passes.
 TEST(ClosedLoopTest, DISABLED_CorridorPaneCrbaReachesTheGoal) {
   REQUIRE_SCENE("corridor_pane");
   REQUIRE_MODEL();
-  ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Kind::kCrba, 1, Small()));
+  ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Agent{"crba"}, 1, Small()));
 }
 
 // DISABLED (not yet managed, 2026-12-15): crba slows down for the glass, never turns and hits
@@ -139,13 +137,13 @@ TEST(ClosedLoopTest, DISABLED_CorridorPaneCrbaReachesTheGoal) {
 TEST(ClosedLoopTest, DISABLED_TwoPanesGapCrbaPassesBetweenThePanes) {
   REQUIRE_SCENE("two_panes_gap");
   REQUIRE_MODEL();
-  ExpectThroughTheGap(Kind::kCrba);
+  ExpectThroughTheGap(Agent{"crba"});
 }
 
 // The maneuver itself, fed with ground-truth ratios, threads the gap (paper Fig. 9).
-TEST(ClosedLoopTest, TwoPanesGapOraclePassesBetweenThePanes) {
+TEST(ClosedLoopTest, TwoPanesGapTruthPassesBetweenThePanes) {
   REQUIRE_SCENE("two_panes_gap");
-  ExpectThroughTheGap(Kind::kOracle);
+  ExpectThroughTheGap(Agent{"truth"});
 }
 
 // DISABLED (not yet managed, 2026-12-15): crba turns right once, for 0.3 s, 0.8 m before the
@@ -157,7 +155,7 @@ TEST(ClosedLoopTest, TwoPanesGapOraclePassesBetweenThePanes) {
 TEST(ClosedLoopTest, DISABLED_GlassDoorCrbaAvoidsTheDoor) {
   REQUIRE_SCENE("glass_door");
   REQUIRE_MODEL();
-  ExpectCleanGoal(RunEpisode(Load("glass_door"), Kind::kCrba, 1, Small()));
+  ExpectCleanGoal(RunEpisode(Load("glass_door"), Agent{"crba"}, 1, Small()));
 }
 
 // DISABLED (not yet managed, 2026-12-15): with the shipped model crba enters the spill for each
@@ -168,7 +166,7 @@ TEST(ClosedLoopTest, DISABLED_GlassDoorCrbaAvoidsTheDoor) {
 TEST(ClosedLoopTest, DISABLED_WaterSpillCrbaAvoidsTheSpill) {
   REQUIRE_SCENE("water_spill");
   REQUIRE_MODEL();
-  ExpectCleanGoal(RunEpisode(Load("water_spill"), Kind::kCrba, 1, Small()));
+  ExpectCleanGoal(RunEpisode(Load("water_spill"), Agent{"crba"}, 1, Small()));
 }
 
 // DISABLED (not yet managed, 2026-12-15): the shipped model highlights regions on the opaque
@@ -197,7 +195,7 @@ TEST(ClosedLoopTest, DISABLED_OpaqueControlCrbaHighlightsNoRegionOnTheOpaqueObje
       on_opaque += opaque * 4 >= region.w * region.h;
     }
   };
-  const EpisodeResult r = RunEpisode(scene, Kind::kCrba, 1, Small(), count);
+  const EpisodeResult r = RunEpisode(scene, Agent{"crba"}, 1, Small(), count);
   EXPECT_GT(frames, 10);
   EXPECT_EQ(on_opaque, 0) << "highlighted regions on opaque objects; " << Describe(r.summary);
 }
@@ -215,11 +213,11 @@ TEST(ClosedLoopTest, OverlappedFramesGiveWhatInOrderFramesGive) {
   in_order.overlap_frames = false;
   ASSERT_TRUE(OverlapsFrames(scene, overlapped));
   ASSERT_FALSE(OverlapsFrames(scene, in_order));
-  for (const Kind kind : {Kind::kCrba, Kind::kOracle}) {
+  for (const Agent& kind : {Agent{"crba"}, Agent{"truth"}}) {
     const EpisodeResult a = RunEpisode(scene, kind, 3, overlapped);
     const EpisodeResult b = RunEpisode(scene, kind, 3, in_order);
     EXPECT_GT(a.summary.frames, 10);
-    EXPECT_EQ(TrajectoryToCsv(a.trajectory), TrajectoryToCsv(b.trajectory)) << ToString(kind);
+    EXPECT_EQ(TrajectoryToCsv(a.trajectory), TrajectoryToCsv(b.trajectory)) << kind.detector;
     EXPECT_EQ(ToString(a.summary.outcome), ToString(b.summary.outcome));
     EXPECT_EQ(a.summary.path_length_m, b.summary.path_length_m);
     EXPECT_EQ(a.summary.highlighted_frames, b.summary.highlighted_frames);

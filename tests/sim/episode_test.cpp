@@ -1,5 +1,5 @@
-// Episodes without a camera (blind) on tiny code-built scenes: ending at the goal, at the first
-// collision or at the time limit; determinism; the files a run writes.
+// Episodes without a camera (detector none) on tiny code-built scenes: ending at the goal, at the
+// first collision or at the time limit; determinism; the files a run writes.
 #include "glassbot/sim/episode.hpp"
 
 #include <gtest/gtest.h>
@@ -17,7 +17,6 @@
 namespace glassbot::sim {
 namespace {
 
-using controller::Kind;
 using testing::AddBox;
 using testing::EmptyScene;
 
@@ -28,8 +27,8 @@ scenes::Scene GoalAhead() {
   return scene;
 }
 
-TEST(EpisodeTest, BlindReachesAFreeGoal) {
-  const EpisodeResult r = RunEpisode(GoalAhead(), Kind::kBlind, 1);
+TEST(EpisodeTest, NoDetectorReachesAFreeGoal) {
+  const EpisodeResult r = RunEpisode(GoalAhead(), Agent{"none"}, 1);
   EXPECT_EQ(r.summary.outcome, Outcome::kGoal) << r.summary.message;
   EXPECT_TRUE(r.summary.collisions.empty());
   EXPECT_GT(r.summary.path_length_m, 1.7);
@@ -37,15 +36,16 @@ TEST(EpisodeTest, BlindReachesAFreeGoal) {
   // 10 Hz camera: one trajectory row per frame
   EXPECT_EQ(static_cast<int>(r.trajectory.size()), r.summary.frames);
   EXPECT_NEAR(r.summary.frames, r.summary.time_s * 10.0, 1.5);
-  EXPECT_EQ(r.summary.controller, "blind");
+  EXPECT_EQ(r.summary.detector, "none");
+  EXPECT_EQ(r.summary.controller, "turn");
   EXPECT_EQ(r.summary.anomalies.Total(), 0);
 }
 
-TEST(EpisodeTest, BlindHitsTheBoxInItsWayAndTheReportNamesIt) {
+TEST(EpisodeTest, NoDetectorHitsTheBoxInItsWayAndTheReportNamesIt) {
   scenes::Scene scene = GoalAhead();
   scene.goal.position = {4.0, 0.0};
   AddBox(scene, "crate", 2.0, 0.0, {0.3, 0.8, 0.6});
-  const EpisodeResult r = RunEpisode(scene, Kind::kBlind, 1);
+  const EpisodeResult r = RunEpisode(scene, Agent{"none"}, 1);
   EXPECT_EQ(r.summary.outcome, Outcome::kCollision);
   ASSERT_EQ(r.summary.collisions.size(), 1u);
   EXPECT_EQ(r.summary.collisions[0].obstacle, "crate");
@@ -64,7 +64,7 @@ TEST(EpisodeTest, ContinueAfterCollisionRunsToTheLimit) {
   EpisodeOptions options;
   options.continue_after_collision = true;
   options.max_time_s = 8.0;
-  const EpisodeResult r = RunEpisode(scene, Kind::kBlind, 1, options);
+  const EpisodeResult r = RunEpisode(scene, Agent{"none"}, 1, options);
   EXPECT_EQ(r.summary.outcome, Outcome::kTimeout);
   EXPECT_FALSE(r.summary.collisions.empty());
   EXPECT_NEAR(r.summary.time_s, 8.0, 1e-6);
@@ -75,7 +75,7 @@ TEST(EpisodeTest, TimeLimitEndsAnUnreachableGoal) {
   scene.goal.position = {30.0, 0.0};
   EpisodeOptions options;
   options.max_time_s = 3.0;
-  const EpisodeResult r = RunEpisode(scene, Kind::kBlind, 1, options);
+  const EpisodeResult r = RunEpisode(scene, Agent{"none"}, 1, options);
   EXPECT_EQ(r.summary.outcome, Outcome::kTimeout);
   EXPECT_NEAR(r.summary.time_s, 3.0, 1e-6);
   EXPECT_NEAR(r.trajectory.back().x, 1.4, 0.2);  // ~0.5 m/s after the start-up
@@ -88,8 +88,8 @@ TEST(EpisodeTest, LatencyDelaysTheStart) {
   EpisodeOptions prompt = late;
   prompt.latency_s = 0.0;
   scenes::Scene scene = GoalAhead();
-  const EpisodeResult a = RunEpisode(scene, Kind::kBlind, 1, prompt);
-  const EpisodeResult b = RunEpisode(scene, Kind::kBlind, 1, late);
+  const EpisodeResult a = RunEpisode(scene, Agent{"none"}, 1, prompt);
+  const EpisodeResult b = RunEpisode(scene, Agent{"none"}, 1, late);
   EXPECT_NEAR(b.trajectory[4].x, 0.0, 0.01);  // t = 0.4 s: no command has arrived yet
   EXPECT_GT(a.trajectory[4].x, 0.1);
   EXPECT_LT(b.summary.path_length_m, a.summary.path_length_m - 0.15);
@@ -102,9 +102,9 @@ TEST(EpisodeTest, SameSeedGivesAnIdenticalTrajectory) {
   options.world.odometry_noise = 0.02;
   options.continue_after_collision = true;
   options.max_time_s = 6.0;
-  const std::string a = TrajectoryToCsv(RunEpisode(scene, Kind::kBlind, 5, options).trajectory);
-  const std::string b = TrajectoryToCsv(RunEpisode(scene, Kind::kBlind, 5, options).trajectory);
-  const std::string c = TrajectoryToCsv(RunEpisode(scene, Kind::kBlind, 6, options).trajectory);
+  const std::string a = TrajectoryToCsv(RunEpisode(scene, Agent{"none"}, 5, options).trajectory);
+  const std::string b = TrajectoryToCsv(RunEpisode(scene, Agent{"none"}, 5, options).trajectory);
+  const std::string c = TrajectoryToCsv(RunEpisode(scene, Agent{"none"}, 6, options).trajectory);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);  // the seed drives the odometry noise
 }
@@ -119,7 +119,7 @@ TEST(EpisodeTest, ARunnerReusedAcrossScenesGivesWhatFreshRunsGive) {
   options.max_time_s = 2.0;
   EpisodeRunner runner;
   for (const scenes::Scene* scene : {&near_box, &far_box, &near_box})
-    for (Kind kind : {Kind::kOracle, Kind::kBlind}) {
+    for (const Agent& kind : {Agent{"truth"}, Agent{"none"}}) {
       const EpisodeResult reused = runner.Run(*scene, kind, 3, options);
       const EpisodeResult fresh = RunEpisode(*scene, kind, 3, options);
       EXPECT_EQ(TrajectoryToCsv(reused.trajectory), TrajectoryToCsv(fresh.trajectory));
@@ -146,10 +146,10 @@ TEST(EpisodeTest, ARunnerReusedAcrossRenderOptionsShowsEachEpisodesSensorModel) 
   };
   EpisodeRunner runner;
   for (const EpisodeOptions* options : {&noisy, &clean, &noisy}) {
-    const auto reused =
-        frames_of([&](const FrameCallback& f) { runner.Run(scene, Kind::kBlind, 3, *options, f); });
-    const auto fresh =
-        frames_of([&](const FrameCallback& f) { RunEpisode(scene, Kind::kBlind, 3, *options, f); });
+    const auto reused = frames_of(
+        [&](const FrameCallback& f) { runner.Run(scene, Agent{"none"}, 3, *options, f); });
+    const auto fresh = frames_of(
+        [&](const FrameCallback& f) { RunEpisode(scene, Agent{"none"}, 3, *options, f); });
     ASSERT_EQ(reused.size(), fresh.size());
     ASSERT_FALSE(reused.empty());
     for (std::size_t i = 0; i < fresh.size(); ++i)
@@ -157,9 +157,9 @@ TEST(EpisodeTest, ARunnerReusedAcrossRenderOptionsShowsEachEpisodesSensorModel) 
   }
   // and the sensor model does show: noisy frames differ from clean ones
   const auto a =
-      frames_of([&](const FrameCallback& f) { RunEpisode(scene, Kind::kBlind, 3, clean, f); });
+      frames_of([&](const FrameCallback& f) { RunEpisode(scene, Agent{"none"}, 3, clean, f); });
   const auto b =
-      frames_of([&](const FrameCallback& f) { RunEpisode(scene, Kind::kBlind, 3, noisy, f); });
+      frames_of([&](const FrameCallback& f) { RunEpisode(scene, Agent{"none"}, 3, noisy, f); });
   EXPECT_GT(cv::norm(a.front(), b.front(), cv::NORM_INF), 0.0);
 }
 
@@ -169,7 +169,7 @@ TEST(EpisodeTest, WritesSummaryAndTrajectoryFiles) {
   std::filesystem::remove_all(dir);
   scenes::Scene scene = GoalAhead();
   AddBox(scene, "crate", 1.0, 2.0, {0.3, 0.3, 0.3});
-  WriteEpisode(dir.string(), RunEpisode(scene, Kind::kBlind, 3));
+  WriteEpisode(dir.string(), RunEpisode(scene, Agent{"none"}, 3));
   const std::string csv = ReadFile(dir / "trajectory.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,x,y,yaw,v,omega,state,highlighted");
   EXPECT_NE(csv.find(",cruise,0\n"), std::string::npos);
@@ -187,14 +187,14 @@ TEST(EpisodeTest, BadOptionsThrowNamingTheField) {
   EpisodeOptions options;
   options.latency_s = -1;
   try {
-    RunEpisode(GoalAhead(), Kind::kBlind, 1, options);
+    RunEpisode(GoalAhead(), Agent{"none"}, 1, options);
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("latency_s"), std::string::npos);
   }
   options = {};
   options.controller.turn_rate = 0;
-  EXPECT_THROW(RunEpisode(GoalAhead(), Kind::kBlind, 1, options), Error);
+  EXPECT_THROW(RunEpisode(GoalAhead(), Agent{"none"}, 1, options), Error);
 }
 
 TEST(EpisodeTest, OutcomeNamesRoundTrip) {

@@ -32,9 +32,11 @@ using glassbot::testing::SweepEpisodes;
 
 const char* const kTinyGrid = "tests/data/sweeps/tiny_grid.yaml";
 
-// A sweep over the corridor scene, written inline; `body` follows the scene and controllers.
-Sweep Parse(const std::string& body, const std::string& controllers = "[oracle, blind]") {
-  return ParseSweep("scene: scenes/corridor_pane.yaml\ncontrollers: " + controllers + "\n" + body,
+// A sweep over the corridor scene, written inline; `body` follows the scene, the detectors and
+// the controller (turn).
+Sweep Parse(const std::string& body, const std::string& detectors = "[truth, none]") {
+  return ParseSweep("scene: scenes/corridor_pane.yaml\ndetectors: " + detectors +
+                        "\ncontrollers: [turn]\n" + body,
                     "test.yaml", ".");
 }
 
@@ -61,7 +63,7 @@ SweepRunOptions Quiet() {
   return options;
 }
 
-TEST(SweepTest, AGridRunsEveryCombinationOnceForEachController) {
+TEST(SweepTest, AGridRunsEveryCombinationOnceForEachDetector) {
   const Sweep sweep = Parse(R"(sampling: {method: grid, repeats: 2}
 parameters:
   - {name: dx, object: glass_pane, field: x, range: [-1, 1], steps: 3}
@@ -75,16 +77,17 @@ parameters:
     const SweepEpisode e = MakeSweepEpisode(sweep, id);
     EXPECT_EQ(e.id, id);
     EXPECT_EQ(e.sample, id / 2);
-    EXPECT_EQ(e.controller, id % 2 == 0 ? controller::Kind::kOracle : controller::Kind::kBlind);
+    EXPECT_EQ(e.agent.detector, id % 2 == 0 ? "truth" : "none");
+    EXPECT_EQ(e.agent.controller, "turn");
     ++seen[{e.parameters[0].number, e.parameters[1].number}];
     seeds.insert(e.seed);
   }
   EXPECT_EQ(seen.size(), 12u);
   for (const auto& [values, count] : seen) {
-    EXPECT_EQ(count, 2 * 2) << values.first << ", " << values.second;  // repeats x controllers
+    EXPECT_EQ(count, 2 * 2) << values.first << ", " << values.second;  // repeats x detectors
     EXPECT_THAT((std::vector<double>{-1, 0, 1}), ::testing::Contains(values.first));
   }
-  EXPECT_EQ(seeds.size(), 24u);  // one seed per sample, shared by its controllers
+  EXPECT_EQ(seeds.size(), 24u);  // one seed per sample, shared by its detectors
   EXPECT_THROW(MakeSweepEpisode(sweep, sweep.EpisodeCount()), Error);
   EXPECT_THROW(MakeSweepEpisode(sweep, -1), Error);
 }
@@ -214,17 +217,18 @@ parameters:
 }
 
 TEST(SweepTest, BadSweepFilesNameTheFileLineKeyAndValue) {
-  const std::string head = "scene: scenes/corridor_pane.yaml\ncontrollers: [oracle]\n";
+  const std::string head =
+      "scene: scenes/corridor_pane.yaml\ndetectors: [truth]\ncontrollers: [turn]\n";
   const std::string grid = head + "sampling: {method: grid}\n";
-  const std::string params = grid + "parameters:\n  - ";  // the first parameter is on line 5
+  const std::string params = grid + "parameters:\n  - ";  // the first parameter is on line 6
   const struct {
     std::string text, expected;
   } kCases[] = {
       {params + "{name: a, object: glass_pain, field: x, values: [1]}\n",
-       "bad.yaml:5:23: parameters[0].object: no object 'glass_pain' in scenes/corridor_pane.yaml "
+       "bad.yaml:6:23: parameters[0].object: no object 'glass_pain' in scenes/corridor_pane.yaml "
        "(did you mean 'glass_pane'?)"},
       {grid + "paramters: []\n",
-       "bad.yaml:4:1: paramters: unknown key 'paramters'; did you mean 'parameters'?"},
+       "bad.yaml:5:1: paramters: unknown key 'paramters'; did you mean 'parameters'?"},
       {params + "{name: a, object: glass_pane, field: x, range: [1, -1], steps: 2}\n",
        "parameters[0].range: low must not exceed high"},
       {params + "{name: a, object: glass_pane, field: x, range: [0, 1]}\n",
@@ -247,21 +251,42 @@ TEST(SweepTest, BadSweepFilesNameTheFileLineKeyAndValue) {
        "parameters[0].values[0]: must be in (-90, 90), got '90'"},
       {params + "{name: a, robot: camera, field: yaw_deg, values: [1]}\n",
        "expected one of mount_height, pitch, hfov"},
-      {params + "{name: a, robot: mast, field: pitch, values: [1]}\n", "expected one of start, camera"},
+      {params + "{name: a, robot: mast, field: pitch, values: [1]}\n",
+       "expected one of start, camera"},
       {params + "{name: a, object: glass_pane, field: x, values: [1]}\nheatmap: [b]\n",
        "heatmap[0]: is not a parameter of this sweep, got 'b'"},
       {params + "{name: g, material: clear_glass, variants: [{label: c}]}\nheatmap: [g]\n",
        "has variants, not numbers"},
-      {"scene: scenes/corridor_pane.yaml\ncontrollers: [orcale]\nsampling: {method: grid}\n"
+      {"scene: scenes/corridor_pane.yaml\ndetectors: [crbb]\ncontrollers: [turn]\n"
+       "sampling: {method: grid}\nparameters: []\n",
+       "bad.yaml:2:13: detectors[0]: detector: 'crbb' is not one of crba, net, onnx:FILE, truth, none"},
+      {"scene: scenes/corridor_pane.yaml\ndetectors: [truth, truth]\ncontrollers: [turn]\n"
+       "sampling: {method: grid}\nparameters: []\n",
+       "detector given twice"},
+      {"scene: scenes/corridor_pane.yaml\ndetectors: []\ncontrollers: [turn]\n"
+       "sampling: {method: grid}\nparameters: []\n",
+       "expected at least one detector"},
+      {"scene: scenes/corridor_pane.yaml\ndetectors: [truth]\ncontrollers: [planer]\n"
+       "sampling: {method: grid}\nparameters: []\n",
+       "controller: 'planer' is not one of turn"},
+      // a sweep file from before detectors and controllers were named apart
+      {"scene: scenes/corridor_pane.yaml\ncontrollers: [crba, oracle]\n"
+       "sampling: {method: grid}\nparameters: []\n",
+       "controllers[0]: controller: 'crba' is a detector now: write detector crba and controller "
+       "turn"},
+      {"scene: scenes/corridor_pane.yaml\ncontrollers: [oracle]\nsampling: {method: grid}\n"
        "parameters: []\n",
-       "did you mean 'oracle'?"},
-      {"scene: scenes/nowhere.yaml\ncontrollers: [oracle]\nparameters: []\n",
+       "'oracle' is a detector now: write detector truth"},
+      {"scene: scenes/corridor_pane.yaml\ncontrollers: [turn]\nsampling: {method: grid}\n"
+       "parameters: []\n",
+       "missing required key 'detectors'"},
+      {"scene: scenes/nowhere.yaml\ndetectors: [truth]\ncontrollers: [turn]\nparameters: []\n",
        "bad.yaml:1:8: scene: cannot read the scene"},
       {head + "sampling: {method: grid\n", "malformed YAML"},
       {grid + "episode: {max_time: -3}\nparameters: []\n",
        "episode.max_time: must be > 0, got '-3'"},
       {grid + "episode:\n  controller: {drive_on: 1}\nparameters: []\n",
-       "bad.yaml:5:16: episode.controller.drive_on: unknown key 'drive_on'; did you mean "
+       "bad.yaml:6:16: episode.controller.drive_on: unknown key 'drive_on'; did you mean "
        "'drive_on_m'?"},
       {grid + "episode: {controller: {clear_frames: 2.5}}\nparameters: []\n",
        "episode.controller.clear_frames: controller option clear_frames = '2.5' is not an integer"},
@@ -346,7 +371,7 @@ parameters:
   - {name: dx, object: glass_pane, field: x, values: [0, 1]}
 )";
 
-// A retrained reward model makes crba another controller: its sweep is neither resumed nor merged
+// A retrained reward model makes crba another detector: its sweep is neither resumed nor merged
 // with episodes of the old model.
 TEST(SweepTest, ASweepIsNotResumedOrMergedAcrossARetrainedModel) {
   const TempDir dir;
@@ -358,7 +383,8 @@ TEST(SweepTest, ASweepIsNotResumedOrMergedAcrossARetrainedModel) {
   options.shard_count = 2;
   const std::string a = (dir.path() / "a").string(), b = (dir.path() / "b").string();
   RunSweep(sweep, a, options);
-  EXPECT_EQ(json::parse(ReadFile((std::filesystem::path(a) / "sweep.json").string()))["model"]["path"],
+  EXPECT_EQ(json::parse(ReadFile(
+                (std::filesystem::path(a) / "sweep.json").string()))["model"]["crba"]["path"],
             model.string());
 
   detector::RewardModel retrained = detector::RewardModel::Load(model.string());
@@ -378,20 +404,20 @@ TEST(SweepTest, ASweepIsNotResumedOrMergedAcrossARetrainedModel) {
     MergeSweeps({a, b}, (dir.path() / "merged").string());
     ADD_FAILURE() << "merged shards of two models";
   } catch (const Error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("was swept with the reward model"));
+    EXPECT_THAT(e.what(), HasSubstr("was swept with the models"));
   }
 }
 
 TEST(SweepTest, AnEpisodeThatThrowsIsRecordedAsAnErrorAndTheSweepGoesOn) {
   const TempDir dir;
-  Sweep sweep = Parse(kTwoTinyPlacements, "[crba, blind]");
-  // crba cannot load its reward model: its episodes throw, blind's run
+  Sweep sweep = Parse(kTwoTinyPlacements, "[crba, none]");
+  // crba cannot load its reward model: its episodes throw, none's run
   sweep.episode.model_path = (dir.path() / "missing_model.json").string();
   const SweepRunSummary s = RunSweep(sweep, (dir.path() / "out").string(), Quiet());
   EXPECT_EQ(s.ran, 4);
   EXPECT_EQ(s.errors, 2);
   for (const auto& [id, record] : SweepEpisodes((dir.path() / "out").string())) {
-    if (record["controller"] == "crba") {
+    if (record["detector"] == "crba") {
       EXPECT_EQ(record["outcome"], "error");
       EXPECT_THAT(record["message"].get<std::string>(), HasSubstr("missing_model.json"));
       EXPECT_TRUE(record["params"].contains("dx"));
@@ -399,6 +425,47 @@ TEST(SweepTest, AnEpisodeThatThrowsIsRecordedAsAnErrorAndTheSweepGoesOn) {
       EXPECT_EQ(record["outcome"], "timeout");
     }
   }
+}
+
+// `--detector` and `--controller` replace the file's lists: another sweep, with its own
+// fingerprint, whose replay commands repeat the flags.
+TEST(SweepTest, DetectorAndControllerFlagsReplaceTheFilesLists) {
+  Sweep sweep = LoadSweep(kTinyGrid);
+  const std::string fingerprint = sweep.fingerprint;
+  OverrideAgents(sweep, {"none"}, {});
+  EXPECT_EQ(sweep.detectors, (std::vector<std::string>{"none"}));
+  EXPECT_EQ(sweep.controllers, (std::vector<std::string>{"turn"}));
+  EXPECT_EQ(sweep.EpisodeCount(), 6);
+  EXPECT_EQ(sweep.agent_flags, "--detector none");
+  EXPECT_NE(sweep.fingerprint, fingerprint);
+  EXPECT_EQ(MakeSweepEpisode(sweep, 5).agent.detector, "none");
+
+  const TempDir dir;
+  const std::string out = (dir.path() / "s").string();
+  RunSweep(sweep, out, Quiet());
+  for (const auto& [id, record] : SweepEpisodes(out)) {
+    EXPECT_EQ(record["detector"], "none");
+    EXPECT_EQ(record["controller"], "turn");
+  }
+  EXPECT_THAT(
+      ReadFile(WriteSweepReport(out).report_md),
+      HasSubstr("glassbot run --sweep " + std::string(kTinyGrid) + " --detector none --episode "));
+
+  const auto error = [](const std::vector<std::string>& detectors,
+                        const std::vector<std::string>& controllers) {
+    Sweep s = LoadSweep(kTinyGrid);
+    try {
+      OverrideAgents(s, detectors, controllers);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(error({"blind"}, {}),
+              HasSubstr("--detector blind: detector: 'blind' is now called none"));
+  EXPECT_THAT(error({"none", "none"}, {}), HasSubstr("--detector none: given twice"));
+  EXPECT_THAT(error({}, {"crba"}),
+              HasSubstr("--controller crba: controller: 'crba' is a detector now"));
 }
 
 TEST(SweepTest, WilsonIntervalsMatchTheTextbook) {
@@ -423,12 +490,14 @@ TEST(SweepTest, TheReportHasATidyCsvRateTablesHeatmapsAndReplayCommands) {
   const std::string csv = ReadFile(files.summary_csv);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + sweep.EpisodeCount());
   EXPECT_THAT(csv,
-              HasSubstr("id,sample,scene,controller,seed,pane_x,pane_yaw,glass_in_path,outcome"));
+              HasSubstr("id,sample,scene,detector,controller,seed,pane_x,pane_yaw,glass_in_path,"
+                        "outcome"));
   const std::string md = ReadFile(files.report_md);
-  EXPECT_THAT(md, HasSubstr("| blind | corridor_pane | 6 |"));
-  EXPECT_THAT(md, HasSubstr("| oracle | corridor_pane | 6 |"));
+  EXPECT_THAT(md, HasSubstr("| none | turn | corridor_pane | 6 |"));
+  EXPECT_THAT(md, HasSubstr("| truth | turn | corridor_pane | 6 |"));
   EXPECT_THAT(md, HasSubstr("glassbot run --sweep " + std::string(kTinyGrid) + " --episode "));
-  ASSERT_EQ(files.heatmaps.size(), 2u);  // one per controller, over pane_x
+  ASSERT_EQ(files.heatmaps.size(), 2u);  // one per detector and controller, over pane_x
+  EXPECT_THAT(files.heatmaps[0], HasSubstr("heatmap_truth_turn.png"));
   const cv::Mat heatmap = cv::imread(files.heatmaps[0]);
   EXPECT_FALSE(heatmap.empty());
   EXPECT_THROW(WriteSweepReport((dir.path() / "nothing").string()), Error);
@@ -444,7 +513,8 @@ parameters:
   - {name: pane_x, object: glass_pane, field: x, range: [-2.6, -2.2], steps: 3}
   - {name: pane_yaw, object: glass_pane, field: yaw_deg, values: [0, 20]}
 heatmap: [pane_yaw, pane_x]
-)", "[blind]");
+)",
+                            "[none]");
   EXPECT_EQ(sweep.heatmap, (std::vector<std::string>{"pane_yaw", "pane_x"}));
   const std::string out = (dir.path() / "s").string();
   RunSweep(sweep, out, Quiet());

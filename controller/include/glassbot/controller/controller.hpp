@@ -11,15 +11,6 @@
 
 namespace glassbot::controller {
 
-// Which perception feeds the controller; the state machine is the same for all three.
-enum class Kind {
-  kCrba,    // the collective-reward based detector on the rendered image (the paper)
-  kOracle,  // the same region ratios computed from the ground-truth label image
-  kBlind,   // no camera: drives straight to the goal
-};
-std::string ToString(Kind kind);
-Kind KindFromString(const std::string& text);  // throws Error naming the value and the choices
-
 // The maneuver's states (see Controller::Step for the transitions).
 enum class State {
   kCruise,        // nothing seen: cruise speed, steering towards the goal
@@ -91,7 +82,7 @@ class Controller {
  public:
   explicit Controller(Options options = {});  // throws Error if options are invalid
 
-  // One camera frame. `detection` is null when there is no camera (blind), `range` when the
+  // One camera frame. `detection` is null when there is no camera, `range` when the
   // robot has no range sensor; the bottom row counts both (CountRanges). The command holds
   // until the next frame. Transitions:
   //   any but a turn, bottom row highlighted -> kTurnRight if left >= right, else kTurnLeft

@@ -25,7 +25,8 @@ struct Region {
   int x = 0, y = 0, w = 0, h = 0;  // pixels
   int interior_nodes = 0;          // point nodes inside R
   int transparent_nodes = 0;       // of those, classified semi-transparent
-  double ratio = 0.0;              // detection ratio = transparent_nodes / interior_nodes
+  double ratio = 0.0;              // detection ratio = transparent_nodes / interior_nodes; for a
+                                   // detector with a per-pixel map, its share of glass pixels
   bool highlighted = false;        // ratio > threshold (0.25 by default)
 };
 

@@ -32,8 +32,9 @@ class Detector {
 };
 
 // Ground truth in the detector's terms: same grid and interior nodes as Detect; a node is
-// transparent where mask (CV_8UC1, nonzero = transparent) is nonzero; ratio and highlighted
-// as the detector defines them. Throws Error on an empty mask or another type.
+// transparent where mask (CV_8UC1, nonzero = transparent) is nonzero; a region's ratio is its
+// share of glass pixels, highlighted above the detection ratio (the rule of every per-pixel
+// detector, DetectFromGlassPixels). Throws Error on an empty mask or another type.
 Detection DetectFromMask(const cv::Mat& mask, const Options& options);
 
 }  // namespace glassbot::detector

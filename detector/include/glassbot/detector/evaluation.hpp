@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "glassbot/detector/detection.hpp"
+#include "glassbot/detector/glass_detector.hpp"
 #include "glassbot/detector/options.hpp"
 #include "glassbot/detector/reward_model.hpp"
 
@@ -23,6 +24,9 @@ struct Scores {
   double F1() const;
   // share of all items predicted positive (on glass-free images: the false-alarm rate)
   double PositiveRate() const;
+  // Matthews correlation coefficient in [-1, 1]; 0 when a row or column of the table is empty.
+  // Unlike F1 it is not fooled where most items are positive (highlighting all scores 0).
+  double Mcc() const;
   void Add(bool predicted, bool truth);
 };
 
@@ -60,7 +64,11 @@ struct GroupResult {
   // highlighted regions (their rectangles) against the mask; `grid_oracle` is the same for the
   // regions the ground truth highlights: the best the region grid can do
   PixelOverlap highlighted, grid_oracle;
-  HighlightMapFigures highlight_map;  // filled by Evaluate
+  // the pixels of the detector's own probability map (>= 0.5) against the mask, over the
+  // `probability_images` images where it has one (none for crba)
+  PixelOverlap probability;
+  int probability_images = 0;
+  HighlightMapFigures highlight_map;  // filled by Evaluate where EvalOptions::highlight_map
 };
 
 // One operating point of the ensemble threshold.
@@ -92,6 +100,9 @@ struct EvalOptions {
   // `name` field, else by `index` against the image's file stem read as a number
   std::string group_key = "family";
   int pr_steps = 50;  // ensemble thresholds in the precision-recall sweep, [2, 1000]
+  // also score the collective-reward detector's highlight cue (cue 1) on every image: one more
+  // feature-map pass per image; of no use for another detector
+  bool highlight_map = true;
   // Throws Error naming the field and its bound.
   void Validate() const;
 };
@@ -117,8 +128,12 @@ void PrecisionRecallCurves(const std::vector<Detection>& predicted,
                            const std::vector<Detection>& truth, double ratio_threshold, int steps,
                            std::vector<PrPoint>& node_pr, std::vector<PrPoint>& region_pr);
 
-// Runs the detector on every item of the data set at DIR (image i gets seed + i). Throws Error
-// for a bad data set or a meta.jsonl line that does not parse.
+// Runs `detector` on every item of the data set at DIR (image i gets seed + i; the detector is
+// given the image and its mask, which only truth reads); `options` gives the ground truth's grid
+// and detection ratio. Throws Error for a bad data set or a meta.jsonl line that does not parse.
+EvalResult Evaluate(const std::string& dataset_dir, GlassDetector& detector, const Options& options,
+                    std::uint64_t seed, const EvalOptions& eval = {});
+// The same for the collective-reward detector with `model`.
 EvalResult Evaluate(const std::string& dataset_dir, const RewardModel& model,
                     const Options& options, std::uint64_t seed, const EvalOptions& eval = {});
 

@@ -63,6 +63,8 @@ struct Options {
   void Set(const std::string& name, const std::string& value);
   // The names Set accepts, in declaration order.
   static std::vector<std::string> FieldNames();
+
+  bool operator==(const Options&) const = default;
 };
 
 }  // namespace glassbot::detector

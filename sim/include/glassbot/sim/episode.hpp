@@ -1,6 +1,6 @@
-// One closed-loop episode: the camera renders at its own rate from the robot, the detector (or
-// the ground truth) finds the glass, the controller turns away, Bullet moves the robot; the
-// result is a summary (outcome, collisions, clearances, timing) and a per-frame trajectory.
+// One closed-loop episode: the camera renders at its own rate from the robot, a detector finds
+// the glass, a controller turns away, Bullet moves the robot; the result is a summary (outcome,
+// collisions, clearances, timing) and a per-frame trajectory.
 #pragma once
 
 #include <cstdint>
@@ -28,6 +28,19 @@ enum class Outcome {
 };
 std::string ToString(Outcome outcome);
 Outcome OutcomeFromString(const std::string& text);  // throws Error naming the value
+
+// What drives an episode, perception and control named apart: any detector with any controller.
+struct Agent {
+  std::string detector = "crba";    // a detector name (detector::ParseDetectorName)
+  std::string controller = "turn";  // a controller name (ControllerChoices)
+};
+// The controller names: "turn" (Algorithm 1 with its closed-loop turn).
+std::string ControllerChoices();
+// Throws Error naming the value and the choices; the old names that were detectors (crba,
+// oracle, blind) get a message saying what to write instead.
+void CheckControllerName(const std::string& name);
+// Both names of `agent`, as CheckControllerName and detector::ParseDetectorName check them.
+void CheckAgent(const Agent& agent);
 
 struct EpisodeOptions {
   double max_time_s = 0.0;        // s, >= 0: simulated time limit; 0 = the scene's time_limit_s
@@ -70,6 +83,7 @@ struct StageTiming {
 
 struct EpisodeSummary {
   std::string scene;
+  std::string detector;
   std::string controller;
   std::uint64_t seed = 0;
   Outcome outcome = Outcome::kTimeout;
@@ -99,7 +113,7 @@ struct FrameView {
   const cv::Mat* bgr = nullptr;
   const cv::Mat* labels = nullptr;    // render::Label per pixel (CV_8UC1), with bgr
   const cv::Mat* instance = nullptr;  // 0 = none, else 1 + Scene::objects index (CV_16UC1)
-  const detector::Detection* detection = nullptr;  // null for blind
+  const detector::Detection* detection = nullptr;
   const controller::RangeScan* range = nullptr;    // null without a range sensor
   const State* state = nullptr;
   controller::State controller_state = controller::State::kCruise;
@@ -107,12 +121,13 @@ struct FrameView {
 };
 using FrameCallback = std::function<void(const FrameView&)>;
 
-// Runs one episode. A pure function of (scene, kind, seed, options): the trajectory and every
+// Runs one episode. A pure function of (scene, agent, seed, options): the trajectory and every
 // summary field except the timings are the same on every call. With `on_frame`, every frame is
-// rendered (also for blind) and handed to it; it does not change the result.
-// Throws Error for invalid options or a scene the world cannot build.
-// Makes a fresh EpisodeRunner: for many episodes in a row, keep one runner instead.
-EpisodeResult RunEpisode(const scenes::Scene& scene, controller::Kind kind, std::uint64_t seed,
+// rendered (also for a detector that reads no image) and handed to it; it does not change the
+// result. Throws Error for a bad agent name, invalid options, a model that does not load or a
+// scene the world cannot build. Makes a fresh EpisodeRunner: for many episodes in a row, keep
+// one runner instead.
+EpisodeResult RunEpisode(const scenes::Scene& scene, const Agent& agent, std::uint64_t seed,
                          const EpisodeOptions& options = {}, const FrameCallback& on_frame = {});
 
 // Whether an episode of `scene` with `options` detects each frame while the next one renders
@@ -122,7 +137,7 @@ bool OverlapsFrames(const scenes::Scene& scene, const EpisodeOptions& options);
 
 // Runs episodes one after another on what they can share: the renderer's GL context, shaders,
 // textures and framebuffers (switched to each episode's scene with Renderer::SetScene) and the
-// loaded reward models. Each Run gives exactly what RunEpisode gives for the same arguments.
+// loaded detectors. Each Run gives exactly what RunEpisode gives for the same arguments.
 // A runner is used from one thread at a time; one per worker thread.
 class EpisodeRunner {
  public:
@@ -132,7 +147,7 @@ class EpisodeRunner {
   EpisodeRunner& operator=(const EpisodeRunner&) = delete;
 
   // As RunEpisode. The scene must stay alive until the next Run (the renderer refers to it).
-  EpisodeResult Run(const scenes::Scene& scene, controller::Kind kind, std::uint64_t seed,
+  EpisodeResult Run(const scenes::Scene& scene, const Agent& agent, std::uint64_t seed,
                     const EpisodeOptions& options = {}, const FrameCallback& on_frame = {});
 
   // Wall-clock milliseconds the last Run spent before its first frame (world, renderer and

@@ -1,7 +1,7 @@
-// Scenario sweeps: a sweep file names a base scene, the controllers and the parameters to vary
-// (obstacle offsets, yaw, size, glass parameters, robot start), sampled as a full grid or as a
-// Latin hypercube. Episode i of a sweep is a pure function of (sweep, i): its varied scene,
-// controller and seed. The file format is documented in scenes/sweeps/README.md.
+// Scenario sweeps: a sweep file names a base scene, the detectors and controllers and the
+// parameters to vary (obstacle offsets, yaw, size, glass parameters, robot start), sampled as a
+// full grid or as a Latin hypercube. Episode i of a sweep is a pure function of (sweep, i): its
+// varied scene, detector, controller and seed. The format is documented in scenes/sweeps/README.md.
 #pragma once
 
 #include <Eigen/Core>
@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "glassbot/controller/controller.hpp"
 #include "glassbot/scenes/scene.hpp"
 #include "glassbot/sim/episode.hpp"
 
@@ -66,7 +65,12 @@ struct Sweep {
   std::string description;
   std::string scene_path;  // the base scene file (resolved against the sweep file's folder)
   scenes::Scene base;      // the loaded base scene
-  std::vector<controller::Kind> controllers;  // every sample runs with each of them
+  // every sample runs with each detector and each controller (every pair)
+  std::vector<std::string> detectors;    // detector names (detector::ParseDetectorName)
+  std::vector<std::string> controllers;  // controller names (ControllerChoices)
+  // the command-line flags that replaced the file's lists (OverrideAgents), "" = none: a
+  // replay of one of its episodes must repeat them
+  std::string agent_flags;
   SweepSampling sampling = SweepSampling::kGrid;
   int samples = 0;         // number of samples (grid: product of the levels times repeats)
   int repeats = 1;         // grid: seeds per grid point
@@ -83,7 +87,8 @@ struct Sweep {
   // FNV-1a of the sweep text and the base scene text: shards of one sweep agree on it.
   std::string fingerprint;
 
-  int EpisodeCount() const { return samples * static_cast<int>(controllers.size()); }
+  int AgentCount() const { return static_cast<int>(detectors.size() * controllers.size()); }
+  int EpisodeCount() const { return samples * AgentCount(); }
 };
 
 // Reads and validates a sweep file and its base scene; every error names the file, line,
@@ -92,6 +97,11 @@ Sweep LoadSweep(const std::string& path);
 // As LoadSweep, from text; the scene path resolves against `base_dir`.
 Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
                  const std::string& base_dir = ".");
+// Replaces the file's detectors and/or controllers (a non-empty list replaces its own), as
+// `--detector` and `--controller` flags do; the fingerprint and agent_flags change with them.
+// Throws Error naming a bad or repeated name.
+void OverrideAgents(Sweep& sweep, const std::vector<std::string>& detectors,
+                    const std::vector<std::string>& controllers);
 
 // The value a parameter takes in one sample: a number, or a variant's label.
 struct ParameterValue {
@@ -102,8 +112,8 @@ struct ParameterValue {
 
 struct SweepEpisode {
   int id = 0;      // [0, EpisodeCount())
-  int sample = 0;  // id / controllers.size(): episodes of one sample share scene and seed
-  controller::Kind controller = controller::Kind::kCrba;
+  int sample = 0;  // id / AgentCount(): episodes of one sample share scene and seed
+  Agent agent;     // detector id / controllers % detectors, controller id % controllers
   std::uint64_t seed = 0;
   std::vector<ParameterValue> parameters;  // one per Sweep::parameters
   scenes::Scene scene;                     // the base scene with the parameters applied
