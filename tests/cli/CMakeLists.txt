@@ -22,3 +22,9 @@ glassbot_add_test(sweep_cli_test
   SOURCES sweep_cli_test.cpp slurm_test.cpp
   LIBS glassbot::base nlohmann_json::nlohmann_json)
 add_dependencies(sweep_cli_test glassbot)
+
+# scripts/train-net (PyTorch, installed by scripts/setup) on tiny renders, the export run by glassbot
+glassbot_add_test(train_net_test
+  SOURCES train_net_test.cpp
+  LIBS glassbot::base nlohmann_json::nlohmann_json)
+add_dependencies(train_net_test glassbot)

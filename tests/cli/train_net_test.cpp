@@ -1,0 +1,67 @@
+// scripts/train-net end to end, as CI can afford it: a handful of tiny renders, one epoch of a
+// narrow network, the ONNX export loaded by `glassbot detect --detector onnx:FILE`, which prints
+// and records the provenance the script wrote into the model.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+#include "glassbot/file_io.hpp"
+
+namespace glassbot::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const std::string kTrainNet = "/usr/bin/python3 " + std::string(GLASSBOT_SOURCE_DIR) + "/scripts/train-net";
+
+TEST(TrainNetTest, OneEpochOnTinyRendersExportsAModelGlassbotRunsWithItsProvenance) {
+  const fs::path dir = fs::temp_directory_path() / ("glassbot_train_net_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  const std::string spec = std::string(GLASSBOT_SOURCE_DIR) + "/scenes/datagen/train.yaml";
+  for (const auto& [name, count, seed] : {std::tuple{"train", 6, 5}, std::tuple{"val", 2, 6}}) {
+    const CliResult r = RunGlassbot("datagen " + spec + " --out " + (dir / name).string() +
+                                    " --count " + std::to_string(count) + " --seed " +
+                                    std::to_string(seed));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  const std::string model = (dir / "tiny.onnx").string();
+  const std::string train = kTrainNet + " --train-dir " + (dir / "train").string() + " --val-dir " +
+                            (dir / "val").string() + " --epochs 1 --batch 3 --input 64x48 " +
+                            "--width 4 --threads 1 --seed 3 --no-eval --out ";
+  const CliResult trained = RunShell(train + model);
+  ASSERT_EQ(trained.exit_code, 0) << trained.output;
+  EXPECT_THAT(trained.output, HasSubstr("epoch   1  loss"));
+  EXPECT_THAT(trained.output, HasSubstr("wrote " + model));
+  EXPECT_TRUE(fs::exists(dir / "tiny_reference_frame.png"));
+  EXPECT_TRUE(fs::exists(dir / "tiny_reference_probability.png"));
+
+  const std::string image = (dir / "val" / "images").string() + "/000000.png";
+  const CliResult detected = RunGlassbot("detect " + image + " --detector onnx:" + model +
+                                         " --out " + (dir / "detect").string());
+  ASSERT_EQ(detected.exit_code, 0) << detected.output;
+  EXPECT_THAT(detected.output, HasSubstr("input_size: 64x48"));
+  const nlohmann::json json = nlohmann::json::parse(ReadFile(dir / "detect" / "000000.json"));
+  EXPECT_EQ(json["detector"], "onnx:" + model);
+  EXPECT_EQ(json["regions"].size(), 12u);
+  EXPECT_EQ(json["model"]["seed"], "3");
+  EXPECT_EQ(json["model"]["output"], "logits");
+  EXPECT_THAT(json["model"]["command"].get<std::string>(), HasSubstr("scripts/train-net --train-dir"));
+  EXPECT_THAT(json["model"]["data_spec"].get<std::string>(), HasSubstr((dir / "train").string()));
+
+  // bad flags: argparse's one line and exit 2, nothing written
+  for (const std::string& args : {std::string(" --input 64"), std::string(" --input 60x45"),
+                                  std::string(" --epochs 0"), std::string(" --batch 9")}) {
+    const CliResult bad = RunShell(train + (dir / "bad.onnx").string() + args);
+    EXPECT_NE(bad.exit_code, 0) << args << "\n" << bad.output;
+    EXPECT_FALSE(fs::exists(dir / "bad.onnx")) << args;
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace glassbot::testing
