@@ -11,6 +11,7 @@ glassbot_add_test(detector_test
     reward_model_test.cpp
     rewards_test.cpp
     selection_test.cpp
+    shipped_net_test.cpp
     training_test.cpp
   LIBS glassbot::detector glassbot::scenes nlohmann_json::nlohmann_json)
 # the element tests check internal modules against the paper's definitions

@@ -7,3 +7,7 @@ target_include_directories(sim_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 glassbot_add_test(datagen_test
   SOURCES datagen_test.cpp
   LIBS glassbot::sim glassbot::scenes)
+# the shipped segmenter on rendered frames of the shipped scenes
+glassbot_add_test(net_scenes_test
+  SOURCES net_scenes_test.cpp
+  LIBS glassbot::render glassbot::detector glassbot::scenes)

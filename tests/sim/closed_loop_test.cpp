@@ -146,6 +146,26 @@ TEST(ClosedLoopTest, TwoPanesGapTruthPassesBetweenThePanes) {
   ExpectThroughTheGap(Agent{"truth"});
 }
 
+// The shipped segmenter with the same maneuver: the glass it sees is the glass the ground truth
+// has, so it does what truth does.
+// DISABLED (not yet managed, 2026-12-16): the shipped net.onnx is an interim model, trained for
+// 5 epochs on today's renders on a loaded machine (results/net.md); enable these three with the
+// model scripts/train-net trains on the renders of issue 17.
+TEST(ClosedLoopTest, DISABLED_CorridorPaneNetReachesTheGoal) {
+  REQUIRE_SCENE("corridor_pane");
+  ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Agent{"net"}, 1, Small()));
+}
+
+TEST(ClosedLoopTest, DISABLED_TwoPanesGapNetPassesBetweenThePanes) {
+  REQUIRE_SCENE("two_panes_gap");
+  ExpectThroughTheGap(Agent{"net"});
+}
+
+TEST(ClosedLoopTest, DISABLED_BottlesNetReachesTheGoal) {
+  REQUIRE_SCENE("bottles");
+  ExpectCleanGoal(RunEpisode(Load("bottles"), Agent{"net"}, 1, Small()));
+}
+
 // DISABLED (not yet managed, 2026-12-15): crba turns right once, for 0.3 s, 0.8 m before the
 // door (away from the opening on the left), drives on and hits the door after 8.3 s. Even the
 // oracle fails
