@@ -3,6 +3,7 @@ glassbot_add_library(render
   SOURCES
     src/camera.cpp
     src/gl.cpp
+    src/mirrors.cpp
     src/ground_truth.cpp
     src/options.cpp
     src/renderer.cpp

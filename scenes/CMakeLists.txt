@@ -8,6 +8,7 @@ glassbot_add_library(scenes
     src/loader.cpp
     src/image_ops.cpp
     src/texture.cpp
+    src/dirt.cpp
     src/synth2d.cpp
     src/datagen_spec.cpp
   PUBLIC_DEPS Eigen3::Eigen glassbot::base ${OpenCV_LIBS} yaml-cpp

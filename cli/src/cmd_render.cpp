@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "detector_flags.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
 #include "glassbot/render/ground_truth.hpp"
@@ -28,6 +29,7 @@ struct RenderArgs {
   std::uint64_t seed = 0;
   std::string sensor = "clean";
   std::string out = "out/render";
+  std::vector<std::string> overrides;  // --option NAME=VALUE
 };
 
 std::vector<double> ParseNumbers(const std::string& text, char separator, const char* flag) {
@@ -79,6 +81,8 @@ void Render(const RenderArgs& args) {
     options = render::Options::Webcam();
   else if (args.sensor != "clean")
     throw Error("--sensor: '" + args.sensor + "' is not one of clean, webcam");
+  ApplyOverrides("--option", args.overrides, options);
+  options.Validate();
 
   const render::CameraModel camera =
       render::CameraModel::FromFov(width, height, scene.robot.camera.hfov_deg);
@@ -114,7 +118,8 @@ void Render(const RenderArgs& args) {
   meta["sensor"] = args.sensor;
   meta["seed"] = args.seed;
   meta["gl"] = renderer.GlVersion();
-  meta["timing_ms"] = {{"opaque", frame.timing.opaque_ms},
+  meta["timing_ms"] = {{"reflection", frame.timing.reflection_ms},
+                       {"opaque", frame.timing.opaque_ms},
                        {"glass", frame.timing.glass_ms},
                        {"readback", frame.timing.readback_ms},
                        {"total", frame.timing.total_ms}};
@@ -141,6 +146,8 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "Seed of the sensor noise");
   cmd->add_option("--sensor", args->sensor, "Sensor model: clean (default) or webcam");
   cmd->add_option("--out", args->out, "Output directory (default out/render)");
+  AddOverrideFlag<render::Options>(*cmd, "--option", "renderer",
+                                   "render/include/glassbot/render/renderer.hpp", args->overrides);
   cmd->callback([args] { Render(*args); });
 }
 

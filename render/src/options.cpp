@@ -1,8 +1,10 @@
 // Renderer options: the mild webcam preset and the bounds every field is checked against.
+#include <array>
 #include <cmath>
 #include <sstream>
 
 #include "glassbot/error.hpp"
+#include "glassbot/named_fields.hpp"
 #include "glassbot/render/renderer.hpp"
 
 namespace glassbot::render {
@@ -17,7 +19,32 @@ void CheckRange(const char* field, double value, double lo, double hi) {
   }
 }
 
+constexpr std::array kFields{
+    NamedField<Options>{"near_m", &Options::near_m},
+    NamedField<Options>{"far_m", &Options::far_m},
+    NamedField<Options>{"refraction_alpha", &Options::refraction_alpha},
+    NamedField<Options>{"highlight_gain", &Options::highlight_gain},
+    NamedField<Options>{"ripple", &Options::ripple},
+    NamedField<Options>{"texture_size_px", &Options::texture_size_px},
+    NamedField<Options>{"reflections", &Options::reflections},
+    NamedField<Options>{"mirror_scale", &Options::mirror_scale},
+    NamedField<Options>{"max_mirrors", &Options::max_mirrors},
+    NamedField<Options>{"environment_px", &Options::environment_px},
+    NamedField<Options>{"sync_passes", &Options::sync_passes},
+    NamedField<Options>{"bake_lights", &Options::bake_lights},
+    NamedField<Options>{"noise_sigma", &Options::noise_sigma},
+    NamedField<Options>{"blur_sigma_px", &Options::blur_sigma_px},
+    NamedField<Options>{"vignetting", &Options::vignetting},
+    NamedField<Options>{"jpeg_quality", &Options::jpeg_quality},
+};
+
 }  // namespace
+
+void Options::Set(const std::string& name, const std::string& value) {
+  SetNamedField(kFields, "render", *this, name, value);
+}
+
+std::vector<std::string> Options::FieldNames() { return NamedFieldNames(kFields); }
 
 Options Options::Webcam() {
   Options options;
@@ -38,6 +65,9 @@ void Options::Validate() const {
   CheckRange("highlight_gain", highlight_gain, 0.0, 100.0);
   CheckRange("ripple", ripple, 0.0, 1.0);
   CheckRange("texture_size_px", texture_size_px, 8, 2048);
+  CheckRange("mirror_scale", mirror_scale, 0.1, 1.0);
+  CheckRange("max_mirrors", max_mirrors, 0, 8);
+  CheckRange("environment_px", environment_px, 8, 512);
   CheckRange("noise_sigma", noise_sigma, 0.0, 50.0);
   CheckRange("blur_sigma_px", blur_sigma_px, 0.0, 10.0);
   CheckRange("vignetting", vignetting, 0.0, 0.9);

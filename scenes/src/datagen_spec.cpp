@@ -195,7 +195,7 @@ class SpecParser {
 
   SurfaceSpec ParseSurface(const Value& v, SurfaceSpec s) {
     const Map m(v, {"textures", "variants", "color_a", "color_b", "scale", "tint", "specular",
-                    "shininess"});
+                    "shininess", "p_glossy", "reflectivity"});
     if (auto t = m.Get("textures")) {
       s.textures.clear();
       for (int k : Choices(*t, kSurfaceKinds))
@@ -211,6 +211,8 @@ class SpecParser {
     s.tint = ParseColorRange(m, "tint", s.tint);
     s.specular = ParseRange(m, "specular", s.specular, 0.0, 1.0);
     s.shininess = ParseRange(m, "shininess", s.shininess, 1.0, 10000.0);
+    s.p_glossy = Probability(m, "p_glossy", s.p_glossy);
+    s.reflectivity = ParseRange(m, "reflectivity", s.reflectivity, 0.0, 1.0);
     return s;
   }
 
@@ -225,7 +227,9 @@ class SpecParser {
     g.lateral = ParseRange(m, "lateral", g.lateral, -5.0, 5.0);
     g.yaw = ParseRange(m, "yaw", g.yaw, -180.0, 180.0);
     if (auto mat = m.Get("material")) {
-      const Map mm(*mat, {"tint", "opacity", "ior", "refraction", "blur", "specular", "shininess"});
+      const Map mm(*mat, {"tint", "opacity", "ior", "refraction", "blur", "specular", "shininess",
+                          "p_frosted", "scatter", "p_dirty", "dust", "fingerprints", "p_marked",
+                          "mark_height", "mark_band"});
       GlassMaterialSpec& s = g.material;
       s.tint = ParseColorRange(mm, "tint", s.tint);
       s.opacity = ParseRange(mm, "opacity", s.opacity, 0.0, 1.0);
@@ -234,6 +238,14 @@ class SpecParser {
       s.blur = ParseRange(mm, "blur", s.blur, 0.0, 50.0);
       s.specular = ParseRange(mm, "specular", s.specular, 0.0, 1.0);
       s.shininess = ParseRange(mm, "shininess", s.shininess, 1.0, 10000.0);
+      s.p_frosted = Probability(mm, "p_frosted", s.p_frosted);
+      s.scatter = ParseRange(mm, "scatter", s.scatter, 0.0, 45.0);
+      s.p_dirty = Probability(mm, "p_dirty", s.p_dirty);
+      s.dust = ParseRange(mm, "dust", s.dust, 0.0, 1.0);
+      s.fingerprints = ParseRange(mm, "fingerprints", s.fingerprints, 0.0, 1.0);
+      s.p_marked = Probability(mm, "p_marked", s.p_marked);
+      s.mark_height = ParseRange(mm, "mark_height", s.mark_height, 0.0, 10.0);
+      s.mark_band = ParseRange(mm, "mark_band", s.mark_band, 0.001, 1.0);
     }
     constexpr double kBig = 50.0;  // m: no glass object is larger
     if (auto p = m.Get("pane")) {
@@ -380,7 +392,7 @@ class SpecParser {
 
   LightSpec ParseLights(const Value& v) {
     const Map m(v, {"directional", "point", "azimuth", "elevation", "point_ahead", "point_side",
-                    "point_height", "color", "intensity", "ambient", "sky"});
+                    "point_height", "color", "intensity", "lamp_radius", "ambient", "sky"});
     LightSpec l;
     l.directional = ParseIntRange(m, "directional", l.directional, 0, 8);
     l.point = ParseIntRange(m, "point", l.point, 0, 8);
@@ -393,6 +405,7 @@ class SpecParser {
     l.point_height = ParseRange(m, "point_height", l.point_height, 0.05, 50.0);
     l.color = ParseColorRange(m, "color", l.color);
     l.intensity = ParseRange(m, "intensity", l.intensity, 0.0, 10.0);
+    l.lamp_radius = ParseRange(m, "lamp_radius", l.lamp_radius, 0.0, 1.0);
     l.ambient = ParseRange(m, "ambient", l.ambient, 0.0, 1.0);
     l.sky = ParseColorRange(m, "sky", l.sky);
     return l;
@@ -449,7 +462,10 @@ std::shared_ptr<const Mesh> Scaled(const Mesh& mesh, const Eigen::Vector3f& s) {
 class Sampler {
  public:
   Sampler(const DatagenSpec& spec, std::uint64_t seed, int index)
-      : spec_(spec), seed_(seed), engine_(SampleEngine(seed, static_cast<std::uint64_t>(index))) {
+      : spec_(spec),
+        seed_(seed),
+        engine_(SampleEngine(seed, static_cast<std::uint64_t>(index))),
+        look_(SampleEngine(seed ^ Fnv1a("look"), static_cast<std::uint64_t>(index))) {
     sample_.index = index;
     char name[16];
     std::snprintf(name, sizeof(name), "%06d", index);
@@ -545,17 +561,51 @@ class Sampler {
       m.opaque.color = m.opaque.color.cwiseProduct(m.opaque.texture.color_a);
       m.opaque.texture = Texture{};
     }
+    if (Chance(s.p_glossy, look_))
+      m.opaque.reflectivity = static_cast<float>(s.reflectivity.Sample(look_));
     meta = {{"texture", ToString(kind)},
             {"variant", variant},
             {"scale", m.opaque.texture.scale_m},
             {"tint", Json(m.opaque.color)},
-            {"specular", m.opaque.specular}};
+            {"specular", m.opaque.specular},
+            {"reflectivity", m.opaque.reflectivity}};
     return m;
   }
 
   int AddMaterial(Material m) {
     sample_.scene.materials.push_back(std::move(m));
     return static_cast<int>(sample_.scene.materials.size()) - 1;
+  }
+
+  // Frost, dirt and safety markings of one glass material, from the look engine.
+  void SampleMarksAndDirt(const GlassMaterialSpec& spec, GlassMaterial& m, nlohmann::json& meta) {
+    if (Chance(spec.p_frosted, look_))
+      m.scatter_deg = static_cast<float>(spec.scatter.Sample(look_));
+    if (Chance(spec.p_dirty, look_)) {
+      m.dirt.dust = static_cast<float>(spec.dust.Sample(look_));
+      m.dirt.fingerprints = static_cast<float>(spec.fingerprints.Sample(look_));
+      m.dirt.seed = look_() % 100000;
+    }
+    if (Chance(spec.p_marked, look_)) {
+      Manifestation& mark = m.manifestation;
+      mark.kind = Chance(0.5, look_) ? Manifestation::Kind::kBand : Manifestation::Kind::kDots;
+      const double low = spec.mark_height.Sample(look_);
+      mark.heights_m = {low};
+      if (Chance(0.5, look_)) mark.heights_m.push_back(low + Range{0.4, 0.6}.Sample(look_));
+      mark.band_m = spec.mark_band.Sample(look_);
+      mark.dot_pitch_m = mark.band_m * Range{1.3, 2.5}.Sample(look_);
+      // frosted-looking vinyl mostly, sometimes a colour
+      const float grey = static_cast<float>(Range{0.75, 0.95}.Sample(look_));
+      const Eigen::Vector3f colour = ColorRange{{0.05f, 0.05f, 0.05f}, {0.9f, 0.9f, 0.9f}}.Sample(look_);
+      mark.color = Chance(0.7, look_) ? Eigen::Vector3f::Constant(grey) : colour;
+      mark.opacity = static_cast<float>(Range{0.5, 0.95}.Sample(look_));
+    }
+    meta["scatter"] = m.scatter_deg;
+    meta["dust"] = m.dirt.dust;
+    meta["fingerprints"] = m.dirt.fingerprints;
+    meta["marking"] = m.manifestation.kind == Manifestation::Kind::kNone   ? "none"
+                      : m.manifestation.kind == Manifestation::Kind::kBand ? "band"
+                                                                           : "dots";
   }
 
   void SampleSurfaces() {
@@ -606,10 +656,12 @@ class Sampler {
       light.position = Eigen::Vector3d(xy.x(), xy.y(), Uniform(l.point_height));
       light.color = l.color.Sample(engine_);
       light.intensity = static_cast<float>(Uniform(l.intensity));
+      light.radius_m = l.lamp_radius.Sample(look_);
       lights.push_back({{"type", "point"},
                         {"position", Json(light.position)},
                         {"color", Json(light.color)},
-                        {"intensity", light.intensity}});
+                        {"intensity", light.intensity},
+                        {"radius", light.radius_m}});
       scene.lights.push_back(light);
     }
     const float ambient = static_cast<float>(Uniform(l.ambient));
@@ -684,6 +736,7 @@ class Sampler {
           {"tint", Json(m.tint)},          {"opacity", m.opacity}, {"ior", m.ior},
           {"refraction", m.refraction_px}, {"blur", m.blur_px},    {"specular", m.specular},
           {"shininess", m.shininess}};
+      SampleMarksAndDirt(g.material, m, meta["material"]);
       const int mat = AddMaterial(material);
       const double turn = Uniform(g.yaw) * kDegToRad;
       const std::string name = "glass" + std::to_string(i);
@@ -876,6 +929,9 @@ class Sampler {
   const DatagenSpec& spec_;
   std::uint64_t seed_;
   std::mt19937_64 engine_;
+  // what makes glass look real (reflections of polished floors, lamps, markings, dirt, frost)
+  // comes from an engine of its own, so adding it left every other draw of a sample unchanged
+  std::mt19937_64 look_;
   DatagenSample sample_;
   nlohmann::json meta_;
   const BaseScene* base_ = nullptr;

@@ -75,8 +75,9 @@ class SceneParser {
 
  private:
   Material ParseMaterial(const Value& v) {
-    const Map m(v, {"name", "type", "color", "texture", "specular", "shininess", "tint", "opacity",
-                    "ior", "refraction", "blur"});
+    const Map m(v, {"name", "type", "color", "texture", "specular", "shininess", "reflectivity",
+                    "gloss_blur", "tint", "opacity", "ior", "refraction", "blur", "scatter",
+                    "manifestation", "dirt"});
     Material material;
     const Value name = m.Required("name");
     material.name = name.String();
@@ -88,8 +89,10 @@ class SceneParser {
     if (auto t = m.Get("type")) material.transparent = t->Choice({"opaque", "glass"}) == 1;
 
     if (material.transparent) {
-      for (const char* key : {"color", "texture"})
-        m.Forbid(key, "glass takes tint, opacity, ior, refraction, blur, specular, shininess");
+      for (const char* key : {"color", "texture", "reflectivity", "gloss_blur"})
+        m.Forbid(key,
+                 "glass takes tint, opacity, ior, refraction, blur, scatter, specular, shininess, "
+                 "manifestation, dirt");
       GlassMaterial& g = material.glass;
       g.tint = m.Color("tint", g.tint);
       g.opacity = float(m.InRange("opacity", 0.0, 1.0, g.opacity));
@@ -101,8 +104,12 @@ class SceneParser {
       g.blur_px = float(m.NonNegative("blur", g.blur_px));
       g.specular = float(m.InRange("specular", 0.0, 1.0, g.specular));
       g.shininess = float(m.Positive("shininess", g.shininess));
+      g.scatter_deg = float(m.InRange("scatter", 0.0, 45.0, g.scatter_deg));
+      if (auto v = m.Get("manifestation")) g.manifestation = ParseManifestation(*v);
+      if (auto v = m.Get("dirt")) g.dirt = ParseDirt(*v);
     } else {
-      for (const char* key : {"tint", "opacity", "ior", "refraction", "blur"})
+      for (const char* key :
+           {"tint", "opacity", "ior", "refraction", "blur", "scatter", "manifestation", "dirt"})
         m.Forbid(key, "it is a glass property; add 'type: glass' or remove it");
       OpaqueMaterial& o = material.opaque;
       // a texture carries its own colours; `color` then only tints it
@@ -110,8 +117,43 @@ class SceneParser {
       if (auto t = m.Get("texture")) o.texture = ParseTexture(*t);
       o.specular = float(m.InRange("specular", 0.0, 1.0, o.specular));
       o.shininess = float(m.Positive("shininess", o.shininess));
+      o.reflectivity = float(m.InRange("reflectivity", 0.0, 1.0, o.reflectivity));
+      o.gloss_blur_px = float(m.InRange("gloss_blur", 0.0, 50.0, o.gloss_blur_px));
     }
     return material;
+  }
+
+  // `manifestation: {kind: band | dots, heights: [1.0, 1.5], band, pitch, color, opacity}`
+  Manifestation ParseManifestation(const Value& v) {
+    const Map m(v, {"kind", "heights", "band", "pitch", "color", "opacity"});
+    Manifestation mark;
+    mark.kind = m.Required("kind").Choice({"band", "dots"}) == 0 ? Manifestation::Kind::kBand
+                                                                 : Manifestation::Kind::kDots;
+    if (auto h = m.Get("heights")) {
+      const std::vector<Value> items = h->Items();
+      if (items.empty() || items.size() > 2) h->Fail("give one or two heights (m above the floor)");
+      mark.heights_m.clear();
+      for (const Value& item : items) mark.heights_m.push_back(item.InRange(0.0, 10.0));
+    }
+    mark.band_m = m.Positive("band", mark.band_m);
+    if (mark.kind == Manifestation::Kind::kDots)
+      mark.dot_pitch_m = m.Positive("pitch", mark.dot_pitch_m);
+    else
+      m.Forbid("pitch", "only 'kind: dots' has a dot pitch");
+    mark.color = m.Color("color", mark.color);
+    mark.opacity = float(m.InRange("opacity", 0.0, 1.0, mark.opacity));
+    return mark;
+  }
+
+  // `dirt: {dust: 0.3, fingerprints: 0.5, scale: 0.6, seed: 4}`
+  Dirt ParseDirt(const Value& v) {
+    const Map m(v, {"dust", "fingerprints", "scale", "seed"});
+    Dirt dirt;
+    dirt.dust = float(m.InRange("dust", 0.0, 1.0, dirt.dust));
+    dirt.fingerprints = float(m.InRange("fingerprints", 0.0, 1.0, dirt.fingerprints));
+    dirt.scale_m = m.Positive("scale", dirt.scale_m);
+    if (auto seed = m.Get("seed")) dirt.seed = seed->Uint64();
+    return dirt;
   }
 
   // `texture: brick` or `texture: {kind: brick, scale: 0.25, ...}`
@@ -363,13 +405,14 @@ class SceneParser {
   }
 
   Light ParseLight(const Value& v) {
-    const Map m(v, {"type", "direction", "position", "color", "intensity"});
+    const Map m(v, {"type", "direction", "position", "color", "intensity", "radius"});
     Light light;
     if (auto t = m.Get("type"))
       light.type = t->Choice({"directional", "point"}) == 0 ? Light::Type::kDirectional
                                                             : Light::Type::kPoint;
     if (light.type == Light::Type::kDirectional) {
       m.Forbid("position", "a directional light has a direction; use 'type: point' for a position");
+      m.Forbid("radius", "only a point light is drawn as a lamp");
       if (auto d = m.Get("direction")) {
         light.direction = Vec3(*d);
         if (light.direction.norm() < 1e-9) d->Fail("a direction must not be zero");
@@ -378,6 +421,7 @@ class SceneParser {
     } else {
       m.Forbid("direction", "a point light has a position");
       light.position = Vec3(m.Required("position"));
+      light.radius_m = m.InRange("radius", 0.0, 1.0, light.radius_m);
     }
     light.color = m.Color("color", light.color);
     light.intensity = float(m.NonNegative("intensity", light.intensity));

@@ -284,6 +284,69 @@ TEST(SceneErrorsTest, KeysOfAnotherShapeOrMaterialTypeAreRefused) {
                     HasSubstr("got 'panes'")));
 }
 
+TEST(ParseSceneTest, WhatMarksAndSoilsGlassAndWhatShinesParses) {
+  const Scene scene = ParseScene(
+      Edit("    ior: 1.5\n",
+           "    ior: 1.5\n    scatter: 6\n    manifestation: {kind: dots, heights: [0.9], band: "
+           "0.04, pitch: 0.1, color: [0.2, 0.3, 0.8], opacity: 0.7}\n    dirt: {dust: 0.3, "
+           "fingerprints: 0.6, scale: 0.5, seed: 9}\n") +
+          "",
+      "test.yaml");
+  const GlassMaterial& g = scene.materials[1].glass;
+  EXPECT_FLOAT_EQ(g.scatter_deg, 6.0f);
+  EXPECT_EQ(g.manifestation.kind, Manifestation::Kind::kDots);
+  EXPECT_THAT(g.manifestation.heights_m, ::testing::ElementsAre(0.9));
+  EXPECT_DOUBLE_EQ(g.manifestation.band_m, 0.04);
+  EXPECT_DOUBLE_EQ(g.manifestation.dot_pitch_m, 0.1);
+  EXPECT_FLOAT_EQ(g.manifestation.opacity, 0.7f);
+  EXPECT_FLOAT_EQ(g.dirt.dust, 0.3f);
+  EXPECT_FLOAT_EQ(g.dirt.fingerprints, 0.6f);
+  EXPECT_DOUBLE_EQ(g.dirt.scale_m, 0.5);
+  EXPECT_EQ(g.dirt.seed, 9u);
+  // clean, unmarked and clear by default; lamps have a radius, floors do not mirror
+  const Scene plain = ParseScene(kScene, "test.yaml");
+  EXPECT_EQ(plain.materials[1].glass.manifestation.kind, Manifestation::Kind::kNone);
+  EXPECT_FALSE(plain.materials[1].glass.dirt.Any());
+  EXPECT_FLOAT_EQ(plain.materials[1].glass.scatter_deg, 0.0f);
+  EXPECT_FLOAT_EQ(plain.materials[0].opaque.reflectivity, 0.0f);
+  EXPECT_DOUBLE_EQ(plain.lights[0].radius_m, 0.05);
+  const Scene shiny = ParseScene(
+      Edit("specular: 0.3}", "specular: 0.3, reflectivity: 0.4, gloss_blur: 6}"), "test.yaml");
+  EXPECT_FLOAT_EQ(shiny.materials[0].opaque.reflectivity, 0.4f);
+  EXPECT_FLOAT_EQ(shiny.materials[0].opaque.gloss_blur_px, 6.0f);
+  const Scene dark = ParseScene(Edit("intensity: 0.8}", "intensity: 0.8, radius: 0}"), "test.yaml");
+  EXPECT_DOUBLE_EQ(dark.lights[0].radius_m, 0.0);
+}
+
+TEST(SceneErrorsTest, MarkingsDirtAndShineAreChecked) {
+  const auto glass = [](const std::string& line) {
+    return ErrorOf(Edit("    ior: 1.5\n", "    ior: 1.5\n    " + line + "\n"));
+  };
+  EXPECT_THAT(glass("manifestation: {kind: stripes}"),
+              AllOf(HasSubstr("materials[1].manifestation.kind: expected one of"),
+                    HasSubstr("got 'stripes'")));
+  EXPECT_THAT(glass("manifestation: {heights: [1]}"),
+              HasSubstr("materials[1].manifestation: missing required key 'kind'"));
+  EXPECT_THAT(glass("manifestation: {kind: band, heights: [0.9, 1.2, 1.5]}"),
+              HasSubstr("manifestation.heights: give one or two heights"));
+  EXPECT_THAT(glass("manifestation: {kind: band, pitch: 0.1}"),
+              HasSubstr("manifestation.pitch: 'pitch' does not apply here: only 'kind: dots'"));
+  EXPECT_THAT(glass("manifestation: {kind: dots, band: 0}"),
+              HasSubstr("manifestation.band: must be > 0, got '0'"));
+  EXPECT_THAT(glass("dirt: {dust: 1.5}"),
+              AllOf(HasSubstr("materials[1].dirt.dust: must be in [0, 1]"), HasSubstr("'1.5'")));
+  EXPECT_THAT(glass("dirt: {fingerprint: 0.5}"), HasSubstr("did you mean 'fingerprints'?"));
+  EXPECT_THAT(glass("scatter: 60"), HasSubstr("materials[1].scatter: must be in [0, 45], got '60'"));
+  EXPECT_THAT(ErrorOf(Edit("specular: 0.3}", "specular: 0.3, reflectivity: 2}")),
+              HasSubstr("materials[0].reflectivity: must be in [0, 1], got '2'"));
+  EXPECT_THAT(ErrorOf(Edit("opacity: 0.2", "opacity: 0.2\n    reflectivity: 0.5")),
+              AllOf(HasSubstr("materials[1].reflectivity"), HasSubstr("glass takes")));
+  EXPECT_THAT(ErrorOf(Edit("specular: 0.3}", "specular: 0.3, dirt: {dust: 0.2}}")),
+              AllOf(HasSubstr("materials[0].dirt"), HasSubstr("glass property")));
+  EXPECT_THAT(ErrorOf(Edit("intensity: 0.8}", "intensity: 0.8, radius: -1}")),
+              HasSubstr("lights[0].radius: must be in [0, 1], got '-1'"));
+}
+
 TEST(SceneErrorsTest, MissingOrBrokenMeshNamesFileAndKey) {
   TempDir dir;
   std::ofstream(dir.File("broken.ply")) << "ply\nformat ascii 1.0\nelement vertex x\n";

@@ -16,12 +16,31 @@ namespace glassbot {
 template <typename Options>
 struct NamedField {
   const char* name;
-  std::variant<int Options::*, double Options::*> field;
+  std::variant<int Options::*, double Options::*, float Options::*, bool Options::*> field;
 };
 
+namespace internal {
+
+// `text` as a T when it is wholly one (a bool: true, false, 1 or 0).
+template <typename T>
+bool ParseField(const std::string& text, T& out) {
+  if constexpr (std::is_same_v<T, bool>) {
+    if (text == "true" || text == "1") out = true;
+    else if (text == "false" || text == "0") out = false;
+    else return false;
+    return true;
+  } else {
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, out);
+    return !text.empty() && ec == std::errc() && ptr == end;
+  }
+}
+
+}  // namespace internal
+
 // Sets the field called `name` of `options` from the text `value`. Throws Error
-// "WHAT option NAME = 'VALUE' is not an integer|a number" for text that is not wholly a number
-// of the field's type, and "WHAT option 'NAME' is unknown (known: ...)" for a name not in table.
+// "WHAT option NAME = 'VALUE' is not an integer|a number|true, false, 1 or 0" for text that is
+// not wholly a value of the field's type, and "WHAT option 'NAME' is unknown (known: ...)" for a name not in table.
 template <typename Options, std::size_t N>
 void SetNamedField(const std::array<NamedField<Options>, N>& table, const char* what,
                    Options& options, const std::string& name, const std::string& value) {
@@ -31,11 +50,11 @@ void SetNamedField(const std::array<NamedField<Options>, N>& table, const char* 
         [&](auto member) {
           using T = std::remove_reference_t<decltype(options.*member)>;
           T parsed{};
-          const char* end = value.data() + value.size();
-          const auto [ptr, ec] = std::from_chars(value.data(), end, parsed);
-          if (value.empty() || ec != std::errc() || ptr != end) {
+          if (!internal::ParseField(value, parsed)) {
             throw Error(std::string(what) + " option " + name + " = '" + value + "' is not " +
-                        (std::is_integral_v<T> ? "an integer" : "a number"));
+                        (std::is_same_v<T, bool>    ? "true, false, 1 or 0"
+                         : std::is_integral_v<T> ? "an integer"
+                                                 : "a number"));
           }
           options.*member = parsed;
         },

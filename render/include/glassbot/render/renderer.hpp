@@ -7,6 +7,8 @@
 #include <memory>
 #include <opencv2/core.hpp>
 #include <span>
+#include <string>
+#include <vector>
 
 #include "glassbot/render/camera.hpp"
 #include "glassbot/scenes/scene.hpp"
@@ -23,7 +25,7 @@ enum Label : std::uint8_t {
 // Wall-clock cost of one Render call (ms). With Options::sync_passes off, llvmpipe executes the
 // passes lazily, so most of their cost shows up in readback_ms; total_ms is exact either way.
 struct FrameTiming {
-  double opaque_ms = 0, glass_ms = 0, readback_ms = 0, total_ms = 0;
+  double reflection_ms = 0, opaque_ms = 0, glass_ms = 0, readback_ms = 0, total_ms = 0;
 };
 
 struct Frame {
@@ -51,6 +53,15 @@ struct Options {
       4.0f;  // multiplier of glass specular highlights, [0, 100]: high saturates to white
   float ripple = 0.2f;        // waviness of the refraction offset, share of refraction_px, [0, 1]
   int texture_size_px = 256;  // pixels per texture repeat, [8, 2048]: more = sharper, more memory
+  // Scene reflections: flat glass (panes, spills) and reflective floors mirror the scene in their
+  // plane, curved glass (bottles, vases) reflects an environment map captured at its centre, and
+  // lamps are reflected as highlights. false = glass reflects a sky gradient only (faster).
+  bool reflections = true;
+  float mirror_scale = 0.5f;  // resolution of the mirror images, share of the frame's, [0.1, 1]:
+                              // lower is faster and blurrier
+  int max_mirrors = 4;        // mirror planes drawn per frame, the largest on screen, [0, 8];
+                              // other flat surfaces reflect the sky gradient
+  int environment_px = 64;    // face size of curved glass's environment maps (px), [8, 512]
   bool sync_passes = false;   // glFinish after each pass so FrameTiming splits exactly (slower)
   // lights, ambient light and sky as constants in the shaders: ~30 % faster frames, but each new
   // lighting compiles new programs (tens of ms); false makes them uniforms, so SetScene between
@@ -66,6 +77,12 @@ struct Options {
   static Options Webcam();
   // Throws Error naming the field and its bound.
   void Validate() const;
+  // Sets the field called `name` (as spelled above, e.g. "reflections") from `value`; throws
+  // Error naming both when the name is unknown or the value is not of the field's type. Not
+  // validated (call Validate once all overrides are in).
+  void Set(const std::string& name, const std::string& value);
+  // The names Set accepts, in declaration order.
+  static std::vector<std::string> FieldNames();
 };
 
 // Which buffers a Render call produces. What is not asked for is not read back (and colour not
@@ -82,10 +99,17 @@ struct Outputs {
   bool Any() const { return color || labels || depth; }
 };
 
-// Point lights fall off as intensity / (1 + (d / kPointLightRange_m)^2).
+// Point lights fall off as intensity / (1 + (d / kPointLightRange_m)^2). A lamp (a point light
+// with a radius r) is drawn as a sphere of radiance intensity * (kPointLightRange_m / r)^2,
+// which gives that fall-off far from it.
 inline constexpr double kPointLightRange_m = 3.0;
 // At most this many of the scene's lights are used (the first ones).
 inline constexpr int kMaxLights = 8;
+// Environment maps are captured for at most this many curved glass objects (the first ones);
+// the others reflect the sky gradient.
+inline constexpr int kMaxEnvironmentMaps = 32;
+// Environment maps are captured again when an opaque object has moved more than this (m).
+inline constexpr double kEnvironmentRefresh_m = 0.01;
 
 class Renderer {
  public:

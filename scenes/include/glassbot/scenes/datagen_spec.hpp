@@ -48,6 +48,8 @@ struct SurfaceSpec {
   ColorRange tint{{0.8f, 0.8f, 0.8f}, {1.0f, 1.0f, 1.0f}};  // material colour times the texture
   Range specular{0.05, 0.35};
   Range shininess{10.0, 60.0};
+  double p_glossy = 0.0;         // probability that the surface mirrors the scene (polished)
+  Range reflectivity{0.2, 0.9};  // its reflectivity then (scenes::OpaqueMaterial)
 };
 
 struct GlassMaterialSpec {
@@ -58,6 +60,14 @@ struct GlassMaterialSpec {
   Range blur{0.5, 3.0};         // px at 640 width
   Range specular{0.6, 1.0};
   Range shininess{150.0, 500.0};
+  // what marks and soils real glass (scenes::GlassMaterial), each drawn per glass object
+  double p_frosted = 0.1;      // probability that it scatters what it shows
+  Range scatter{2.0, 12.0};    // deg, when frosted
+  double p_dirty = 0.5;        // probability of dust and fingerprints
+  Range dust{0.02, 0.4}, fingerprints{0.0, 0.8};
+  double p_marked = 0.25;      // probability of safety markings (bands or dots, equally often)
+  Range mark_height{0.8, 1.6}; // m, centre of the lower row; a second row 0.4-0.6 m above, or none
+  Range mark_band{0.02, 0.1};  // m, band height or dot diameter
 };
 
 // The loaded mesh files of a mesh family (bottle, vase, spill), one picked per object.
@@ -119,7 +129,8 @@ struct LightSpec {
   Range point_height{1.0, 2.6};  // m above the floor
   ColorRange color{{0.9f, 0.87f, 0.8f}, {1.0f, 1.0f, 1.0f}};
   Range intensity{0.2, 0.7};
-  Range ambient{0.15, 0.35};  // grey level of the ambient light
+  Range lamp_radius{0.03, 0.1};  // m: point lights are drawn as lamps of this radius
+  Range ambient{0.15, 0.35};     // grey level of the ambient light
   ColorRange sky{{0.7f, 0.72f, 0.75f}, {0.9f, 0.92f, 0.95f}};
 };
 

@@ -45,6 +45,34 @@ struct OpaqueMaterial {
   Texture texture;
   float specular = 0.2f;   // Blinn-Phong specular weight in [0, 1]
   float shininess = 16.0f; // Blinn-Phong exponent, > 0
+  // Mirror reflection of the scene in the top face of each object using the material (a
+  // polished or wet floor), in [0, 1]: scales the Fresnel reflectance of a dielectric (F0 = 0.04,
+  // rising to 1 at grazing incidence). 0 = matte.
+  float reflectivity = 0.0f;
+  float gloss_blur_px = 3.0f;  // blur of that reflection (surface roughness), px at 640 px, >= 0
+};
+
+// Safety markings on glass (the stickers building codes put on glass doors and partitions):
+// opaque-looking bands or rows of dots at given heights above the floor. They lie on the glass
+// and are part of it in the ground truth.
+struct Manifestation {
+  enum class Kind { kNone, kBand, kDots };
+  Kind kind = Kind::kNone;
+  std::vector<double> heights_m{1.0, 1.5};  // centre heights above the floor (m), 1 or 2 of them
+  double band_m = 0.05;        // height of a band, or the diameter of the dots (m), > 0
+  double dot_pitch_m = 0.08;   // dots: centre distance along the row (m), > 0
+  Eigen::Vector3f color{0.9f, 0.9f, 0.9f};  // linear RGB (frosted vinyl looks near white)
+  float opacity = 0.85f;       // coverage of a marking in [0, 1]
+};
+
+// Dust, streaks and fingerprints on a glass surface: a seeded procedural layer that scatters
+// light where it lies (it brightens, hazes and blurs what is seen through).
+struct Dirt {
+  float dust = 0.0f;          // [0, 1]: share of the surface under dust and dried streaks
+  float fingerprints = 0.0f;  // [0, 1]: density of smudges, most of them at hand height
+  double scale_m = 0.6;       // world size of one repeat of the pattern (m), > 0
+  std::uint64_t seed = 1;     // varies the pattern
+  bool Any() const { return dust > 0.0f || fingerprints > 0.0f; }
 };
 
 struct GlassMaterial {
@@ -55,6 +83,11 @@ struct GlassMaterial {
   float blur_px = 2.0f;            // blur radius of what is seen through, at 640 px width, >= 0
   float specular = 1.0f;           // highlight weight in [0, 1]
   float shininess = 200.0f;        // highlight exponent, > 0: high = small sharp highlights
+  // Angular spread of the light scattered on its way through (deg, [0, 45]): frosted glass
+  // blurs what lies behind it the more the farther behind it lies. 0 = clear.
+  float scatter_deg = 0.0f;
+  Manifestation manifestation;
+  Dirt dirt;
 };
 
 struct Material {
@@ -114,6 +147,9 @@ struct Light {
   Eigen::Vector3d position{0.0, 0.0, 2.5};     // kPoint: world position (m)
   Eigen::Vector3f color{1.0f, 1.0f, 1.0f};
   float intensity = 1.0f;                       // >= 0
+  // kPoint: the lamp is drawn as a glowing sphere of this radius (m), so glass and glossy floors
+  // reflect it as a highlight; 0 = an invisible light (only its illumination)
+  double radius_m = 0.05;
 };
 
 struct CameraSpec {
