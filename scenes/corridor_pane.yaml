@@ -1,8 +1,8 @@
-# A freestanding glass pane in an office corridor, blocking the straight path to the goal;
-# 1 m of free floor remains on its left (+y). Format: scenes/README.md.
+# A freestanding glass pane in an office corridor, standing in a floor channel across the straight
+# path to the goal; 1 m of free floor remains on its left (+y). Format: scenes/README.md.
 description: >-
-  Glass pane (1.2 m wide, 1.4 m tall) standing across the robot's straight path 3.8 m ahead in a
-  2.5 m wide corridor; pass on the left. Tiled floor, brick and painted walls with posters so the
+  Glass pane (1.2 m wide, 1.4 m tall) in a steel floor channel, standing across the robot's
+  straight path 3.8 m ahead in a 2.5 m wide corridor; pass on the left. Tiled floor, brick and painted walls with posters so the
   pane has texture behind it; a lamp behind the robot puts a highlight on the pane from the start.
 
 materials:
@@ -11,6 +11,7 @@ materials:
   - {name: wall_paint, texture: {kind: stripes, scale: 0.4, color_a: [0.86, 0.84, 0.79], color_b: [0.50, 0.58, 0.68], seed: 3}, specular: 0.1}
   - {name: poster_travel, texture: {kind: poster, scale: 1.0, seed: 11}, specular: 0.3, shininess: 30}
   - {name: poster_chart, texture: {kind: poster, scale: 1.2, seed: 23}, specular: 0.3, shininess: 30}
+  - {name: brushed_steel, color: [0.56, 0.57, 0.58], specular: 0.55, shininess: 50}
   - name: clear_glass
     type: glass
     tint: [0.90, 0.97, 0.95]
@@ -37,6 +38,8 @@ objects:
     thickness: 0.012
     pose: {xyz: [3.8, -0.35, 0.7]}   # spans y in [-0.95, 0.25]; the gap on the left is 1.0 m
     material: clear_glass
+    # a free-standing partition screen: its foot stands in a steel floor channel 4 cm deep
+    floor_channel: {height: 0.05, depth: 0.04, material: brushed_steel}
   # posters (thin boxes on the walls' inner faces: y = +-1.25, x = 10.0): background, no physics
   - {name: poster_end, shape: box, size: [0.01, 1.2, 0.9], pose: {xyz: [9.995, -0.2, 1.0]}, material: poster_chart, role: structure, physics: none}
   - {name: poster_left, shape: box, size: [1.0, 0.01, 0.7], pose: {xyz: [5.5, 1.245, 1.2]}, material: poster_travel, role: structure, physics: none}

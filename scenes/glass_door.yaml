@@ -1,5 +1,5 @@
-# A closed frameless-look glass door in a partition wall (aluminium frame, no kick plate), with an
-# open passage beside the wall. Format: scenes/README.md.
+# A closed glass door in a partition wall (aluminium door frame and pull handles, no kick plate),
+# with an open passage beside the wall. Format: scenes/README.md.
 description: >-
   A partition wall crosses the corridor 4 m ahead. In it, straight ahead of the robot, a closed
   glass door 0.9 m wide and 2.1 m tall in a thin aluminium frame; the only way to the goal is the
@@ -42,16 +42,12 @@ objects:
     thickness: 0.01
     pose: {xyz: [4.0, -0.2, 1.055]}   # y in [-0.65, 0.25], 1 cm above the floor
     material: door_glass
-  - {name: door_frame_right, shape: box, size: [0.12, 0.06, 2.16], pose: {xyz: [4.0, -0.68, 1.08]}, material: aluminium, role: structure}
-  - {name: door_frame_left, shape: box, size: [0.12, 0.06, 2.16], pose: {xyz: [4.0, 0.28, 1.08]}, material: aluminium, role: structure}
-  - {name: door_frame_top, shape: box, size: [0.12, 0.90, 0.06], pose: {xyz: [4.0, -0.2, 2.13]}, material: aluminium, role: structure}
-  - name: door_handle   # a vertical bar on the robot's side, above the camera's usual view
-    shape: cylinder
-    radius: 0.012
-    height: 0.35
-    segments: 16
-    pose: {xyz: [3.975, 0.15, 0.85]}
-    material: aluminium
+    # the door frame fills the partition's opening: jambs y in [-0.71, -0.65] and [0.25, 0.31]
+    # from the floor, the head z in [2.10, 2.16] under the lintel
+    frame: {face_width: 0.06, depth: 0.12, sides: [head, jambs], to_floor: true, material: aluminium}
+    # pull bars back to back, 0.1 m in from the left edge, z in [0.85, 1.2]: above the camera's
+    # usual view
+    handle: {type: pull_bar, height: 1.025, offset: 0.35, length: 0.35, width: 0.024, projection: 0.032, material: aluminium}
   - {name: poster_beyond_a, shape: box, size: [0.01, 1.1, 0.8], pose: {xyz: [9.995, -0.4, 1.0]}, material: poster_a, role: structure, physics: none}
   - {name: poster_beyond_b, shape: box, size: [0.9, 0.01, 0.7], pose: {xyz: [6.5, -1.495, 1.1]}, material: poster_b, role: structure, physics: none}
   - {name: poster_near, shape: box, size: [0.9, 0.01, 0.7], pose: {xyz: [1.8, 1.495, 1.2]}, material: poster_a, role: structure, physics: none}

@@ -1,10 +1,11 @@
 # Two semi-transparent panels with a passable gap between them, as in the paper's Fig. 1(a) and
 # Fig. 9. Format: scenes/README.md.
 description: >-
-  Two frosted, tinted acrylic panels (1.1 m and 1.0 m wide, 1.3 m tall), staggered: the right one
-  3.2 m ahead blocks the straight path, the left one stands 1.2 m further on. The way to the goal
-  is the 0.75 m gap between them; beside each panel only 0.3 m remains, narrower than the robot.
-  Carpet floor, painted and brick walls with posters; a lamp behind the robot lights highlights.
+  Two frosted, tinted acrylic panels (1.1 m and 1.0 m wide, 1.3 m tall) on chrome feet, staggered:
+  the right one 3.2 m ahead blocks the straight path, the left one stands 1.2 m further on. The way
+  to the goal is the 0.75 m gap between them; beside each panel only 0.3 m remains, narrower than
+  the robot. Carpet floor, painted and brick walls with posters; a lamp behind the robot lights
+  highlights.
 
 materials:
   - {name: carpet, texture: {kind: carpet, scale: 0.5, color_a: [0.32, 0.35, 0.42], color_b: [0.18, 0.20, 0.26], seed: 4}, specular: 0.02, shininess: 4}
@@ -12,6 +13,7 @@ materials:
   - {name: wall_paint, texture: {kind: stripes, scale: 0.5, color_a: [0.88, 0.86, 0.80], color_b: [0.62, 0.52, 0.40], seed: 6}, specular: 0.1}
   - {name: poster_a, texture: {kind: poster, scale: 1.0, seed: 31}, specular: 0.3, shininess: 30}
   - {name: poster_b, texture: {kind: poster, scale: 1.1, seed: 47}, specular: 0.3, shininess: 30}
+  - {name: foot_chrome, color: [0.62, 0.63, 0.65], specular: 0.7, shininess: 80}
   - name: acrylic_blue
     type: glass
     tint: [0.82, 0.90, 0.98]
@@ -47,6 +49,7 @@ objects:
     thickness: 0.015
     pose: {xyz: [3.2, -0.375, 0.65]}   # y in [-0.95, 0.2]
     material: acrylic_blue
+    clamps: {count: 2, edges: bottom, length: 0.05, depth: 0.3, height: 0.04, inset: 0.15, material: foot_chrome}   # two feet
   - name: obstacle_left
     shape: pane
     width: 1.0
@@ -54,6 +57,7 @@ objects:
     thickness: 0.015
     pose: {xyz: [4.4, 1.45, 0.65]}     # y in [0.95, 1.95]
     material: acrylic_green
+    clamps: {count: 2, edges: bottom, length: 0.05, depth: 0.3, height: 0.04, inset: 0.15, material: foot_chrome}   # two feet
   - {name: poster_end_a, shape: box, size: [0.01, 1.0, 0.8], pose: {xyz: [9.995, -0.3, 1.0]}, material: poster_a, role: structure, physics: none}
   - {name: poster_end_b, shape: box, size: [0.01, 1.1, 0.8], pose: {xyz: [9.995, 1.3, 1.1]}, material: poster_b, role: structure, physics: none}
   - {name: poster_left, shape: box, size: [1.0, 0.01, 0.7], pose: {xyz: [6.0, 2.245, 1.2]}, material: poster_a, role: structure, physics: none}

@@ -11,6 +11,7 @@
 
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
+#include "glassbot/scenes/fittings.hpp"
 #include "glassbot/scenes/mesh_io.hpp"
 #include "glassbot/scenes/primitives.hpp"
 #include "glassbot/scenes/yaml_reader.hpp"
@@ -57,7 +58,10 @@ class SceneParser {
       for (std::size_t i = 0; i < items.size(); ++i) AddObject(scene, ParseWall(items[i], i));
     }
     if (auto v = map.Get("objects"))
-      for (const Value& item : v->Items()) AddObject(scene, ParseObject(item));
+      for (const Value& item : v->Items()) {
+        AddObject(scene, ParseObject(item));
+        AddFittings(item, scene);
+      }
     if (auto v = map.Get("lights")) {
       for (const Value& item : v->Items()) scene.lights.push_back(ParseLight(item));
     } else {
@@ -168,7 +172,8 @@ class SceneParser {
 
   Object ParseObject(const Value& v) {
     const Map m(v, {"name", "shape", "size", "width", "height", "thickness", "radius", "segments",
-                    "mesh", "scale", "pose", "material", "physics", "mass", "role"});
+                    "mesh", "scale", "pose", "material", "physics", "mass", "role", "frame",
+                    "mullions", "transoms", "floor_channel", "clamps", "handle"});
     Object object;
     const Value name = m.Required("name");
     object.name = ClaimName(name, name.String());
@@ -265,7 +270,172 @@ class SceneParser {
       m.Forbid("mass", "only 'physics: dynamic' bodies have a mass");
     if (auto r = m.Get("role"))
       object.role = r->Choice({"obstacle", "structure"}) == 0 ? Role::kObstacle : Role::kStructure;
+    ParseFittings(m, object);
     return object;
+  }
+
+  // --- fittings (scenes/README.md, "Fittings"): what holds a pane, read and range-checked here;
+  // whether they fit the pane is CheckFittings' call, and MakeFittings makes their objects
+
+  void ParseFittings(const Map& m, Object& object) {
+    static const char* const kKeys[] = {"frame",         "mullions", "transoms",
+                                        "floor_channel", "clamps",   "handle"};
+    if (object.shape != Shape::kPane) {
+      for (const char* key : kKeys)
+        m.Forbid(key, "fittings hold panes (shape: pane), not a " + ToString(object.shape));
+      return;
+    }
+    Fittings& f = object.fittings;
+    if (auto v = m.Get("frame")) f.frame = ParseFrame(*v);
+    if (auto v = m.Get("mullions")) f.mullions = ParseBars(*v);
+    if (auto v = m.Get("transoms")) f.transoms = ParseBars(*v);
+    if (auto v = m.Get("floor_channel")) {
+      const Map c(*v, {"height", "depth", "material"});
+      FloorChannelSpec& s = f.floor_channel.emplace();
+      s.height = c.Positive("height", s.height);
+      s.depth = c.Positive("depth", s.depth);
+      s.material = MaterialRef(c.Required("material"));
+    }
+    if (auto v = m.Get("clamps")) f.clamps = ParseClamps(*v);
+    if (auto v = m.Get("handle")) f.handle = ParseHandle(*v, object.size.y());
+  }
+
+  // `false` or `true`
+  static bool Flag(const Value& v) { return v.Choice({"false", "true"}) == 1; }
+
+  FrameSpec ParseFrame(const Value& v) {
+    const Map m(v, {"face_width", "depth", "sides", "to_floor", "material"});
+    FrameSpec s;
+    s.face_width = m.Positive("face_width", s.face_width);
+    s.depth = m.Positive("depth", s.depth);
+    if (auto sides = m.Get("sides")) {
+      s.head = s.sill = s.jamb_left = s.jamb_right = false;
+      const std::vector<Value> items = sides->Items();
+      if (items.empty()) sides->Fail("empty list: name the members (head, sill, jambs, ...)");
+      for (const Value& item : items) {
+        const int k = item.Choice({"head", "sill", "jamb_left", "jamb_right", "jambs"});
+        bool* const members[] = {&s.head, &s.sill, &s.jamb_left, &s.jamb_right};
+        const bool given = k == 4 ? s.jamb_left || s.jamb_right : *members[k];
+        if (given) item.Fail("member given twice");
+        if (k == 4)
+          s.jamb_left = s.jamb_right = true;
+        else
+          *members[k] = true;
+      }
+    }
+    if (auto t = m.Get("to_floor")) s.to_floor = Flag(*t);
+    s.material = MaterialRef(m.Required("material"));
+    return s;
+  }
+
+  // mullions or transoms
+  BarSpec ParseBars(const Value& v) {
+    const Map m(v, {"count", "face_width", "depth", "material"});
+    BarSpec s;
+    if (auto c = m.Get("count")) s.count = c->PositiveInt();
+    s.face_width = m.Positive("face_width", s.face_width);
+    s.depth = m.Positive("depth", s.depth);
+    s.material = MaterialRef(m.Required("material"));
+    return s;
+  }
+
+  ClampSpec ParseClamps(const Value& v) {
+    const Map m(v, {"count", "edges", "length", "depth", "height", "inset", "material"});
+    ClampSpec s;
+    if (auto c = m.Get("count")) s.count = c->PositiveInt();
+    if (auto e = m.Get("edges")) {
+      static const std::vector<std::string> kEdges = {"bottom", "top", "left", "right"};
+      const std::vector<Value> items = e->IsScalar() ? std::vector<Value>{*e} : e->Items();
+      if (items.empty()) e->Fail("empty list: name at least one edge (bottom, top, left, right)");
+      s.edges.clear();
+      for (const Value& item : items) {
+        const Edge edge = static_cast<Edge>(item.Choice(kEdges));
+        if (std::find(s.edges.begin(), s.edges.end(), edge) != s.edges.end())
+          item.Fail("edge given twice");
+        s.edges.push_back(edge);
+      }
+    }
+    s.length = m.Positive("length", s.length);
+    s.depth = m.Positive("depth", s.depth);
+    s.height = m.Positive("height", s.height);
+    if (s.count == 1)
+      m.Forbid("inset", "one clamp sits in the middle of its edge");
+    else
+      s.inset = m.Positive("inset", s.inset);
+    s.material = MaterialRef(m.Required("material"));
+    return s;
+  }
+
+  // each type has its own default sizes (HandleDefaults); the offset defaults to 0.1 m in from the
+  // left edge
+  HandleSpec ParseHandle(const Value& v, double pane_width) {
+    const Map m(v, {"type", "height", "offset", "length", "width", "projection", "faces",
+                    "material"});
+    const auto type = m.Get("type");
+    HandleSpec s = HandleDefaults(type ? static_cast<HandleType>(type->Choice(
+                                             {"pull_bar", "knob", "push_plate"}))
+                                       : HandleType::kPullBar);
+    if (s.type == HandleType::kKnob)
+      m.Forbid("length", "a knob is round: its size is its width (diameter)");
+    else
+      s.length = m.Positive("length", s.length);
+    s.width = m.Positive("width", s.width);
+    s.projection = m.Positive("projection", s.projection);
+    s.height = m.Positive("height", s.height);
+    s.offset = m.Number("offset", std::max(0.0, pane_width / 2 - 0.1));
+    if (auto f = m.Get("faces")) {
+      const int faces = f->Choice({"front", "back", "both"});
+      s.front = faces != 1;
+      s.back = faces != 0;
+    }
+    s.material = MaterialRef(m.Required("material"));
+    return s;
+  }
+
+  // The value at `key` ("clamps.inset") under the object entry `item`, or the deepest part of
+  // that path the file gives (a default was used).
+  static Value ValueAt(const Value& item, const std::string& key) {
+    Value at = item;
+    for (std::size_t start = 0; !key.empty() && start <= key.size();) {
+      const std::size_t dot = key.find('.', start);
+      const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
+      if (!at.IsMap() || !at.node()[part].IsDefined()) break;
+      at = Value(&at.source(), at.node()[part], at.path() + "." + part, at.mark());
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+    return at;
+  }
+
+  // the fittings of the pane just added (scene.objects.back()), checked against it and added
+  // after it as structure objects
+  void AddFittings(const Value& item, Scene& scene) {
+    const Object& pane = scene.objects.back();
+    const Fittings& f = pane.fittings;
+    if (!f.Any()) return;
+    // opaque structure: a glass material would make them transparent in the ground truth
+    const std::pair<const char*, std::optional<int>> materials[] = {
+        {"frame", f.frame ? std::optional(f.frame->material) : std::nullopt},
+        {"mullions", f.mullions ? std::optional(f.mullions->material) : std::nullopt},
+        {"transoms", f.transoms ? std::optional(f.transoms->material) : std::nullopt},
+        {"floor_channel", f.floor_channel ? std::optional(f.floor_channel->material) : std::nullopt},
+        {"clamps", f.clamps ? std::optional(f.clamps->material) : std::nullopt},
+        {"handle", f.handle ? std::optional(f.handle->material) : std::nullopt}};
+    for (const auto& [key, material] : materials)
+      if (material && scene.materials[*material].transparent)
+        ValueAt(item, std::string(key) + ".material")
+            .Fail("fittings are opaque: this is a glass material");
+    if (const auto problem = CheckFittings(pane)) {
+      const Value at = ValueAt(item, problem->key);
+      // a key left at its default is named in the message, which points at its section
+      if (!problem->key.empty() && at.path() != item.path() + "." + problem->key)
+        at.Fail(problem->key.substr(problem->key.find('.') + 1) + ": " + problem->what);
+      at.Fail(problem->what);
+    }
+    for (Object& part : MakeFittings(pane)) {  // made before the first AddObject moves `pane`
+      ClaimName(item, part.name);
+      AddObject(scene, std::move(part));
+    }
   }
 
   std::shared_ptr<const Mesh> LoadCached(const Value& at, const std::string& path,

@@ -36,6 +36,27 @@ constexpr EnumNames<Physics, 4> kPhysics{{
     {Physics::kNone, "none"},
 }};
 
+constexpr EnumNames<Edge, 4> kEdges{{
+    {Edge::kBottom, "bottom"},
+    {Edge::kTop, "top"},
+    {Edge::kLeft, "left"},
+    {Edge::kRight, "right"},
+}};
+constexpr EnumNames<HandleType, 3> kHandleTypes{{
+    {HandleType::kPullBar, "pull_bar"},
+    {HandleType::kKnob, "knob"},
+    {HandleType::kPushPlate, "push_plate"},
+}};
+constexpr EnumNames<Fitting, 7> kFittings{{
+    {Fitting::kNone, "none"},
+    {Fitting::kFrame, "frame"},
+    {Fitting::kMullion, "mullions"},
+    {Fitting::kTransom, "transoms"},
+    {Fitting::kFloorChannel, "floor_channel"},
+    {Fitting::kClamp, "clamps"},
+    {Fitting::kHandle, "handle"},
+}};
+
 }  // namespace
 
 Eigen::Isometry3d Pose::ToIsometry() const {
@@ -81,5 +102,9 @@ std::string ToString(Shape shape) { return EnumName(kShapes, shape); }
 Shape ShapeFromString(const std::string& text) { return EnumFromName(kShapes, text, "shape"); }
 std::string ToString(Physics physics) { return EnumName(kPhysics, physics); }
 Physics PhysicsFromString(const std::string& text) { return EnumFromName(kPhysics, text, "physics"); }
+
+std::string ToString(Edge edge) { return EnumName(kEdges, edge); }
+std::string ToString(HandleType type) { return EnumName(kHandleTypes, type); }
+std::string ToString(Fitting fitting) { return EnumName(kFittings, fitting); }
 
 }  // namespace glassbot::scenes

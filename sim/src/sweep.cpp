@@ -17,6 +17,7 @@
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
 #include "glassbot/hash.hpp"
+#include "glassbot/scenes/fittings.hpp"
 #include "glassbot/scenes/loader.hpp"
 #include "glassbot/scenes/primitives.hpp"
 #include "glassbot/scenes/yaml_reader.hpp"
@@ -128,7 +129,12 @@ SweepParameter ParseParameter(const Value& v, const Sweep& sweep, SweepSampling 
   if (auto o = m.Get("object")) {
     p.target = SweepTarget::kObject;
     p.targets = Names(*o);
-    for (const std::string& name : p.targets) FindNamed(scene.objects, name, *o, "object", sweep);
+    for (const std::string& name : p.targets) {
+      const scenes::Object& target = FindNamed(scene.objects, name, *o, "object", sweep);
+      if (!target.fitted_to.empty())
+        o->Fail("'" + name + "' is a fitting of '" + target.fitted_to + "': sweep '" +
+                target.fitted_to + "' and its fittings follow it");
+    }
   } else if (auto mat = m.Get("material")) {
     p.target = SweepTarget::kMaterial;
     p.targets = Names(*mat);
@@ -501,6 +507,8 @@ SweepEpisode MakeSweepEpisode(const Sweep& sweep, int id) {
     Apply(p, value, episode.scene);
     episode.parameters.push_back(value);
   }
+  // what holds a moved or resized pane moves and grows with it
+  scenes::RefitFittings(episode.scene);
   episode.glass_in_path = GlassInPath(episode.scene);
   return episode;
 }

@@ -172,13 +172,67 @@ TEST(ShippedScenesTest, WaterSpillIsAHazardFilmNotASolid) {
   EXPECT_GE(hazards, 1);
 }
 
+// the generated fittings of `glass` in `scene`, by name
+std::vector<std::string> FittingsOf(const Scene& scene, const std::string& glass) {
+  std::vector<std::string> names;
+  for (const Object& o : scene.objects)
+    if (o.fitted_to == glass) names.push_back(o.name);
+  return names;
+}
+
 TEST(ShippedScenesTest, GlassDoorHasAFrameAndAnOpenWayRound) {
   const Scene scene = Load("glass_door");
   EXPECT_THAT(OnStraightPath(scene), ::testing::Contains("glass_door"));
-  int frame_parts = 0;
-  for (const Object& o : scene.objects)
-    frame_parts += o.name.rfind("door_frame", 0) == 0 && !scene.IsTransparent(o);
-  EXPECT_EQ(frame_parts, 3);
+  EXPECT_THAT(FittingsOf(scene, "glass_door"),
+              ::testing::ElementsAre("glass_door/frame_head", "glass_door/frame_jamb_left",
+                                     "glass_door/frame_jamb_right", "glass_door/handle_front",
+                                     "glass_door/handle_back", "glass_door/handle_post_top",
+                                     "glass_door/handle_post_bottom"));
+  for (const Object& o : scene.objects) {
+    if (o.fitted_to.empty()) continue;
+    EXPECT_FALSE(scene.IsTransparent(o)) << o.name;
+    // the frame fills the partition's gap (y in [-0.71, 0.31]) from the floor to the lintel
+    // (2.16 m), so the opening at the left wall stays 0.75 m wide
+    const Eigen::AlignedBox3d box = WorldBounds(o);
+    EXPECT_GE(box.min().y(), -0.71 - 1e-6) << o.name;
+    EXPECT_LE(box.max().y(), 0.31 + 1e-6) << o.name;
+    EXPECT_LE(box.max().z(), 2.16 + 1e-6) << o.name;
+    if (o.name.find("jamb") != std::string::npos) {
+      EXPECT_NEAR(box.min().z(), 0.0, 1e-6) << o.name;
+    }
+  }
+}
+
+// Partitions stand in their channels and free-standing panels on their feet, none of which
+// narrows a way past the glass.
+TEST(ShippedScenesTest, PanesStandInChannelsOrOnFeetThatLeaveThePassagesFree) {
+  const Scene corridor = Load("corridor_pane");
+  EXPECT_THAT(FittingsOf(corridor, "glass_pane"),
+              ::testing::ElementsAre("glass_pane/floor_channel"));
+  for (const char* name : {"two_panes_gap", "opaque_control"}) {
+    const Scene scene = Load(name);
+    for (const char* panel : {"obstacle_left", "obstacle_right"})
+      EXPECT_THAT(FittingsOf(scene, panel),
+                  ::testing::ElementsAre(std::string(panel) + "/clamp_bottom_0",
+                                         std::string(panel) + "/clamp_bottom_1"))
+          << name;
+  }
+  for (const char* name : {"corridor_pane", "two_panes_gap", "opaque_control"}) {
+    const Scene scene = Load(name);
+    for (const Object& o : scene.objects) {
+      if (o.fitted_to.empty()) continue;
+      const Object* glass = nullptr;
+      for (const Object& g : scene.objects)
+        if (g.name == o.fitted_to) glass = &g;
+      ASSERT_NE(glass, nullptr) << o.name;
+      const Eigen::AlignedBox3d box = WorldBounds(o), pane = WorldBounds(*glass);
+      EXPECT_GE(box.min().y(), pane.min().y() - 1e-6) << name << " " << o.name;
+      EXPECT_LE(box.max().y(), pane.max().y() + 1e-6) << name << " " << o.name;
+      EXPECT_GE(box.min().z(), -1e-6) << name << " " << o.name;
+      // below the laser scanner (0.15 m), which therefore still sees through the installation
+      EXPECT_LT(box.max().z(), scene.robot.range_sensor.mount_height) << name << " " << o.name;
+    }
+  }
 }
 
 TEST(ShippedScenesTest, BottlesAndVasesAreDynamicLathedMeshes) {

@@ -88,6 +88,7 @@ void ExpectThroughTheGap(Kind kind) {
   EXPECT_TRUE(PassedBetween(scene, r)) << "the path did not cross the gap between the panes";
 }
 
+// The blind robot drives into the pane: the glass, or the floor channel it stands in.
 TEST(ClosedLoopTest, CorridorPaneBlindHitsThePane) {
   REQUIRE_SCENE("corridor_pane");
   const scenes::Scene scene = Load("corridor_pane");
@@ -95,8 +96,12 @@ TEST(ClosedLoopTest, CorridorPaneBlindHitsThePane) {
   ASSERT_EQ(r.summary.outcome, Outcome::kCollision) << Describe(r.summary);
   const std::string& hit = r.summary.collisions.front().obstacle;
   bool is_glass = false;
-  for (int i : GlassObstacles(scene)) is_glass |= scene.objects[i].name == hit;
-  EXPECT_TRUE(is_glass) << hit << " is not a glass obstacle of " << scene.name;
+  for (int i : GlassObstacles(scene))
+    for (const scenes::Object& o : scene.objects)
+      is_glass |= o.name == hit && (o.name == scene.objects[i].name ||
+                                    o.fitted_to == scene.objects[i].name);
+  EXPECT_TRUE(is_glass) << hit << " is neither a glass obstacle of " << scene.name
+                        << " nor one of its fittings";
 }
 
 // The corridor's laser scanner: with an opaque crate in place of the pane, blind (no camera)
@@ -105,7 +110,9 @@ TEST(ClosedLoopTest, TheRangeSensorKeepsTheRobotOffOpaqueObstacles) {
   REQUIRE_SCENE("corridor_pane");
   scenes::Scene scene = Load("corridor_pane");
   ASSERT_TRUE(scene.robot.range_sensor.enabled);
-  std::erase_if(scene.objects, [](const scenes::Object& o) { return o.name == "glass_pane"; });
+  std::erase_if(scene.objects, [](const scenes::Object& o) {
+    return o.name == "glass_pane" || o.fitted_to == "glass_pane";
+  });
   testing::AddBox(scene, "crate", 3.0, 0.0, {0.4, 0.6, 0.5});  // floor material: opaque
   ExpectCleanGoal(RunEpisode(scene, Kind::kBlind, 1, Small()));
   scene.robot.range_sensor.enabled = false;

@@ -91,6 +91,82 @@ enum class Role {
   kObstacle,   // an object placed in the scene (opaque or transparent, by its material)
 };
 
+// Fittings: the opaque parts that hold a glass pane, as the building trade names them (keys,
+// units and defaults in scenes/README.md, "Fittings"). A pane keeps what its file wrote here; the
+// loader (MakeFittings, fittings.hpp) turns it into ordinary structure objects right after the
+// pane. Lengths in m, in the pane's frame: x across the glass (thickness), y along its width
+// (+y = left seen from the front, the -x side), z up its height. `material` indexes
+// Scene::materials.
+struct FrameSpec {
+  double face_width = 0.05;  // sightline: the profile's width seen head-on, > 0
+  double depth = 0.10;       // the profile's depth across the glass, > the pane's thickness
+  bool head = true, sill = true, jamb_left = true, jamb_right = true;  // which members
+  bool to_floor = false;     // jambs run down to the floor past the pane's foot (a door frame)
+  int material = 0;
+};
+
+// Mullions (vertical) or transoms (horizontal): bars across the glass dividing it into `count`
+// + 1 equal lights.
+struct BarSpec {
+  int count = 1;             // >= 1
+  double face_width = 0.04;  // seen head-on, > 0
+  double depth = 0.05;       // across the glass, > the pane's thickness
+  int material = 0;
+};
+
+// A U-channel standing on the floor that the pane's foot sits in (a glass partition's floor
+// channel, a balustrade's base shoe).
+struct FloorChannelSpec {
+  double height = 0.05;  // how far up the glass it reaches from the pane's foot, > 0
+  double depth = 0.04;   // across the glass, > the pane's thickness
+  int material = 0;
+};
+
+enum class Edge { kBottom, kTop, kLeft, kRight };  // of a pane, seen from the front
+std::string ToString(Edge edge);
+
+// Clamps, patch fittings or a free-standing panel's feet: blocks gripping an edge of the glass.
+struct ClampSpec {
+  int count = 2;                           // per edge, >= 1
+  std::vector<Edge> edges{Edge::kBottom};  // the edges clamped, each once
+  double length = 0.10;  // along the edge, > 0
+  double depth = 0.04;   // across the glass, > the pane's thickness (feet: 0.2-0.4)
+  double height = 0.05;  // from the edge over the glass, > 0
+  double inset = 0.15;   // from the corner to the outer clamps' centres (count >= 2)
+  int material = 0;
+};
+
+enum class HandleType { kPullBar, kKnob, kPushPlate };
+std::string ToString(HandleType type);
+
+// A door's handle on one or both faces of the glass.
+struct HandleSpec {
+  HandleType type = HandleType::kPullBar;
+  double height = 1.0;       // centre above the floor (an upright pane)
+  double offset = 0.0;       // centre along the width from the pane's middle, + = left (+y)
+  double length = 0.3;       // along the height: the bar's grip, the plate (not a knob)
+  double width = 0.025;      // the bar's or knob's diameter, the plate's width
+  double projection = 0.065; // from the glass face to the front of the handle
+  bool front = true, back = true;  // faces: front = the -x side
+  int material = 0;
+};
+
+struct Fittings {
+  std::optional<FrameSpec> frame;
+  std::optional<BarSpec> mullions, transoms;
+  std::optional<FloorChannelSpec> floor_channel;
+  std::optional<ClampSpec> clamps;
+  std::optional<HandleSpec> handle;
+
+  bool Any() const {
+    return frame || mullions || transoms || floor_channel || clamps || handle;
+  }
+};
+
+// Which fitting a generated object is part of.
+enum class Fitting { kNone, kFrame, kMullion, kTransom, kFloorChannel, kClamp, kHandle };
+std::string ToString(Fitting fitting);
+
 struct Object {
   std::string name;            // unique in the scene; collision reports use it
   Shape shape = Shape::kBox;
@@ -105,6 +181,10 @@ struct Object {
   Physics physics = Physics::kStatic;
   double mass_kg = 0.0;        // kDynamic only, > 0
   std::shared_ptr<const Mesh> mesh;  // always filled by the loader (primitives tessellated)
+  // fittings (see Fittings): a pane's own, as written; a generated part's kind and its pane
+  Fittings fittings;
+  Fitting fitting = Fitting::kNone;  // kNone: an object of the file, not a generated part
+  std::string fitted_to;             // the name of the pane a generated part holds, else ""
 };
 
 struct Light {
