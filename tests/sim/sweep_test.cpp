@@ -187,6 +187,12 @@ parameters:
   EXPECT_DOUBLE_EQ(e.scene.robot.camera.hfov_deg, sweep.base.robot.camera.hfov_deg);
   EXPECT_EQ(e.scene.goal.position, Eigen::Vector2d(5, 0.5));
   EXPECT_EQ(e.parameters[3].label, "frosted");
+  // the floor channel the pane stands in moved and turned with it
+  const scenes::Object& channel = Named(e.scene, "glass_pane/floor_channel");
+  EXPECT_NEAR(channel.pose.yaw, pane.pose.yaw, 1e-12);
+  EXPECT_TRUE(channel.pose.xyz.head<2>().isApprox(pane.pose.xyz.head<2>(), 1e-9));
+  EXPECT_NEAR(channel.pose.xyz.z(), Named(sweep.base, "glass_pane/floor_channel").pose.xyz.z(),
+              1e-9);
   // the base scene is untouched
   EXPECT_DOUBLE_EQ(Named(sweep.base, "glass_pane").size.z(), base.size.z());
 }
@@ -223,6 +229,9 @@ TEST(SweepTest, BadSweepFilesNameTheFileLineKeyAndValue) {
       {params + "{name: a, object: glass_pain, field: x, values: [1]}\n",
        "bad.yaml:5:23: parameters[0].object: no object 'glass_pain' in scenes/corridor_pane.yaml "
        "(did you mean 'glass_pane'?)"},
+      {params + "{name: a, object: glass_pane/floor_channel, field: x, values: [1]}\n",
+       "parameters[0].object: 'glass_pane/floor_channel' is a fitting of 'glass_pane': sweep "
+       "'glass_pane' and its fittings follow it"},
       {grid + "paramters: []\n",
        "bad.yaml:4:1: paramters: unknown key 'paramters'; did you mean 'parameters'?"},
       {params + "{name: a, object: glass_pane, field: x, range: [1, -1], steps: 2}\n",

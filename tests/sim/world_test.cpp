@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "glassbot/error.hpp"
+#include "glassbot/scenes/loader.hpp"
 #include "test_scenes.hpp"
 
 namespace glassbot::sim {
@@ -83,6 +84,48 @@ TEST(WorldTest, CollisionWithABoxIsReportedWithItsName) {
   // the floor is never a collision
   for (const CollisionEvent& c : s.collisions) EXPECT_NE(c.obstacle, "floor");
   EXPECT_FALSE(world.IsCollider(0));
+}
+
+// The fittings the loader makes around a pane are solids: driven into the jamb of a door frame
+// (the glass beside it), into the mullion of a glazed screen, the robot hits that very bar.
+TEST(WorldTest, ARobotDrivenIntoAFrameBarHitsThatBar) {
+  const auto scene_with = [](const std::string& pane) {
+    return scenes::ParseScene(R"(materials:
+  - {name: grey}
+  - {name: glass, type: glass}
+floor: {material: grey, size: [20, 20]}
+objects:
+)" + pane, "frame.yaml");
+  };
+  // the right jamb spans y in [-0.15, 0.15] in front of the robot, the glass lies left of it
+  const scenes::Scene door = scene_with(R"(  - name: door
+    shape: pane
+    width: 0.9
+    height: 2.0
+    pose: {xyz: [1.5, 0.6, 1.02]}
+    material: glass
+    frame: {face_width: 0.3, depth: 0.1, sides: [head, jambs], to_floor: true, material: grey}
+)");
+  // a screen across the path with one mullion in its middle, 44 mm proud of the glass
+  const scenes::Scene screen = scene_with(R"(  - name: screen
+    shape: pane
+    width: 1.6
+    height: 1.0
+    pose: {xyz: [1.5, 0.0, 0.5]}
+    material: glass
+    mullions: {count: 1, face_width: 0.05, depth: 0.1, material: grey}
+)");
+  for (const auto& [scene, bar] : {std::pair{&door, "door/frame_jamb_right"},
+                                   std::pair{&screen, "screen/mullion_0"}}) {
+    World world(*scene);
+    Drive(world, 0.4, 0.0, 5.0);
+    const State& s = world.state();
+    ASSERT_FALSE(s.collisions.empty()) << bar;
+    EXPECT_EQ(s.collisions.front().obstacle, bar);
+    // the chassis front (0.126 m ahead of the axle) met the bar's face at x = 1.45
+    EXPECT_NEAR(s.collisions.front().point.x(), 1.45, 0.05) << bar;
+    EXPECT_LT(s.pose.x, 1.45) << bar << ": it went through";
+  }
 }
 
 TEST(WorldTest, ClearanceToABoxIsTheGapBetweenFootprints) {
