@@ -11,6 +11,7 @@ glassbot_add_library(scenes
     src/texture.cpp
     src/synth2d.cpp
     src/datagen_spec.cpp
+    src/datagen_fittings.cpp
   PUBLIC_DEPS Eigen3::Eigen glassbot::base ${OpenCV_LIBS} yaml-cpp
   PRIVATE_DEPS assimp::assimp nlohmann_json::nlohmann_json)
 

@@ -10,7 +10,7 @@ image: {width: 320, height: 240}
 
 bases:
   - {scene: layouts/hall.yaml}
-  - {scene: ../glass_door.yaml}   # its partition and door frame stay, the door itself goes
+  - {scene: ../glass_door.yaml}   # its partition and door frame stay, the door and its handles go
 
 floor:
   textures: [brick, stripes]
@@ -30,6 +30,7 @@ walls:
 
 glass:
   p_none: 0.2
+  p_empty_frame: 0.5          # half the negatives: an empty door frame where a door would stand
   count: [1, 2]
   shapes: {door: 2, vase: 2, cylinder: 2, spill: 1}
   distance: [0.5, 5.5]
@@ -44,6 +45,11 @@ glass:
     specular: [0.6, 1.0]
     shininess: [150, 500]
   door: {width: [0.8, 1.0], height: [1.9, 2.2], frame: [0.03, 0.08]}
+  fittings:                   # a door has its frame; bars and handles (scenes/README.md, "Fittings")
+    material: {textures: none, variants: 12, color_a: {min: [0.04, 0.04, 0.045], max: [0.9, 0.9, 0.92], linked: true}, specular: [0.2, 0.8], shininess: [15, 120]}   # black to bare and white
+    mullions: {p: 0.15, count: 1, face_width: [0.03, 0.08]}
+    transoms: {p: 0.3, count: [1, 2], face_width: [0.03, 0.1]}
+    handle: {p: 0.85, types: [pull_bar, knob, push_plate], height: [0.9, 1.1], offset: [-0.85, 0.85], length: [0.25, 0.8]}
   vase: {mesh: [../meshes/vase.obj, ../meshes/vase_cylinder.obj], scale: [0.8, 1.8], distance: [0.4, 2.2]}
   cylinder: {radius: [0.04, 0.2], height: [0.1, 0.6], distance: [0.4, 2.5]}
   spill: {mesh: ../meshes/puddle.obj, length: [0.4, 1.6], width: [0.3, 1.0], distance: [0.5, 3.0]}

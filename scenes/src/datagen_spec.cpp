@@ -8,11 +8,15 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <set>
+#include <sstream>
 
 #include "glassbot/enum_names.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
 #include "glassbot/hash.hpp"
+#include "datagen_fittings.hpp"
+#include "glassbot/scenes/fittings.hpp"
 #include "glassbot/scenes/loader.hpp"
 #include "glassbot/scenes/mesh_io.hpp"
 #include "glassbot/scenes/primitives.hpp"
@@ -125,10 +129,11 @@ class SpecParser {
       r.min = r.max = v->Color();
       return r;
     }
-    const Map c(*v, {"min", "max"});
+    const Map c(*v, {"min", "max", "linked"});
     r.min = c.Required("min").Color();
     const Value max = c.Required("max");
     r.max = max.Color();
+    if (auto l = c.Get("linked")) r.linked = l->Choice({"false", "true"}) == 1;
     for (int i = 0; i < 3; ++i)
       if (r.min[i] > r.max[i]) max.Fail("min > max in channel " + std::to_string(i));
     return r;
@@ -168,8 +173,7 @@ class SpecParser {
     } catch (const Error& e) {
       scene_value->FailWithoutValue(e.what());
     }
-    if (!base.keep_obstacles)
-      std::erase_if(base.scene.objects, [](const Object& o) { return o.role == Role::kObstacle; });
+    if (!base.keep_obstacles) DropObstacles(base.scene);
     const auto floor = std::find_if(base.scene.objects.begin(), base.scene.objects.end(),
                                     [&](const Object& o) { return o.name == base.floor; });
     if (floor == base.scene.objects.end())
@@ -182,6 +186,25 @@ class SpecParser {
     if ((base.scene.goal.position - start).norm() < 1e-6)
       scene_value->Fail("the base scene's goal equals its robot start: no path to sample along");
     return base;
+  }
+
+  // The base's obstacles go, and with a pane the fittings that hang on it (handle, clamps,
+  // floor channel); a frame stays, with its bars, as an empty frame: it looks like glass.
+  static void DropObstacles(Scene& scene) {
+    std::set<std::string> dropped, framed;
+    for (const Object& o : scene.objects)
+      if (o.role == Role::kObstacle) {
+        dropped.insert(o.name);
+        if (o.fittings.frame) framed.insert(o.name);
+      }
+    std::erase_if(scene.objects, [&](const Object& o) {
+      if (o.role == Role::kObstacle) return true;
+      if (!dropped.count(o.fitted_to)) return false;
+      const bool bar = o.fitting == Fitting::kMullion || o.fitting == Fitting::kTransom;
+      return !(o.fitting == Fitting::kFrame || (bar && framed.count(o.fitted_to)));
+    });
+    for (Object& o : scene.objects)
+      if (dropped.count(o.fitted_to)) o.fitted_to.clear();
   }
 
   void ParseImage(const Value& v, CameraSampleSpec& camera) {
@@ -215,10 +238,12 @@ class SpecParser {
   }
 
   GlassSpec ParseGlass(const Value& v) {
-    const Map m(v, {"p_none", "count", "shapes", "distance", "lateral", "yaw", "material", "pane",
-                    "box", "cylinder", "bottle", "vase", "door", "spill"});
+    const Map m(v, {"p_none", "p_empty_frame", "count", "shapes", "distance", "lateral", "yaw",
+                    "material", "fittings", "pane", "box", "cylinder", "bottle", "vase", "door",
+                    "spill"});
     GlassSpec g;
     g.p_none = Probability(m, "p_none", g.p_none);
+    g.p_empty_frame = Probability(m, "p_empty_frame", g.p_empty_frame);
     g.count = ParseIntRange(m, "count", g.count, 1, 16);
     if (auto s = m.Get("shapes")) ParseWeights(*s, g);
     g.distance = ParseRange(m, "distance", g.distance, 0.05, 100.0);
@@ -285,7 +310,88 @@ class SpecParser {
       g.spill_length = ParseRange(pm, "length", g.spill_length, 0.01, kBig);
       g.spill_width = ParseRange(pm, "width", g.spill_width, 0.01, kBig);
     }
+    g.fittings.material = PlainMetals();
+    if (auto f = m.Get("fittings")) ParseFittings(*f, g);
     return g;
+  }
+
+  // fittings are painted or bare metal unless the spec says otherwise
+  static SurfaceSpec PlainMetals() {
+    SurfaceSpec s;
+    s.textures = {TextureKind::kNone};
+    s.variants = 8;
+    s.color_a = {{0.2f, 0.2f, 0.2f}, {0.85f, 0.85f, 0.87f}, true};
+    s.tint = {{0.92f, 0.92f, 0.92f}, {1.0f, 1.0f, 1.0f}};
+    s.specular = {0.3, 0.8};
+    s.shininess = {20.0, 120.0};
+    return s;
+  }
+
+  // glass.fittings (scenes/README.md, "Data-generation specs"): a probability per fitting and
+  // ranges of its sizes
+  void ParseFittings(const Value& v, GlassSpec& g) {
+    const Map m(v, {"material", "frame", "mullions", "transoms", "floor_channel", "clamps",
+                    "handle"});
+    FittingsSample& f = g.fittings;
+    constexpr double kMaxSize = 5.0;  // m: no fitting is larger
+    if (auto s = m.Get("material")) f.material = ParseSurface(*s, f.material);
+    if (auto s = m.Get("frame")) {
+      const Map fm(*s, {"p", "p_sill", "face_width", "depth"});
+      f.frame.p = Probability(fm, "p", f.frame.p);
+      f.frame.p_sill = Probability(fm, "p_sill", f.frame.p_sill);
+      f.frame.face_width = ParseRange(fm, "face_width", f.frame.face_width, 0.001, kMaxSize);
+      f.frame.depth = ParseDepth(fm, f.frame.depth, g);
+    }
+    for (const auto& [key, bars] : {std::pair{"mullions", &f.mullions}, {"transoms", &f.transoms}})
+      if (auto s = m.Get(key)) {
+        const Map bm(*s, {"p", "count", "face_width"});
+        bars->p = Probability(bm, "p", bars->p);
+        bars->count = ParseIntRange(bm, "count", bars->count, 1, 16);
+        bars->face_width = ParseRange(bm, "face_width", bars->face_width, 0.001, kMaxSize);
+      }
+    if (auto s = m.Get("floor_channel")) {
+      const Map cm(*s, {"p", "height", "depth"});
+      f.floor_channel.p = Probability(cm, "p", f.floor_channel.p);
+      f.floor_channel.height = ParseRange(cm, "height", f.floor_channel.height, 0.001, kMaxSize);
+      f.floor_channel.depth = ParseDepth(cm, f.floor_channel.depth, g);
+    }
+    if (auto s = m.Get("clamps")) {
+      const Map cm(*s, {"p", "p_top", "count", "length", "depth", "height", "inset"});
+      ClampSample& c = f.clamps;
+      c.p = Probability(cm, "p", c.p);
+      c.p_top = Probability(cm, "p_top", c.p_top);
+      c.count = ParseIntRange(cm, "count", c.count, 1, 16);
+      c.length = ParseRange(cm, "length", c.length, 0.001, kMaxSize);
+      c.depth = ParseDepth(cm, c.depth, g);
+      c.height = ParseRange(cm, "height", c.height, 0.001, kMaxSize);
+      c.inset = ParseRange(cm, "inset", c.inset, 0.001, kMaxSize);
+    }
+    if (auto s = m.Get("handle")) {
+      const Map hm(*s, {"p", "types", "height", "offset", "length"});
+      HandleSample& h = f.handle;
+      h.p = Probability(hm, "p", h.p);
+      if (auto t = hm.Get("types")) {
+        h.types.clear();
+        for (int k : Choices(*t, {"pull_bar", "knob", "push_plate"}))
+          h.types.push_back(static_cast<HandleType>(k));
+      }
+      h.height = ParseRange(hm, "height", h.height, 0.01, kMaxSize);
+      h.offset = ParseRange(hm, "offset", h.offset, -1.0, 1.0);
+      h.length = ParseRange(hm, "length", h.length, 0.01, kMaxSize);
+    }
+  }
+
+  // a fitting's depth: the glass must end inside it, however thick the drawn pane
+  Range ParseDepth(const Map& m, Range fallback, const GlassSpec& g) {
+    const Range depth = ParseRange(m, "depth", fallback, 0.001, 5.0);
+    if (depth.min > g.pane_thickness.max) return depth;
+    std::ostringstream what;
+    what << "min must exceed the largest pane thickness (glass.pane.thickness max "
+         << g.pane_thickness.max << " m)";
+    if (auto d = m.Get("depth")) d->Fail(what.str());
+    std::ostringstream at_default;
+    at_default << "depth (default min " << depth.min << "): " << what.str();
+    m.value().FailWithoutValue(at_default.str());
   }
 
   // a shape's own `distance` range, else the glass section's
@@ -449,7 +555,12 @@ std::shared_ptr<const Mesh> Scaled(const Mesh& mesh, const Eigen::Vector3f& s) {
 class Sampler {
  public:
   Sampler(const DatagenSpec& spec, std::uint64_t seed, int index)
-      : spec_(spec), seed_(seed), engine_(SampleEngine(seed, static_cast<std::uint64_t>(index))) {
+      : spec_(spec),
+        seed_(seed),
+        engine_(SampleEngine(seed, static_cast<std::uint64_t>(index))),
+        // a stream of its own: a spec with fittings draws everything else as one without
+        fittings_engine_(SampleEngine(seed ^ Fnv1a("datagen fittings"),
+                                      static_cast<std::uint64_t>(index))) {
     sample_.index = index;
     char name[16];
     std::snprintf(name, sizeof(name), "%06d", index);
@@ -476,6 +587,8 @@ class Sampler {
     SampleLights();
     SampleGlass();
     SampleDistractors();
+    SampleGlassFittings();
+    SampleEmptyFrame();
     SampleSensor();
     sample_.meta_json = meta_.dump();
     return std::move(sample_);
@@ -525,15 +638,20 @@ class Sampler {
   // A material for a surface: one of the spec's texture variants, with this view's tint, scale
   // and shine. `what` names the surface in the texture seeds and the meta.
   Material SurfaceMaterial(const SurfaceSpec& s, const std::string& what, nlohmann::json& meta) {
-    const TextureKind kind = Pick(s.textures, engine_);
-    const int variant = std::uniform_int_distribution<int>(0, s.variants - 1)(engine_);
+    return SurfaceMaterial(s, what, meta, engine_);
+  }
+  // the same, drawn from `engine`
+  Material SurfaceMaterial(const SurfaceSpec& s, const std::string& what, nlohmann::json& meta,
+                           std::mt19937_64& engine) {
+    const TextureKind kind = Pick(s.textures, engine);
+    const int variant = std::uniform_int_distribution<int>(0, s.variants - 1)(engine);
     Material m;
     m.name = "datagen_" + what + std::to_string(sample_.scene.materials.size());
-    m.opaque.color = s.tint.Sample(engine_);
-    m.opaque.specular = static_cast<float>(Uniform(s.specular));
-    m.opaque.shininess = static_cast<float>(Uniform(s.shininess));
+    m.opaque.color = s.tint.Sample(engine);
+    m.opaque.specular = static_cast<float>(s.specular.Sample(engine));
+    m.opaque.shininess = static_cast<float>(s.shininess.Sample(engine));
     m.opaque.texture.kind = kind;
-    m.opaque.texture.scale_m = Uniform(s.scale);
+    m.opaque.texture.scale_m = s.scale.Sample(engine);
     // the variant's pattern and colours come from their own stream of (seed, surface, kind,
     // variant), the same in every image
     std::mt19937_64 variant_engine(
@@ -564,7 +682,8 @@ class Sampler {
     const int floor = AddMaterial(SurfaceMaterial(spec_.floor, "floor", floor_meta));
     const int wall = AddMaterial(SurfaceMaterial(spec_.walls, "wall", wall_meta));
     for (Object& o : scene.objects) {
-      if (o.role != Role::kStructure) continue;
+      // a base's kept door frame keeps its own finish
+      if (o.role != Role::kStructure || o.fitting != Fitting::kNone) continue;
       o.material = o.name == base_->floor ? floor : wall;
     }
     meta_["floor"] = floor_meta;
@@ -623,13 +742,18 @@ class Sampler {
   // A floor position in view: `distance` ahead, `lateral` share of the half view width to the
   // side, kept inside the floor and (when it can be) off the objects placed before.
   Eigen::Vector2d Place(const Range& distance, const Range& lateral, double radius) {
+    return Place(distance, lateral, radius, engine_);
+  }
+  // the same, drawn from `engine`
+  Eigen::Vector2d Place(const Range& distance, const Range& lateral, double radius,
+                        std::mt19937_64& engine) {
     const Eigen::Vector2d forward(std::cos(yaw_), std::sin(yaw_)), left(-forward.y(), forward.x());
     const Eigen::AlignedBox2d& floor = base_->floor_bounds;
     const double margin = radius + kWallMargin_m;
     Eigen::Vector2d xy = Eigen::Vector2d::Zero();
     for (int attempt = 0; attempt < kMaxPlacementTries; ++attempt) {
-      const double d = Uniform(distance);
-      xy = eye_ + d * forward + Uniform(lateral) * d * half_tan_ * left;
+      const double d = distance.Sample(engine);
+      xy = eye_ + d * forward + lateral.Sample(engine) * d * half_tan_ * left;
       for (int a = 0; a < 2; ++a)
         xy[a] = floor.max()[a] - floor.min()[a] > 2 * margin
                     ? std::clamp(xy[a], floor.min()[a] + margin, floor.max()[a] - margin)
@@ -707,7 +831,8 @@ class Sampler {
           meta["lift"] = lift;
           if (door) {
             meta["frame"] = frame;
-            AddDoorFrame(o, frame, g.door_frame_color.Sample(engine_));
+            door_frames_.push_back({sample_.glass_objects.size(), frame,
+                                    g.door_frame_color.Sample(engine_)});
           }
           break;
         }
@@ -785,31 +910,110 @@ class Sampler {
     meta_["glass"] = glass;
   }
 
-  // posts and a head of an opaque frame around a door pane `door` (structure, like a wall)
-  void AddDoorFrame(const Object& door, double bar, const Eigen::Vector3f& color) {
+  // a door frame's finish: plain metal of the sampled colour
+  int DoorFrameMaterial(const Eigen::Vector3f& color) {
     Material m;
     m.name = "datagen_door_frame" + std::to_string(sample_.scene.materials.size());
     m.opaque.color = color;
     m.opaque.specular = 0.5f;
     m.opaque.shininess = 60.0f;
-    const int mat = AddMaterial(m);
-    const Eigen::Isometry3d X_WD = door.pose.ToIsometry();
-    const double w = door.size.y(), h = door.size.z(), depth = std::max(0.04, 2 * bar);
-    const struct {
-      Eigen::Vector3d size, offset;
-    } parts[3] = {{{depth, bar, h + bar}, {0, (w + bar) / 2, bar / 2}},
-                  {{depth, bar, h + bar}, {0, -(w + bar) / 2, bar / 2}},
-                  {{depth, w + 2 * bar, bar}, {0, 0, (h + bar) / 2}}};
-    for (const auto& part : parts) {
-      Object o = NewObject(door.name + "_frame" + std::to_string(&part - parts), Shape::kBox,
-                           std::make_shared<const Mesh>(MakeBox(part.size)), mat);
-      o.role = Role::kStructure;
-      o.size = part.size;
-      const Eigen::Vector3d p = X_WD * part.offset;
-      o.pose.xyz = p;
-      o.pose.yaw = door.pose.yaw;
-      AddObject(std::move(o));
+    return AddMaterial(m);
+  }
+
+  // a door's frame: head and jambs to the floor, as deep as twice its face width (>= 4 cm)
+  static FrameSpec DoorFrame(double face_width, int material) {
+    FrameSpec frame;
+    frame.face_width = face_width;
+    frame.depth = std::max(0.04, 2 * face_width);
+    frame.sill = false;
+    frame.to_floor = true;
+    frame.material = material;
+    return frame;
+  }
+
+  // the parts of `pane`'s fittings, added after everything else
+  void AddFittingObjects(const Object& pane, bool empty_frame) {
+    for (Object& part : MakeFittings(pane)) {
+      if (empty_frame) part.fitted_to.clear();
+      AddObject(std::move(part));
     }
+  }
+
+  // What holds the placed panes and doors, from the fittings engine. Their objects come after the
+  // distractors, so every object drawn before keeps its index.
+  void SampleGlassFittings() {
+    const GlassSpec& g = spec_.glass;
+    for (std::size_t k = 0; k < sample_.glass_objects.size(); ++k) {
+      const GlassShape shape = sample_.glass_shapes[k];
+      if (shape != GlassShape::kPane && shape != GlassShape::kDoor) continue;
+      Object pane = sample_.scene.objects[sample_.glass_objects[k]];
+      const auto door = std::find_if(door_frames_.begin(), door_frames_.end(),
+                                     [&](const DoorFrameDraw& d) { return d.glass == k; });
+      if (door != door_frames_.end())
+        pane.fittings.frame = DoorFrame(door->face_width, DoorFrameMaterial(door->color));
+      nlohmann::json material_meta;
+      const Material finish =
+          SurfaceMaterial(g.fittings.material, "fitting", material_meta, fittings_engine_);
+      const int material = static_cast<int>(sample_.scene.materials.size());
+      const bool is_door = door != door_frames_.end();
+      nlohmann::json meta = SampleFittings(g.fittings, is_door, material, fittings_engine_, pane);
+      const Fittings& f = pane.fittings;
+      // the finish is added when a fitting of its own uses it (a door's frame has another)
+      if (f.mullions || f.transoms || f.floor_channel || f.clamps || f.handle ||
+          (f.frame && !is_door)) {
+        AddMaterial(finish);
+        meta["material"] = material_meta;
+      }
+      meta_["glass"][k]["fittings"] = meta;
+      sample_.scene.objects[sample_.glass_objects[k]].fittings = pane.fittings;
+      AddFittingObjects(pane, false);
+    }
+  }
+
+  // A view without glass may get an empty frame, of a pane or a door as the spec draws them,
+  // standing where one would.
+  void SampleEmptyFrame() {
+    const GlassSpec& g = spec_.glass;
+    meta_["empty_frame"] = nullptr;
+    if (!sample_.glass_objects.empty() || !Chance(g.p_empty_frame, fittings_engine_)) return;
+    std::vector<GlassShape> shapes;
+    std::vector<double> weights;
+    for (std::size_t i = 0; i < g.shapes.size(); ++i)
+      if (g.shapes[i] == GlassShape::kPane || g.shapes[i] == GlassShape::kDoor) {
+        shapes.push_back(g.shapes[i]);
+        weights.push_back(g.weights[i]);
+      }
+    if (shapes.empty()) return;
+    std::mt19937_64& e = fittings_engine_;
+    const GlassShape shape = shapes[std::discrete_distribution<int>(weights.begin(),
+                                                                    weights.end())(e)];
+    const bool door = shape == GlassShape::kDoor;
+    Object pane;
+    pane.name = "empty_frame";
+    pane.shape = Shape::kPane;
+    pane.size = Eigen::Vector3d(g.pane_thickness.Sample(e),
+                                (door ? g.door_width : g.pane_width).Sample(e),
+                                (door ? g.door_height : g.pane_height).Sample(e));
+    const double lift = door ? 0.01 : g.pane_lift.Sample(e);
+    nlohmann::json material_meta;
+    if (door) {
+      const double face_width = g.door_frame.Sample(e);
+      pane.fittings.frame = DoorFrame(face_width, DoorFrameMaterial(g.door_frame_color.Sample(e)));
+    } else {
+      const int material = AddMaterial(
+          SurfaceMaterial(g.fittings.material, "fitting", material_meta, e));
+      pane.fittings.frame = SampleFrame(g.fittings, lift, material, e);
+    }
+    const double width = pane.size.y() + 2 * pane.fittings.frame->face_width;
+    const Eigen::Vector2d xy = Place(g.DistanceOf(shape), g.lateral, width / 2, e);
+    pane.pose.xyz = Eigen::Vector3d(xy.x(), xy.y(), lift + pane.size.z() / 2);
+    pane.pose.yaw = yaw_ + g.yaw.Sample(e) * kDegToRad;
+    AddFittingObjects(pane, true);
+    meta_["empty_frame"] = {{"shape", ToString(shape)},
+                            {"size", Json(pane.size)},
+                            {"xyz", Json(pane.pose.xyz)},
+                            {"yaw_deg", pane.pose.yaw / kDegToRad},
+                            {"fittings", FittingsJson(pane.fittings)}};
   }
 
   void SampleDistractors() {
@@ -873,9 +1077,18 @@ class Sampler {
                        {"jpeg_quality", out.jpeg_quality}};
   }
 
+  // a door's frame as drawn (from engine_, where the door is drawn), built with the fittings
+  struct DoorFrameDraw {
+    std::size_t glass;  // index into sample_.glass_objects
+    double face_width;
+    Eigen::Vector3f color;
+  };
+
   const DatagenSpec& spec_;
   std::uint64_t seed_;
   std::mt19937_64 engine_;
+  std::mt19937_64 fittings_engine_;  // fittings and empty frames only (see SampleGlassFittings)
+  std::vector<DoorFrameDraw> door_frames_;
   DatagenSample sample_;
   nlohmann::json meta_;
   const BaseScene* base_ = nullptr;
@@ -898,6 +1111,10 @@ int IntRange::Sample(std::mt19937_64& engine) const {
 }
 
 Eigen::Vector3f ColorRange::Sample(std::mt19937_64& engine) const {
+  if (linked) {
+    const float u = std::uniform_real_distribution<float>(0.0f, 1.0f)(engine);
+    return min + u * (max - min);
+  }
   Eigen::Vector3f c;
   for (int i = 0; i < 3; ++i)
     c[i] =

@@ -10,4 +10,4 @@ glassbot_add_test(synth2d_test
   LIBS glassbot::scenes)
 glassbot_add_test(datagen_spec_test
   SOURCES datagen_spec_test.cpp
-  LIBS glassbot::scenes)
+  LIBS glassbot::scenes nlohmann_json::nlohmann_json)

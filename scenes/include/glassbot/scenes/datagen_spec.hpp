@@ -25,9 +25,11 @@ struct IntRange {
   int min = 0, max = 0;
   int Sample(std::mt19937_64& engine) const;  // uniform in [min, max]
 };
-// Per channel uniform between two linear RGB colours.
+// Per channel uniform between two linear RGB colours; `linked` draws once for all three, so the
+// colours lie on the line from min to max (greys between two greys stay grey).
 struct ColorRange {
   Eigen::Vector3f min = Eigen::Vector3f::Zero(), max = Eigen::Vector3f::Zero();
+  bool linked = false;
   Eigen::Vector3f Sample(std::mt19937_64& engine) const;
 };
 
@@ -67,8 +69,54 @@ struct MeshChoice {
   Eigen::AlignedBox3f bounds;
 };
 
+// What holds the glass of panes and doors (the scene keys of scenes/README.md, "Fittings"), each
+// with the probability that a pane or door gets it (default 0: none) and ranges of its sizes (m).
+// Drawn from an engine of their own: adding fittings to a spec changes no other draw.
+struct FrameSample {
+  double p = 0.0;       // panes (a door has its own frame, `door_frame`)
+  double p_sill = 0.5;  // of a frame with a sill, where the pane stands high enough; else jambs to
+                        // the floor
+  Range face_width{0.03, 0.08};
+  Range depth{0.05, 0.12};  // also the depth of bars on an unframed pane
+};
+struct BarSample {  // mullions or transoms, panes and doors
+  double p = 0.0;
+  IntRange count{1, 2};  // fewer where the glass is too small for them
+  Range face_width{0.02, 0.05};
+};
+struct ChannelSample {  // a floor channel, unframed or sill-less panes
+  double p = 0.0;
+  Range height{0.03, 0.1};  // at most a third of the pane
+  Range depth{0.03, 0.06};
+};
+struct ClampSample {  // clamps or feet on the bottom edge of an unframed pane (not in a channel)
+  double p = 0.0;
+  double p_top = 0.0;  // of clamps on the top edge too (a frameless door's patch fittings)
+  IntRange count{2, 3};
+  Range length{0.04, 0.15}, depth{0.03, 0.35}, height{0.03, 0.08}, inset{0.05, 0.25};
+};
+struct HandleSample {  // panes and doors
+  double p = 0.0;
+  std::vector<HandleType> types{HandleType::kPullBar, HandleType::kKnob, HandleType::kPushPlate};
+  Range height{0.85, 1.15};  // above the floor, kept on the glass
+  Range offset{-0.8, 0.8};   // share of the half width, + = left
+  Range length{0.2, 0.6};    // bars and plates, at most 0.8 of the pane's height
+};
+struct FittingsSample {
+  SurfaceSpec material;  // one material per glass object's fittings (default: plain metals)
+  FrameSample frame;
+  BarSample mullions, transoms;
+  ChannelSample floor_channel;
+  ClampSample clamps;
+  HandleSample handle;
+};
+
 struct GlassSpec {
   double p_none = 0.15;  // probability of a view without glass (a negative), [0, 1]
+  // probability that a view without glass has an empty frame where a pane or door would stand
+  // (of the pane and door shapes among `shapes`, by weight; none without them), [0, 1]
+  double p_empty_frame = 0.0;
+  FittingsSample fittings;
   IntRange count{1, 2};  // glass objects in a view with glass
   std::vector<GlassShape> shapes{GlassShape::kPane};
   std::vector<double> weights{1.0};  // relative frequency of each of `shapes`
