@@ -126,8 +126,8 @@ TEST(ClosedLoopTest, CorridorPaneOracleReachesTheGoal) {
   ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Kind::kOracle, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-15): crba hits the pane after 14.6 s without turning once:
-// near the pane the bottom row stays clear. Once the pane's foot enters the bottom row (< 0.9 m)
+// DISABLED (not yet managed, 2026-12-16): crba hits the pane's floor channel after 14.3 s without
+// turning once: near the pane the bottom row stays clear. Once the pane's foot enters the bottom row (< 0.9 m)
 // the pane fills the view and the collective reward has no exterior reference (paper Fig. 4c;
 // frames in results/sweeps.md).
 // The oracle (same controller, ground-truth ratios) passes.
@@ -137,13 +137,12 @@ TEST(ClosedLoopTest, DISABLED_CorridorPaneCrbaReachesTheGoal) {
   ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Kind::kCrba, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-15): crba slows down for the glass, never turns and hits
-// obstacle_right after 12.3 s: close up, the panel fills the view, as the pane does in
-// corridor_pane, and is not seen. A logistic model fitted
-// with signed ensemble weights (train --ensemble logistic --signed-weights) passed this one
-// layout on 2026-12-14; the shipped model reaches the goal in no crba episode of
-// scenes/sweeps/two_panes_gap.yaml that puts glass in its lane (results/sweeps.md).
-TEST(ClosedLoopTest, DISABLED_TwoPanesGapCrbaPassesBetweenThePanes) {
+// Since the panels stand on their feet (2026-12-16) crba passes between them (seeds 1-5 reach
+// the goal, 21-26 s; as well with feet as matte and dark as the carpet): the bottom row sees the
+// feet at the panels' foot and turns. The same scene without the feet is hit after 12.3 s (it
+// slows down, never turns), and on bare panels crba reached the goal in no episode of
+// scenes/sweeps/two_panes_gap.yaml with glass in its lane (results/sweeps.md, before the feet).
+TEST(ClosedLoopTest, TwoPanesGapCrbaPassesBetweenThePanes) {
   REQUIRE_SCENE("two_panes_gap");
   REQUIRE_MODEL();
   ExpectThroughTheGap(Kind::kCrba);
@@ -178,9 +177,9 @@ TEST(ClosedLoopTest, DISABLED_WaterSpillCrbaAvoidsTheSpill) {
   ExpectCleanGoal(RunEpisode(Load("water_spill"), Kind::kCrba, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-15): the shipped model highlights regions on the opaque
-// objects of opaque_control (158 region-frames: false positives on their textured surfaces);
-// it turns on them and still reaches the goal, after 20.8 s.
+// DISABLED (not yet managed, 2026-12-16): the shipped model highlights regions on the opaque
+// objects of opaque_control (120 region-frames: false positives on their textured surfaces); it
+// turns on them and still reaches the goal, after 22.3 s.
 TEST(ClosedLoopTest, DISABLED_OpaqueControlCrbaHighlightsNoRegionOnTheOpaqueObjects) {
   REQUIRE_SCENE("opaque_control");
   REQUIRE_MODEL();
