@@ -68,15 +68,17 @@ HandleSpec SampleHandle(const HandleSample& s, const Object& pane, int material,
   return hs;
 }
 
-// drops the fitting a problem names ("clamps.inset" drops the clamps)
+// drops the fitting a problem names ("clamps.inset" drops the clamps), or all of them when it
+// names none (the pane cannot carry any)
 void Drop(const std::string& key, Fittings& f) {
   const std::string section = key.substr(0, key.find('.'));
-  if (section == "frame") f.frame.reset();
-  if (section == "mullions") f.mullions.reset();
-  if (section == "transoms") f.transoms.reset();
-  if (section == "floor_channel") f.floor_channel.reset();
-  if (section == "clamps") f.clamps.reset();
-  if (section == "handle") f.handle.reset();
+  if (section == "frame") return f.frame.reset();
+  if (section == "mullions") return f.mullions.reset();
+  if (section == "transoms") return f.transoms.reset();
+  if (section == "floor_channel") return f.floor_channel.reset();
+  if (section == "clamps") return f.clamps.reset();
+  if (section == "handle") return f.handle.reset();
+  f = Fittings{};
 }
 
 }  // namespace

@@ -7,9 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <map>
-#include <numbers>
+#include <sstream>
 
 #include "glassbot/error.hpp"
+#include "glassbot/file_io.hpp"
 #include "glassbot/scenes/loader.hpp"
 #include "glassbot/scenes/primitives.hpp"
 #include "mesh_checks.hpp"
@@ -243,6 +244,26 @@ TEST(FittingsTest, MakeFittingsNamesThePaneAndTheKeyOfAProblem) {
       AllOf(HasSubstr("screen: handle.height"), HasSubstr("beyond the glass (0 to 1 m)")));
   pane.fittings.handle->height = 0.5;
   EXPECT_EQ(MakeFittings(pane).size(), 4u);  // grips on both faces and their posts
+}
+
+// the example of scenes/README.md's Fittings section loads, so the documentation cannot rot
+TEST(FittingsTest, TheReadmeExampleLoads) {
+  const std::string readme = ReadFile("scenes/README.md");
+  const auto section = readme.find("## Fittings");
+  ASSERT_NE(section, std::string::npos);
+  const auto begin = readme.find("```yaml\n", section) + 8;
+  const auto end = readme.find("```", begin);
+  ASSERT_LT(begin, end);
+  std::string objects;
+  std::istringstream lines(readme.substr(begin, end - begin));
+  for (std::string line; std::getline(lines, line);) objects += "  " + line + "\n";
+  const Scene scene = ParseScene(
+      "materials: [{name: aluminium}, {name: door_glass, type: glass}]\nobjects:\n" + objects,
+      "readme.yaml");
+  EXPECT_THAT(Names(scene), ElementsAre("door", "door/frame_head", "door/frame_jamb_left",
+                                        "door/frame_jamb_right", "door/handle_front",
+                                        "door/handle_back", "door/handle_post_top",
+                                        "door/handle_post_bottom"));
 }
 
 // --- bad input: the key path, line and value, as for every other key ---
