@@ -9,6 +9,7 @@ glassbot_add_library(scenes
     src/fittings.cpp
     src/image_ops.cpp
     src/texture.cpp
+    src/dirt.cpp
     src/synth2d.cpp
     src/datagen_spec.cpp
     src/datagen_fittings.cpp
