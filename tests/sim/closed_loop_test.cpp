@@ -86,6 +86,7 @@ void ExpectThroughTheGap(const Agent& agent) {
   EXPECT_TRUE(PassedBetween(scene, r)) << "the path did not cross the gap between the panes";
 }
 
+// Without a detector the robot drives into the pane: the glass, or the floor channel it stands in.
 TEST(ClosedLoopTest, CorridorPaneNoneHitsThePane) {
   REQUIRE_SCENE("corridor_pane");
   const scenes::Scene scene = Load("corridor_pane");
@@ -93,8 +94,12 @@ TEST(ClosedLoopTest, CorridorPaneNoneHitsThePane) {
   ASSERT_EQ(r.summary.outcome, Outcome::kCollision) << Describe(r.summary);
   const std::string& hit = r.summary.collisions.front().obstacle;
   bool is_glass = false;
-  for (int i : GlassObstacles(scene)) is_glass |= scene.objects[i].name == hit;
-  EXPECT_TRUE(is_glass) << hit << " is not a glass obstacle of " << scene.name;
+  for (int i : GlassObstacles(scene))
+    for (const scenes::Object& o : scene.objects)
+      is_glass |= o.name == hit && (o.name == scene.objects[i].name ||
+                                    o.fitted_to == scene.objects[i].name);
+  EXPECT_TRUE(is_glass) << hit << " is neither a glass obstacle of " << scene.name
+                        << " nor one of its fittings";
 }
 
 // The corridor's laser scanner: with an opaque crate in place of the pane, detector none (no
@@ -103,7 +108,9 @@ TEST(ClosedLoopTest, TheRangeSensorKeepsTheRobotOffOpaqueObstacles) {
   REQUIRE_SCENE("corridor_pane");
   scenes::Scene scene = Load("corridor_pane");
   ASSERT_TRUE(scene.robot.range_sensor.enabled);
-  std::erase_if(scene.objects, [](const scenes::Object& o) { return o.name == "glass_pane"; });
+  std::erase_if(scene.objects, [](const scenes::Object& o) {
+    return o.name == "glass_pane" || o.fitted_to == "glass_pane";
+  });
   testing::AddBox(scene, "crate", 3.0, 0.0, {0.4, 0.6, 0.5});  // floor material: opaque
   ExpectCleanGoal(RunEpisode(scene, Agent{"none"}, 1, Small()));
   scene.robot.range_sensor.enabled = false;
@@ -117,10 +124,10 @@ TEST(ClosedLoopTest, CorridorPaneTruthReachesTheGoal) {
   ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Agent{"truth"}, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-15): crba hits the pane after 14.6 s without turning once:
-// near the pane the bottom row stays clear. Once the pane's foot enters the bottom row (< 0.9 m)
-// the pane fills the view and the collective reward has no exterior reference (paper Fig. 4c;
-// frames in results/sweeps.md).
+// DISABLED (not yet managed, 2026-12-16): crba hits the pane's floor channel after 14.7 s without
+// turning once: near the pane the bottom row stays clear. Once the pane's foot enters the bottom
+// row (< 0.9 m) the pane fills the view and the collective reward has no exterior reference
+// (paper Fig. 4c; frames in results/sweeps.md).
 // truth (same controller, ground-truth ratios) passes.
 TEST(ClosedLoopTest, DISABLED_CorridorPaneCrbaReachesTheGoal) {
   REQUIRE_SCENE("corridor_pane");
@@ -128,13 +135,12 @@ TEST(ClosedLoopTest, DISABLED_CorridorPaneCrbaReachesTheGoal) {
   ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Agent{"crba"}, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-15): crba slows down for the glass, never turns and hits
-// obstacle_right after 12.3 s: close up, the panel fills the view, as the pane does in
-// corridor_pane, and is not seen. A logistic model fitted
-// with signed ensemble weights (train --ensemble logistic --signed-weights) passed this one
-// layout on 2026-12-14; the shipped model reaches the goal in no crba episode of
-// scenes/sweeps/two_panes_gap.yaml that puts glass in its lane (results/sweeps.md).
-TEST(ClosedLoopTest, DISABLED_TwoPanesGapCrbaPassesBetweenThePanes) {
+// Since the panels stand on their feet (2026-12-16) crba passes between them (seeds 1-5 reach
+// the goal, 23-26 s; as well with feet as matte and dark as the carpet): the bottom row sees the
+// feet at the panels' foot and turns. The same scene without the feet is hit after 12.3 s (it
+// slows down, never turns), and on bare panels crba reached the goal in no episode of
+// scenes/sweeps/two_panes_gap.yaml with glass in its lane (results/sweeps.md, before the feet).
+TEST(ClosedLoopTest, TwoPanesGapCrbaPassesBetweenThePanes) {
   REQUIRE_SCENE("two_panes_gap");
   REQUIRE_MODEL();
   ExpectThroughTheGap(Agent{"crba"});
@@ -169,9 +175,9 @@ TEST(ClosedLoopTest, DISABLED_WaterSpillCrbaAvoidsTheSpill) {
   ExpectCleanGoal(RunEpisode(Load("water_spill"), Agent{"crba"}, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-15): the shipped model highlights regions on the opaque
-// objects of opaque_control (158 region-frames: false positives on their textured surfaces);
-// it turns on them and still reaches the goal, after 20.8 s.
+// DISABLED (not yet managed, 2026-12-16): the shipped model highlights regions on the opaque
+// objects of opaque_control (120 region-frames: false positives on their textured surfaces); it
+// turns on them and still reaches the goal, after 22.3 s.
 TEST(ClosedLoopTest, DISABLED_OpaqueControlCrbaHighlightsNoRegionOnTheOpaqueObjects) {
   REQUIRE_SCENE("opaque_control");
   REQUIRE_MODEL();
