@@ -7,7 +7,7 @@ description: >-
   dynamic: a collision can knock them over.
 
 materials:
-  - {name: wood_floor, texture: {kind: wood, scale: 0.8, color_a: [0.60, 0.44, 0.28], color_b: [0.40, 0.27, 0.16], seed: 21}, specular: 0.3, shininess: 30}
+  - {name: wood_floor, texture: {kind: wood, scale: 0.8, color_a: [0.60, 0.44, 0.28], color_b: [0.40, 0.27, 0.16], seed: 21}, specular: 0.3, shininess: 30, reflectivity: 0.15}   # varnished
   - {name: wall_paint, texture: {kind: stripes, scale: 0.5, color_a: [0.88, 0.86, 0.82], color_b: [0.60, 0.45, 0.45], seed: 22}, specular: 0.1}
   - {name: wall_brick, texture: {kind: brick, scale: 0.45, color_a: [0.50, 0.25, 0.18], color_b: [0.72, 0.70, 0.66], seed: 23}, specular: 0.05}
   - {name: poster_a, texture: {kind: poster, scale: 1.0, seed: 91}, specular: 0.3, shininess: 30}

@@ -21,6 +21,8 @@ materials:
     blur: 1.5
     specular: 1.0
     shininess: 400
+    manifestation: {kind: band, heights: [1.1], band: 0.06, color: [0.85, 0.86, 0.88]}
+    dirt: {dust: 0.08, seed: 3}
 
 floor: {material: floor_tiles, size: [12, 2.7], center: [4.25, 0]}
 

@@ -7,7 +7,7 @@ description: >-
   beyond the door so the glass has texture behind it.
 
 materials:
-  - {name: floor_tiles, texture: {kind: tiles, scale: 0.5, color_a: [0.58, 0.56, 0.53], color_b: [0.30, 0.29, 0.28], seed: 12}, specular: 0.35, shininess: 40}
+  - {name: floor_tiles, texture: {kind: tiles, scale: 0.5, color_a: [0.58, 0.56, 0.53], color_b: [0.30, 0.29, 0.28], seed: 12}, specular: 0.35, shininess: 40, reflectivity: 0.35}   # polished
   - {name: wall_paint, texture: {kind: stripes, scale: 0.6, color_a: [0.84, 0.85, 0.80], color_b: [0.45, 0.55, 0.50], seed: 13}, specular: 0.1}
   - {name: partition_paint, color: [0.80, 0.78, 0.72], specular: 0.15, shininess: 20}
   - {name: aluminium, color: [0.62, 0.63, 0.65], specular: 0.6, shininess: 60}
@@ -22,6 +22,8 @@ materials:
     blur: 1.5
     specular: 1.0
     shininess: 400
+    manifestation: {kind: dots, heights: [1.0, 1.5], band: 0.05, pitch: 0.08}   # the safety dots of glass doors
+    dirt: {dust: 0.05, fingerprints: 0.6, seed: 12}   # handled: smudges at hand height
 
 floor: {material: floor_tiles, size: [12, 3.2], center: [4.25, 0]}
 

@@ -23,6 +23,7 @@ materials:
     blur: 3.0
     specular: 1.0
     shininess: 450
+    dirt: {dust: 0.12, fingerprints: 0.2, seed: 21}
   - name: acrylic_green
     type: glass
     tint: [0.85, 0.97, 0.88]
@@ -32,6 +33,7 @@ materials:
     blur: 3.0
     specular: 1.0
     shininess: 450
+    dirt: {dust: 0.1, seed: 22}
 
 floor: {material: carpet, size: [12, 3.7], center: [4.25, 0.5]}
 

@@ -6,7 +6,7 @@ description: >-
   sunlight from the corridor's far end glares on the wet surface, as on real spills.
 
 materials:
-  - {name: floor_tiles, texture: {kind: tiles, scale: 0.4, color_a: [0.50, 0.50, 0.49], color_b: [0.25, 0.26, 0.26], seed: 31}, specular: 0.4, shininess: 50}
+  - {name: floor_tiles, texture: {kind: tiles, scale: 0.4, color_a: [0.50, 0.50, 0.49], color_b: [0.25, 0.26, 0.26], seed: 31}, specular: 0.4, shininess: 50, reflectivity: 0.25}
   - {name: wall_brick, texture: {kind: brick, scale: 0.5, color_a: [0.52, 0.26, 0.18], color_b: [0.74, 0.71, 0.66], seed: 32}, specular: 0.05}
   - {name: wall_paint, texture: {kind: stripes, scale: 0.4, color_a: [0.86, 0.85, 0.80], color_b: [0.48, 0.56, 0.66], seed: 33}, specular: 0.1}
   - {name: poster_a, texture: {kind: poster, scale: 1.0, seed: 101}, specular: 0.3, shininess: 30}

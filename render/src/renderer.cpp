@@ -632,8 +632,7 @@ void Renderer::Impl::SetViewUniforms(GLuint program, const View& view) {
   const Eigen::Vector3f eye = view.eye_W.cast<float>();
   glProgramUniformMatrix4fv(program, kLocPCW, 1, GL_FALSE, P.data());
   glProgramUniform4fv(program, kLocZRow, 1, z_row.data());
-  if (program != flat_program && program != lamp_program[0] && program != lamp_program[1])
-    glProgramUniform3fv(program, kLocEye, 1, eye.data());  // unlit programs have no eye
+  if (program != flat_program) glProgramUniform3fv(program, kLocEye, 1, eye.data());  // unlit
 }
 
 void Renderer::Impl::SortByDistance(const std::vector<int>& objects, std::vector<int>& order,

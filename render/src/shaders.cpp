@@ -336,16 +336,21 @@ std::string EmitterFragmentShader(bool linear) {
          "in vec3 v_p_W;\nin vec3 v_n_W;\nin vec2 v_uv;\nin float v_z;\n"
          "layout(location = "
       << kLocInstance << ") uniform uint u_instance;\n"
+      << "layout(location = " << kLocEye << ") uniform vec3 u_eye_W;\n"
       << "layout(location = " << kLocEmission << ") uniform vec3 u_emission;\n"
       << R"glsl(layout(location = 0) out vec4 o_color;
 layout(location = 1) out uint o_instance;
 layout(location = 2) out float o_depth;
 void main() {
+  // a frosted bulb: brightest at its centre, dimming to a third at the limb, so its images are
+  // round glows rather than flat discs
+  float facing = abs(dot(normalize(v_n_W), normalize(u_eye_W - v_p_W)));
+  vec3 radiance = u_emission * (0.33 + 0.67 * facing * facing);
 )glsl"
       // the mirror images hold at most 64 times white, so that a lamp imaged on one texel
       // does not saturate every pixel its bilinear footprint reaches
-      << (linear ? "  o_color = vec4(min(u_emission, vec3(64.0)), 1.0);\n"
-                 : "  o_color = vec4(sqrt(min(u_emission, vec3(1.0))), 1.0);\n")
+      << (linear ? "  o_color = vec4(min(radiance, vec3(64.0)), 1.0);\n"
+                 : "  o_color = vec4(sqrt(min(radiance, vec3(1.0))), 1.0);\n")
       << R"glsl(  o_instance = u_instance;  // 0: lamps are background in the labels
   o_depth = v_z;
 }

@@ -97,7 +97,8 @@ std::string OpaqueFragmentShader(const Lighting& lighting, OpaqueVariant variant
 // highlights (of the lamps only where nothing mirrors them: their mirror images are the
 // highlights); writes colour, instance, depth.
 std::string GlassFragmentShader(const Lighting& lighting, double point_range_m);
-// Lamps: a constant radiance (kLocEmission); instance 0, so they are background in the labels.
+// Lamps: radiance kLocEmission where they face the eye, a third of it at the limb; instance 0,
+// so they are background in the labels.
 std::string EmitterFragmentShader(bool linear);
 // Ground truth only (both passes): writes instance and first-surface depth, no shading, so a
 // frame that needs only labels or depth costs a fraction of a shaded one.

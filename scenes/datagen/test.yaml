@@ -19,6 +19,8 @@ floor:
   color_b: {min: [0.1, 0.1, 0.08], max: [0.45, 0.4, 0.35]}
   scale: [0.3, 1.0]
   specular: [0.05, 0.4]
+  p_glossy: 0.35        # polished, waxed or wet floors mirror the scene (glass is not the only mirror)
+  reflectivity: [0.15, 0.7]
 
 walls:
   textures: [brick, stripes, poster]
@@ -44,6 +46,14 @@ glass:
     blur: [0.5, 3.0]
     specular: [0.6, 1.0]
     shininess: [150, 500]
+    p_frosted: 0.1            # frosted or etched glass: scatters what lies behind it
+    scatter: [2, 12]
+    p_dirty: 0.5              # dust, streaks and fingerprints
+    dust: [0.02, 0.4]
+    fingerprints: [0.0, 0.8]
+    p_marked: 0.25            # safety markings, bands or dots
+    mark_height: [0.8, 1.6]
+    mark_band: [0.02, 0.1]
   door: {width: [0.8, 1.0], height: [1.9, 2.2], frame: [0.03, 0.08]}
   fittings:                   # a door has its frame; bars and handles (scenes/README.md, "Fittings")
     material: {textures: none, variants: 12, color_a: {min: [0.04, 0.04, 0.045], max: [0.9, 0.9, 0.92], linked: true}, specular: [0.2, 0.8], shininess: [15, 120]}   # black to bare and white

@@ -21,6 +21,8 @@ floor:
   scale: [0.3, 1.0]
   tint: {min: [0.8, 0.8, 0.8], max: [1.0, 1.0, 1.0]}
   specular: [0.05, 0.4]
+  p_glossy: 0.35        # polished, waxed or wet floors mirror the scene (glass is not the only mirror)
+  reflectivity: [0.15, 0.7]
 
 walls:
   textures: [none, wood, tiles]
@@ -46,6 +48,14 @@ glass:
     blur: [0.5, 3.0]
     specular: [0.6, 1.0]
     shininess: [150, 500]
+    p_frosted: 0.1            # frosted or etched glass: scatters what lies behind it
+    scatter: [2, 12]
+    p_dirty: 0.5              # dust, streaks and fingerprints
+    dust: [0.02, 0.4]
+    fingerprints: [0.0, 0.8]
+    p_marked: 0.25            # safety markings, bands or dots
+    mark_height: [0.8, 1.6]
+    mark_band: [0.02, 0.1]
   pane: {width: [0.5, 1.6], height: [0.5, 1.8], thickness: [0.006, 0.015], lift: [0.0, 0.4]}
   fittings:                   # what holds a pane (scenes/README.md, "Fittings"); none is likely too
     material: {textures: none, variants: 12, color_a: {min: [0.04, 0.04, 0.045], max: [0.9, 0.9, 0.92], linked: true}, specular: [0.2, 0.8], shininess: [15, 120]}   # black to bare and white
