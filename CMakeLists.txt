@@ -12,6 +12,7 @@ endif()
 
 option(GLASSBOT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GLASSBOT_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
+option(GLASSBOT_FUZZ "Link the fuzz harnesses with libFuzzer (clang; the fuzz preset)" OFF)
 
 include(cmake/GlassbotDependencies.cmake)
 include(cmake/GlassbotTargets.cmake)

@@ -6,6 +6,7 @@ glassbot_add_library(scenes
     src/mesh_io.cpp
     src/yaml_reader.cpp
     src/loader.cpp
+    src/scene_checks.cpp
     src/image_ops.cpp
     src/texture.cpp
     src/synth2d.cpp

@@ -1,10 +1,11 @@
-# Test suites, one folder per library; benchmarks in bench/.
+# Test suites, one folder per library; fuzz harnesses in fuzz/; benchmarks in bench/.
 add_subdirectory(detector)
 add_subdirectory(scenes)
 add_subdirectory(render)
 add_subdirectory(controller)
 add_subdirectory(sim)
 add_subdirectory(cli)
+add_subdirectory(fuzz)
 if(GLASSBOT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -1,5 +1,6 @@
 // The one executable: `glassbot SUBCOMMAND ...`. Turns errors into one line and an exit code:
 // 2 for bad input (a file, a flag, a value), 1 for an internal failure.
+#include <csignal>
 #include <exception>
 #include <iostream>
 
@@ -7,6 +8,9 @@
 #include "glassbot/error.hpp"
 
 int main(int argc, char** argv) {
+  // past a file-size limit (ulimit -f) a write then fails with EFBIG, which is reported as an
+  // error naming the file, instead of SIGXFSZ killing the process mid-line
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"glassbot: detect and avoid semi-transparent obstacles in simulation"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Print help for every subcommand");

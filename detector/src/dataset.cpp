@@ -7,6 +7,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "glassbot/error.hpp"
+#include "glassbot/file_io.hpp"
+#include "glassbot/image_header.hpp"
 
 namespace glassbot::detector {
 
@@ -33,17 +35,26 @@ std::vector<DatasetItem> ListDataset(const std::string& dir) {
   return items;
 }
 
-cv::Mat ReadImage(const std::string& path) {
+cv::Mat ReadImage(const std::string& path, int flags) {
   if (!fs::exists(path)) throw Error(path + ": no such image file");
-  cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
+  // the header's size is checked before OpenCV decodes (and allocates) anything
+  const std::string bytes = ReadFile(path);
+  const ImageHeader header = CheckImageHeader(path, bytes);
+  cv::Mat image;
+  try {
+    image = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8UC1,
+                                 const_cast<char*>(bytes.data())),
+                         flags);
+  } catch (const cv::Exception& e) {
+    throw Error(path + ": cannot decode the " + header.format + " image: " + e.err);
+  }
   if (image.empty()) throw Error(path + ": unreadable or empty image");
   return image;
 }
 
 void ReadItem(const DatasetItem& item, cv::Mat& bgr, cv::Mat& mask) {
   bgr = ReadImage(item.image_path);
-  mask = cv::imread(item.mask_path, cv::IMREAD_GRAYSCALE);
-  if (mask.empty()) throw Error(item.mask_path + ": unreadable or empty mask");
+  mask = ReadImage(item.mask_path, cv::IMREAD_GRAYSCALE);
   if (mask.size() != bgr.size()) {
     throw Error(item.mask_path + ": mask is " + std::to_string(mask.cols) + "x" +
                 std::to_string(mask.rows) + " but its image is " + std::to_string(bgr.cols) + "x" +

@@ -14,6 +14,7 @@
 #include "glassbot/scenes/mesh_io.hpp"
 #include "glassbot/scenes/primitives.hpp"
 #include "glassbot/scenes/yaml_reader.hpp"
+#include "scene_checks.hpp"
 
 namespace glassbot::scenes {
 namespace internal {
@@ -481,6 +482,7 @@ Scene ParseScene(const std::string& yaml_text, const std::string& source_name,
   Scene scene = internal::SceneParser(base_dir).Parse(yaml::ParseYaml(yaml_text, &source_name));
   scene.name = std::filesystem::path(source_name).stem().string();
   scene.source_path = source_name;
+  internal::CheckLights(scene);
   return scene;
 }
 

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "glassbot/error.hpp"
@@ -104,6 +105,16 @@ Mesh LoadMesh(const std::string& path, const Eigen::Vector3d& scale) {
   const Eigen::Vector3f s = scale.cast<float>();
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) internal::AppendMesh(*scene->mMeshes[m], s, mesh);
   if (mesh.indices.empty()) throw Error(path + ": mesh file holds no triangles");
+  // assimp passes on what the file says: a NaN or infinite coordinate (or one the scale makes
+  // so) would poison the physics and the renderer, and a mesh without area has no surface
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max()), hi = -lo;
+  for (const Eigen::Vector3f& p : mesh.positions) {
+    if (!p.allFinite()) throw Error(path + ": mesh has a non-finite vertex coordinate (after scale)");
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  if (((hi - lo).array() > 0.0f).count() < 2)
+    throw Error(path + ": mesh has no area (its vertices lie on one line or at one point)");
   return mesh;
 }
 

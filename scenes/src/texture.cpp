@@ -11,6 +11,8 @@
 #include <string>
 
 #include "glassbot/error.hpp"
+#include "glassbot/file_io.hpp"
+#include "glassbot/image_header.hpp"
 #include "image_ops.hpp"
 
 namespace glassbot::scenes {
@@ -299,6 +301,7 @@ cv::Mat MakeTextureTile(const Texture& texture, int size_px) {
   if (size_px < 8 || size_px > 4096)
     throw Error("texture tile size " + std::to_string(size_px) + " px is outside [8, 4096]");
   if (texture.kind == TextureKind::kImage) {
+    CheckImageHeader(texture.image, ReadFile(texture.image));  // before OpenCV allocates
     cv::Mat image = cv::imread(texture.image, cv::IMREAD_COLOR);
     if (image.empty())
       throw Error(texture.image + ": cannot read image texture (missing or not an image)");

@@ -10,6 +10,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <exception>
 #include <filesystem>
 #include <memory>
 #include <mutex>
@@ -84,12 +86,23 @@ class AppendFile {
   AppendFile(const AppendFile&) = delete;
   AppendFile& operator=(const AppendFile&) = delete;
 
+  // A line that cannot be written whole (a full disk, a file-size limit, a folder turned
+  // read-only) is cut off again, so the file keeps only whole lines; the Error names the cause.
   void Append(const std::string& line) {
+    const off_t before = ::lseek(fd_, 0, SEEK_END);
     std::size_t done = 0;
     while (done < line.size()) {
       const ssize_t n = ::write(fd_, line.data() + done, line.size() - done);
       if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) throw Error(path_ + ": write failed", Error::Kind::kInternal);
+      if (n <= 0) {
+        const int cause = n < 0 ? errno : ENOSPC;
+        if (done > 0 && before >= 0 && ::ftruncate(fd_, before) != 0) {
+          throw Error(path_ + ": cannot append an episode: " + std::strerror(cause) +
+                      "; its partial line is left at the end (--resume drops it)");
+        }
+        throw Error(path_ + ": cannot append an episode: " + std::strerror(cause) +
+                    "; the file holds the episodes finished before (--resume continues)");
+      }
       done += static_cast<std::size_t>(n);
     }
   }
@@ -246,7 +259,11 @@ std::vector<EpisodeLine> ReadEpisodeLines(const std::string& dir, bool repair) {
   const std::string text = ReadFile(path);
   // a kill in the middle of a write leaves a last line without its newline
   const std::size_t end = text.empty() ? 0 : text.find_last_of('\n') + 1;
-  if (end < text.size() && repair) fs::resize_file(path, end);
+  if (end < text.size() && repair) {
+    std::error_code ec;
+    fs::resize_file(path, end, ec);
+    if (ec) throw Error(path + ": cannot cut off its torn last line: " + ec.message());
+  }
   std::size_t start = 0;
   for (int number = 1; start < end; ++number) {
     const std::size_t stop = text.find('\n', start);
@@ -320,7 +337,8 @@ SweepRunSummary RunSweep(const Sweep& sweep, const std::string& out_dir,
   summary.skipped = summary.episodes - static_cast<int>(todo.size());
 
   AppendFile out((fs::path(out_dir) / kEpisodesFile).string());
-  std::mutex mutex;  // guards out, summary and progress
+  std::mutex mutex;  // guards out, summary, progress and failure
+  std::exception_ptr failure;  // the first append that failed
   Progress progress(static_cast<int>(todo.size()), options.progress);
   std::atomic<std::size_t> next{0};
   EpisodeOptions episode_options = sweep.episode;
@@ -344,7 +362,15 @@ SweepRunSummary RunSweep(const Sweep& sweep, const std::string& out_dir,
         runner = std::make_unique<EpisodeRunner>();  // a failed set-up may leave state behind
       }
       std::lock_guard lock(mutex);
-      out.Append(line);
+      if (failure) return;
+      try {
+        out.Append(line);
+      } catch (...) {
+        // the file cannot take more: stop every worker after its episode, report on the caller
+        failure = std::current_exception();
+        next = todo.size();
+        return;
+      }
       ++summary.ran;
       ++summary.outcomes[outcome];
       if (outcome == "error") ++summary.errors;
@@ -359,6 +385,7 @@ SweepRunSummary RunSweep(const Sweep& sweep, const std::string& out_dir,
     for (int j = 0; j < jobs; ++j) workers.emplace_back(work);
     for (std::thread& t : workers) t.join();
   }
+  if (failure) std::rethrow_exception(failure);
   summary.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   return summary;
 }

@@ -120,6 +120,7 @@ struct World::Impl {
   std::vector<bool> robot_left_world;
   Eigen::Isometry3d X_RB = Eigen::Isometry3d::Identity();  // chassis body in the robot frame
   internal::Polygon robot_footprint_R;                     // robot footprint, robot frame
+  std::vector<internal::Polygon> floor_footprints;         // of the floor objects, world
   double robot_top = 0.0;
   double max_wheel_impulse = 0.0;
   double target_speed[2] = {0.0, 0.0};  // commanded wheel speeds (rad/s, + = forward)
@@ -136,6 +137,7 @@ struct World::Impl {
     AddFloor();
     BuildRobot();
     for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) AddObject(i);
+    CheckPlacement();
     touching.assign(scene.objects.size(), -1);
     UpdateState();
   }
@@ -257,6 +259,50 @@ struct World::Impl {
     state.odometry = spec.start;
   }
 
+  // The robot footprint at a planar pose, in the world.
+  internal::Polygon RobotFootprint(const Eigen::Isometry3d& X_WR) const {
+    internal::Polygon robot;
+    for (const Eigen::Vector2d& p : robot_footprint_R)
+      robot.push_back((X_WR * Eigen::Vector3d(p.x(), p.y(), 0.0)).head<2>());
+    return robot;
+  }
+
+  // A robot that starts inside a solid object or off the floor, and a goal inside a solid or
+  // off the floor, are mistakes in the scene (or a sweep's sample), not episodes: refused with
+  // the key and the value. Hazards are not solid: a start on a spill is an episode that enters
+  // it at once. Without floor objects the floor is the endless physics plane.
+  void CheckPlacement() const {
+    const scenes::RobotSpec& spec = scene.robot;
+    const internal::Polygon robot = RobotFootprint(scenes::Scene::RobotPose(spec.start));
+    const internal::Polygon goal = {scene.goal.position};
+    std::ostringstream start, at;
+    start << scene.source_path << ": robot.start: {x: " << spec.start.x << ", y: " << spec.start.y
+          << ", yaw: " << spec.start.yaw * 180.0 / std::numbers::pi << "}";
+    at << scene.source_path << ": goal.position: [" << scene.goal.position.x() << ", "
+       << scene.goal.position.y() << "]";
+    for (const Body& body : bodies) {
+      if (!body.collider || body.hazard || body.footprint.empty()) continue;
+      const std::string& name = scene.objects[body.object].name;
+      if (internal::PolygonDistance(robot, body.footprint) <= 0.0)
+        throw Error(start.str() + " puts the robot inside '" + name +
+                    "' (their footprints overlap); move the start or the object");
+      if (internal::PolygonDistance(goal, body.footprint) <= 0.0)
+        throw Error(at.str() + " is inside '" + name + "': no robot can reach it");
+    }
+    if (floor_footprints.empty()) return;
+    const auto on_floor = [&](const internal::Polygon& points) {
+      for (const internal::Polygon& floor : floor_footprints) {
+        bool all = true;
+        for (const Eigen::Vector2d& p : points)
+          all = all && internal::PolygonDistance({p}, floor) <= 0.0;
+        if (all) return true;
+      }
+      return false;
+    };
+    if (!on_floor(robot)) throw Error(start.str() + " puts the robot (partly) off the floor");
+    if (!on_floor(goal)) throw Error(at.str() + " is off the floor");
+  }
+
   void AddObject(int index) {
     const scenes::Object& object = scene.objects[index];
     Body body;
@@ -280,6 +326,7 @@ struct World::Impl {
     }
     // the floor is our own plane; a structure lying at floor level is that floor
     if (object.role == scenes::Role::kStructure && z_max <= kFloorLevel) {
+      floor_footprints.push_back(internal::ConvexHull(p_W));
       bodies.push_back(std::move(body));
       return;
     }
@@ -544,11 +591,7 @@ struct World::Impl {
       footprint = internal::ConvexHull(p_W);
     }
     if (footprint.empty()) return std::numeric_limits<double>::infinity();
-    internal::Polygon robot;
-    const Eigen::Isometry3d& X_WR = state.X_WR;
-    for (const Eigen::Vector2d& p : robot_footprint_R)
-      robot.push_back((X_WR * Eigen::Vector3d(p.x(), p.y(), 0.0)).head<2>());
-    return internal::PolygonDistance(robot, footprint);
+    return internal::PolygonDistance(RobotFootprint(state.X_WR), footprint);
   }
 };
 

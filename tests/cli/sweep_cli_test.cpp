@@ -85,6 +85,35 @@ TEST_F(SweepCommandTest, AKilledSweepResumedHasEveryEpisodeOnceAndTheUninterrupt
   EXPECT_EQ(SweepEpisodes(out), SweepEpisodes(Path("whole")));
 }
 
+// A disk that fills up mid-sweep (here a file-size limit, `ulimit -f`, which fails writes as a
+// full disk does): one clear line and exit 2, with one job or two (a worker thread's failed
+// write used to end the process in std::terminate, and SIGXFSZ killed it mid-line), and an
+// episodes.jsonl of whole lines that --resume completes to the uninterrupted results.
+TEST_F(SweepCommandTest, AFullDiskEndsTheSweepWithOneLineAndAnIntactFileThatResumes) {
+  const auto whole = RunGlassbot("sweep " + kTiny + " --out " + Path("whole") + " --quiet");
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  for (const std::string jobs : {"1", "2"}) {
+    const std::string out = Path("full_" + jobs);
+    // 6 KB: sweep.json and a few episode lines fit
+    const auto full = testing::RunShell("bash -c 'ulimit -f 6; exec " + std::string(GLASSBOT_CLI) +
+                                        " sweep " + kTiny + " --out " + out + " --quiet --jobs " +
+                                        jobs + "'");
+    EXPECT_EQ(full.exit_code, 2) << full.output;
+    EXPECT_THAT(full.output, HasSubstr("episodes.jsonl: cannot append an episode: File too large"));
+    EXPECT_EQ(std::count(full.output.begin(), full.output.end(), '\n'), 1) << full.output;
+    const std::string text = ReadFile(out + "/episodes.jsonl");
+    ASSERT_FALSE(text.empty());
+    EXPECT_EQ(text.back(), '\n') << "a torn last line";
+    const int before = CountLines(out + "/episodes.jsonl");
+    EXPECT_LT(before, 12);
+    EXPECT_EQ(static_cast<int>(SweepEpisodes(out).size()), before);
+
+    const auto resumed = RunGlassbot("sweep " + kTiny + " --out " + out + " --resume --quiet");
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+    EXPECT_EQ(SweepEpisodes(out), SweepEpisodes(Path("whole")));
+  }
+}
+
 TEST_F(SweepCommandTest, BadSweepFilesFailBeforeAnyEpisodeWithExitCodeTwo) {
   WriteFileAtomically(dir_ / "bad.yaml",
                       "scene: " + std::filesystem::absolute("scenes/corridor_pane.yaml").string() +

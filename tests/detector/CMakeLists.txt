@@ -1,5 +1,6 @@
 glassbot_add_test(detector_test
   SOURCES
+    dataset_test.cpp
     detection_test.cpp
     detector_test.cpp
     ensemble_test.cpp

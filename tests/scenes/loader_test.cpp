@@ -320,6 +320,18 @@ TEST(SceneErrorsTest, ShorthandMistakes) {
               HasSubstr("walls[0].bottom: must be below the wall's height"));
 }
 
+// lights cast no shadows, so a lamp inside a wall would light the room through it; one inside a
+// glass object is a lamp in a glass shade and stays
+TEST(SceneErrorsTest, APointLightInsideAnOpaqueSolidIsRefused) {
+  EXPECT_THAT(ErrorOf(Edit("position: [0, 0, 2.5]", "position: [3, 2.02, 1]")),
+              AllOf(HasSubstr("test.yaml: lights[0].position: [3, 2.02, 1] is inside 'wall0'"),
+                    HasSubstr("lights cast no shadows")));
+  EXPECT_THAT(ErrorOf(Edit("position: [0, 0, 2.5]", "position: [3, 1, -0.05]")),
+              HasSubstr("lights[0].position: [3, 1, -0.05] is inside 'floor'"));
+  EXPECT_EQ(ErrorOf(Edit("position: [0, 0, 2.5]", "position: [2, 1, 0.2]")), "no error");  // the glass ball
+  EXPECT_EQ(ErrorOf(Edit("position: [0, 0, 2.5]", "position: [3, 1.9, 1]")), "no error");  // beside the wall
+}
+
 TEST(SceneErrorsTest, ImageTextureNeedsAnExistingFile) {
   EXPECT_THAT(ErrorOf(Edit("kind: tiles", "kind: image, image: posters/missing.png")),
               AllOf(HasSubstr("materials[0].texture.image: image file not found"),

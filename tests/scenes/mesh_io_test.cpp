@@ -154,6 +154,22 @@ TEST(LoadMeshTest, FileWithoutTrianglesIsAnError) {
   EXPECT_THAT(ErrorOf(path), HasSubstr(path));
 }
 
+// what assimp passes on from the file unchecked: a zero-size mesh (every triangle on a line)
+// and coordinates that are NaN or infinite, or become so with the scale
+TEST(LoadMeshTest, AMeshWithoutAreaOrWithNonFiniteCoordinatesIsAnError) {
+  TempDir dir;
+  const std::string line = dir.File("line.obj");
+  WriteText(line, "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
+  EXPECT_THAT(ErrorOf(line), HasSubstr(line + ": mesh has no area"));
+  const std::string nan = dir.File("nan.obj");
+  WriteText(nan, "v 0 0 0\nv 1 0 0\nv 0 nan 1\nf 1 2 3\n");
+  EXPECT_THAT(ErrorOf(nan), HasSubstr(nan + ": mesh has a non-finite vertex coordinate"));
+  const std::string big = dir.File("big.obj");
+  WriteText(big, "v 0 0 0\nv 3e38 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_NO_THROW(LoadMesh(big));
+  EXPECT_THROW(LoadMesh(big, {10.0, 1.0, 1.0}), Error);
+}
+
 TEST(LoadMeshTest, NonPositiveScaleIsAnError) {
   TempDir dir;
   WriteObj(dir.File("box.obj"), MakeBox({1.0, 1.0, 1.0}));

@@ -177,6 +177,42 @@ TEST(WorldTest, BadOptionsAndScenesThrowNamingTheProblem) {
   }
 }
 
+// What the world is asked to start in, as the message says it: the robot inside an obstacle or
+// off the floor, the goal inside an obstacle or off the floor; a spill under the robot is fine.
+std::string PlacementError(const scenes::Scene& scene) {
+  try {
+    World world(scene);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), Error::Kind::kBadInput);
+    return e.what();
+  }
+  return "";
+}
+
+TEST(WorldTest, ARobotOrAGoalInsideAnObstacleOrOffTheFloorIsRefusedNamingKeyAndValue) {
+  scenes::Scene scene = EmptyScene();
+  AddBox(scene, "crate", 0.1, 0.2, {0.4, 0.4, 0.5});
+  EXPECT_EQ(PlacementError(scene),
+            "test: robot.start: {x: 0, y: 0, yaw: 0} puts the robot inside 'crate' (their "
+            "footprints overlap); move the start or the object");
+  scene = EmptyScene();
+  AddBox(scene, "wall", 5.0, 0.0, {0.2, 4.0, 2.0});
+  EXPECT_EQ(PlacementError(scene), "test: goal.position: [5, 0] is inside 'wall': no robot can reach it");
+  scene = EmptyScene();
+  scene.robot.start = {9.95, 0.0, 0.0};  // the floor ends at x = 10
+  EXPECT_EQ(PlacementError(scene), "test: robot.start: {x: 9.95, y: 0, yaw: 0} puts the robot (partly) off the floor");
+  scene = EmptyScene();
+  scene.goal.position = {12.0, 1.0};
+  EXPECT_EQ(PlacementError(scene), "test: goal.position: [12, 1] is off the floor");
+  // a box overhead (above the chassis) and a spill underneath are no obstacle to the start
+  scene = EmptyScene();
+  AddBox(scene, "spill", 0.0, 0.0, {1.0, 1.0, 0.005}, scenes::Physics::kHazard);
+  scene.objects.back().pose.xyz.z() = 0.0025;
+  AddBox(scene, "shelf", 0.0, 0.0, {1.0, 1.0, 0.1});
+  scene.objects.back().pose.xyz.z() = 1.5;
+  EXPECT_EQ(PlacementError(scene), "");
+}
+
 TEST(WorldTest, OdometryFollowsTheTruthAroundASquare) {
   scenes::Scene scene = EmptyScene();
   World world(scene);

@@ -2,7 +2,9 @@
 // rename over the target (atomic on POSIX file systems).
 #pragma once
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -17,14 +19,17 @@ inline void WriteFileAtomically(const std::filesystem::path& path, std::string_v
   std::filesystem::path tmp = path;
   tmp += ".tmp";
   {
+    errno = 0;
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(path.string() + ": cannot open for writing");
+    if (!out) throw Error(path.string() + ": cannot open for writing: " + std::strerror(errno));
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.flush();
     if (!out) {
+      // a full disk or a file-size limit: the target keeps what it held before
+      const std::string why = errno != 0 ? std::strerror(errno) : "write error";
       std::error_code ignored;
       std::filesystem::remove(tmp, ignored);
-      throw Error(path.string() + ": write failed");
+      throw Error(path.string() + ": write failed: " + why);
     }
   }
   std::error_code ec;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 namespace glassbot::detector {
 
@@ -19,9 +20,11 @@ struct DatasetItem {
 // missing or holds no image, or when an image has no mask.
 std::vector<DatasetItem> ListDataset(const std::string& dir);
 
-// Reads an image as 8-bit BGR. Throws Error naming the path when it is missing, unreadable
-// or empty.
-cv::Mat ReadImage(const std::string& path);
+// Reads a PNG, JPEG, BMP or PNM image as 8-bit BGR (or as `flags` say, e.g.
+// cv::IMREAD_GRAYSCALE). Throws Error naming the path when it is missing, of another format,
+// claims more than kMaxImagePixels (glassbot/image_header.hpp; checked before decoding), or
+// cannot be decoded.
+cv::Mat ReadImage(const std::string& path, int flags = cv::IMREAD_COLOR);
 
 // Reads an item's image and mask (as CV_8UC1). Throws Error naming the file when either is
 // unreadable or their sizes differ.
