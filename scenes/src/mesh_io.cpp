@@ -6,6 +6,7 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -62,15 +63,21 @@ void AppendMesh(const aiMesh& in, const Eigen::Vector3f& scale, Mesh& out) {
   }
 }
 
-// assimp 5.2's PLY reader loops forever on a header without `end_header` (a truncated
-// file), so such headers are refused before assimp sees them
+// assimp 5.2's PLY reader loops forever on a header without an `end_header` line: one cut off
+// (a truncated file) or run on into other text ("end_headervn ..."; found by fuzzing), so such
+// headers are refused before assimp sees them
 void RejectTruncatedPlyHeader(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string head(64 * 1024, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
-  if (head.rfind("ply", 0) == 0 && head.find("end_header") == std::string::npos)
-    throw Error(path + ": cannot read mesh: PLY header has no end_header line (truncated file?)");
+  if (head.rfind("ply", 0) != 0) return;
+  const std::string token = "end_header";
+  for (std::size_t at = head.find(token); at != std::string::npos; at = head.find(token, at + 1)) {
+    const std::size_t after = at + token.size();
+    if (after < head.size() && std::isspace(static_cast<unsigned char>(head[after]))) return;
+  }
+  throw Error(path + ": cannot read mesh: PLY header has no end_header line (truncated file?)");
 }
 
 }  // namespace

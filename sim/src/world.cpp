@@ -267,10 +267,11 @@ struct World::Impl {
     return robot;
   }
 
-  // A robot that starts inside a solid object or off the floor, and a goal inside a solid or
-  // off the floor, are mistakes in the scene (or a sweep's sample), not episodes: refused with
-  // the key and the value. Hazards are not solid: a start on a spill is an episode that enters
-  // it at once. Without floor objects the floor is the endless physics plane.
+  // A robot that starts inside a solid object or off the floor, and a goal inside a solid, are
+  // mistakes in the scene (or a sweep's sample), not episodes: refused with the key and the
+  // value. Hazards are not solid: a start on a spill is an episode that enters it at once. A goal
+  // beyond the floor is only far (the physics floor is an endless plane), as is one without
+  // floor objects.
   void CheckPlacement() const {
     const scenes::RobotSpec& spec = scene.robot;
     const internal::Polygon robot = RobotFootprint(scenes::Scene::RobotPose(spec.start));
@@ -300,7 +301,6 @@ struct World::Impl {
       return false;
     };
     if (!on_floor(robot)) throw Error(start.str() + " puts the robot (partly) off the floor");
-    if (!on_floor(goal)) throw Error(at.str() + " is off the floor");
   }
 
   void AddObject(int index) {

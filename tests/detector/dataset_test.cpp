@@ -78,7 +78,7 @@ TEST_F(ReadImageTest, AnImageClaimingMoreThanAHundredMegapixelsIsRefusedBeforeDe
               HasSubstr("bomb.png: PNG image of 60000x60000 pixels is more than the 100 megapixels"));
   // 10001 x 10000 is just over; 10000 x 10000 would be decoded
   EXPECT_THAT(std::string(ErrorOf(Write("over.bmp", [] {
-                std::string bmp(54, '\\0');
+                std::string bmp(54, '\0');
                 bmp[0] = 'B', bmp[1] = 'M', bmp[14] = 40;
                 bmp[18] = char(0x11), bmp[19] = 0x27;  // 10001
                 bmp[22] = char(0x10), bmp[23] = 0x27;  // 10000

@@ -1,5 +1,5 @@
 // Fuzz harness: an image file as `glassbot detect` takes it: read (detector::ReadImage, OpenCV's
-// decoders), detected with the shipped model, and drawn as the overlay it writes.
+// decoders), and, up to 256 x 256 pixels, detected with the shipped model and drawn as the overlay.
 #include <opencv2/imgcodecs.hpp>
 
 #include "fuzz_target.hpp"
@@ -12,6 +12,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string path = glassbot::fuzz::WriteTempFile("image", glassbot::fuzz::AsText(data, size));
   return glassbot::fuzz::Run([&] {
     const cv::Mat image = ReadImage(path);
+    // detection costs ~0.1 s a frame under ASan and does the same from 640 px width on: the
+    // decoders, not the detector, are what large inputs exercise
+    if (image.total() > 256 * 256) return;
     const Detection detection = detector.Detect(image, 1);
     std::vector<std::uint8_t> png;
     cv::imencode(".png", DrawOverlay(image, detection), png);

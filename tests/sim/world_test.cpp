@@ -177,8 +177,8 @@ TEST(WorldTest, BadOptionsAndScenesThrowNamingTheProblem) {
   }
 }
 
-// What the world is asked to start in, as the message says it: the robot inside an obstacle or
-// off the floor, the goal inside an obstacle or off the floor; a spill under the robot is fine.
+// What the world refuses to start in, as its message says it: the robot inside an obstacle or
+// off the floor, the goal inside an obstacle; a spill under the robot is fine.
 std::string PlacementError(const scenes::Scene& scene) {
   try {
     World world(scene);
@@ -189,7 +189,7 @@ std::string PlacementError(const scenes::Scene& scene) {
   return "";
 }
 
-TEST(WorldTest, ARobotOrAGoalInsideAnObstacleOrOffTheFloorIsRefusedNamingKeyAndValue) {
+TEST(WorldTest, ARobotInsideAnObstacleOrOffTheFloorOrAGoalInsideOneIsRefusedNamingKeyAndValue) {
   scenes::Scene scene = EmptyScene();
   AddBox(scene, "crate", 0.1, 0.2, {0.4, 0.4, 0.5});
   EXPECT_EQ(PlacementError(scene),
@@ -201,9 +201,10 @@ TEST(WorldTest, ARobotOrAGoalInsideAnObstacleOrOffTheFloorIsRefusedNamingKeyAndV
   scene = EmptyScene();
   scene.robot.start = {9.95, 0.0, 0.0};  // the floor ends at x = 10
   EXPECT_EQ(PlacementError(scene), "test: robot.start: {x: 9.95, y: 0, yaw: 0} puts the robot (partly) off the floor");
+  // a goal beyond the floor is only far: the physics floor is an endless plane
   scene = EmptyScene();
   scene.goal.position = {12.0, 1.0};
-  EXPECT_EQ(PlacementError(scene), "test: goal.position: [12, 1] is off the floor");
+  EXPECT_EQ(PlacementError(scene), "");
   // a box overhead (above the chassis) and a spill underneath are no obstacle to the start
   scene = EmptyScene();
   AddBox(scene, "spill", 0.0, 0.0, {1.0, 1.0, 0.005}, scenes::Physics::kHazard);
