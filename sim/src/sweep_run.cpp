@@ -80,7 +80,7 @@ class AppendFile {
  public:
   explicit AppendFile(const std::string& path) : path_(path) {
     fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw Error(path + ": cannot open for appending");
+    if (fd_ < 0) throw Error(path + ": cannot open for appending: " + std::strerror(errno));
   }
   ~AppendFile() { ::close(fd_); }
   AppendFile(const AppendFile&) = delete;
