@@ -1,0 +1,78 @@
+# Training split for the detector: panes, glass boxes and bottles in corridors and an office, on
+# tiled, wooden and carpeted floors. The test split (test.yaml) uses none of these layouts, glass
+# shapes or texture kinds. Format: scenes/README.md, "Data-generation specs".
+# Make it: glassbot datagen scenes/datagen/train.yaml --out /tmp/train --count 2000 --seed 1 --jobs 2
+description: >-
+  Training views: panes, glass boxes, bottles; corridor, bottle-room and office layouts; tiles,
+  wood and carpet floors, painted (plain), wood and tiled walls.
+
+image: {width: 320, height: 240}
+
+bases:
+  - {scene: ../corridor_pane.yaml}
+  - {scene: ../bottles.yaml}
+  - {scene: layouts/office.yaml}
+
+floor:
+  textures: [tiles, wood, carpet]
+  variants: 6
+  color_a: {min: [0.35, 0.3, 0.25], max: [0.8, 0.75, 0.7]}
+  color_b: {min: [0.1, 0.1, 0.08], max: [0.4, 0.35, 0.3]}
+  scale: [0.3, 1.0]
+  tint: {min: [0.8, 0.8, 0.8], max: [1.0, 1.0, 1.0]}
+  specular: [0.05, 0.4]
+
+walls:
+  textures: [none, wood, tiles]
+  variants: 6
+  color_a: {min: [0.5, 0.5, 0.45], max: [0.92, 0.9, 0.88]}
+  color_b: {min: [0.2, 0.2, 0.2], max: [0.6, 0.6, 0.6]}
+  scale: [0.3, 1.2]
+  specular: [0.02, 0.2]
+
+glass:
+  p_none: 0.2                 # one view in five has no glass (negatives)
+  count: [1, 2]
+  shapes: {pane: 3, box: 1, bottle: 2}
+  distance: [0.5, 5.5]        # near and far glass
+  lateral: [-0.8, 0.8]
+  yaw: [-35, 35]
+  material:
+    tint: {min: [0.82, 0.9, 0.88], max: [1.0, 1.0, 1.0]}
+    opacity: [0.05, 0.22]
+    ior: [1.45, 1.6]
+    refraction: [4, 18]
+    blur: [0.5, 3.0]
+    specular: [0.6, 1.0]
+    shininess: [150, 500]
+  pane: {width: [0.5, 1.6], height: [0.5, 1.8], thickness: [0.006, 0.015], lift: [0.0, 0.4]}
+  box: {x: [0.2, 0.8], y: [0.2, 0.8], z: [0.2, 0.9]}
+  bottle: {mesh: ../meshes/bottle.obj, scale: [0.8, 1.8], lying: 0.25, distance: [0.4, 2.0]}  # small: nearer
+
+distractors:
+  count: [0, 3]
+  shapes: [box, cylinder, sphere]
+  size: [0.1, 0.6]
+  distance: [0.6, 5.0]
+  surface: {textures: [none, wood, tiles], variants: 4}
+
+lights:
+  directional: [0, 2]
+  point: [1, 3]
+  intensity: [0.2, 0.7]
+  ambient: [0.15, 0.35]
+
+camera:
+  height: [0.25, 0.6]
+  pitch: [5, 25]
+  hfov: [50, 75]
+  path: [0.0, 0.6]
+  lateral: [-0.3, 0.3]
+  yaw: [-15, 15]
+
+sensor:
+  noise: [0.0, 3.0]
+  blur: [0.0, 0.8]
+  vignetting: [0.0, 0.3]
+  p_jpeg: 0.2
+  jpeg_quality: [60, 95]
