@@ -74,12 +74,21 @@ TEST(DetectorTest, ReportsTheGridNodesAndTiming) {
   EXPECT_GE(detection.timing.total_ms, detection.timing.features_ms + detection.timing.rewards_ms);
 }
 
+// Any image of at least one pixel is detected on the 4 x 3 grid; in one narrower or lower than
+// the grid (one pixel wide, 3 x 2) the regions left without pixels have no nodes and are never
+// highlighted (README, glassbot detect).
 TEST(DetectorTest, WorksOnOddAndTinySizes) {
   for (const cv::Size size : {cv::Size(333, 197), cv::Size(17, 9), cv::Size(3, 2), cv::Size(1, 1),
-                              cv::Size(640, 3), cv::Size(3, 640), cv::Size(4001, 3)}) {
+                              cv::Size(1, 480), cv::Size(640, 1), cv::Size(640, 3), cv::Size(3, 640),
+                              cv::Size(4001, 3)}) {
     const cv::Mat image(size, CV_8UC3, cv::Scalar(30, 120, 200));
     const Detection detection = MakeDetector().Detect(image, 1);
-    EXPECT_EQ(detection.regions.size(), 12u) << size;
+    ASSERT_EQ(detection.regions.size(), 12u) << size;
+    for (const Region& r : detection.regions) {
+      if (r.w > 0 && r.h > 0) continue;
+      EXPECT_EQ(r.interior_nodes, 0) << size;
+      EXPECT_FALSE(r.highlighted) << size;
+    }
   }
 }
 
