@@ -238,6 +238,9 @@ TEST(SceneErrorsTest, NonPositiveSizesAreRejected) {
               AllOf(HasSubstr("test.yaml:19:"), HasSubstr("objects[1].radius: must be > 0")));
   EXPECT_THAT(ErrorOf(Edit("size: [8, 4]", "size: [8, 0]")),
               HasSubstr("floor.size[1]: must be > 0, got '0'"));
+  // zero-size and zero-mass objects
+  EXPECT_THAT(ErrorOf(Edit("width: 1.0", "width: 0")), HasSubstr("objects[0].width: must be > 0, got '0'"));
+  EXPECT_THAT(ErrorOf(Edit("mass: 1.5", "mass: 0")), HasSubstr("objects[1].mass: must be > 0, got '0'"));
 }
 
 TEST(SceneErrorsTest, OutOfRangeValuesNameTheBound) {
