@@ -100,10 +100,15 @@ Mesh LoadMesh(const std::string& path, const Eigen::Vector3d& scale) {
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 80.0f);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
-                aiProcess_PreTransformVertices | aiProcess_SortByPType |
-                aiProcess_ValidateDataStructure | aiProcess_FindInvalidData);
+  // read, then post-process apart: ApplyPostProcessing validates the imported data before its
+  // first step, where ReadFile with the steps ran them on it unchecked, and a PLY face without
+  // indices then hit an assertion (abort) in assimp 5.2's triangulation (found by fuzzing)
+  const aiScene* scene = importer.ReadFile(path, 0);
+  if (scene != nullptr)
+    scene = importer.ApplyPostProcessing(
+        aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+        aiProcess_GenSmoothNormals | aiProcess_PreTransformVertices | aiProcess_SortByPType |
+        aiProcess_FindInvalidData);
   if (scene == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
     const std::string why = importer.GetErrorString();
     throw Error(path + ": cannot read mesh: " + (why.empty() ? "incomplete scene" : why));

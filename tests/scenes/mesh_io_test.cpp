@@ -146,6 +146,19 @@ TEST(LoadMeshTest, TruncatedPlyHeaderIsAnErrorNotAHang) {
   EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
 }
 
+// found by fuzzing (tests/data/fuzz/mesh/ply_face_without_indices.bin): a face of no indices
+// aborted the process in an assertion of assimp's triangulation; it is now assimp's validation
+// error, named with the file
+TEST(LoadMeshTest, AFaceWithoutIndicesIsAnErrorNotAnAbort) {
+  TempDir dir;
+  const std::string path = dir.File("empty_face.ply");
+  WriteText(path, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                  "property float z\nelement face 2\nproperty list uchar int vertex_indices\n"
+                  "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0\n");
+  EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": cannot read mesh: Validation failed: "
+                                              "aiMesh::mFaces[1].mNumIndices is 0"));
+}
+
 TEST(LoadMeshTest, UnknownFormatIsAnError) {
   TempDir dir;
   const std::string path = dir.File("box.xyz123");
