@@ -167,7 +167,8 @@ RewardModel RewardModel::Parse(const std::string& json_text, const std::string& 
   Json json;
   try {
     json = Json::parse(json_text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
+    // parse_error, and out_of_range for a number beyond double (1e999; found by fuzzing)
     throw Error(source_name + ": not valid JSON (" + e.what() + ")");
   }
   const Reader root(json, source_name, "");

@@ -70,6 +70,10 @@ TEST(RewardModelTest, ShippedDefaultModelLoads) { EXPECT_NO_THROW(RewardModel::L
 
 TEST(RewardModelTest, ErrorsNameFileKeyAndValue) {
   EXPECT_NE(ErrorOf("{not json").find("model.json: not valid JSON"), std::string::npos);
+  // found by fuzzing (tests/data/fuzz/reward_model/number_beyond_double.json): a number beyond
+  // double is nlohmann's out_of_range, which escaped as an internal error
+  EXPECT_NE(ErrorOf("{\"version\": 2e999}").find("model.json: not valid JSON (" ), std::string::npos)
+      << ErrorOf("{\"version\": 2e999}");
 
   nlohmann::json json = ValidJson();
   json["version"] = 7;
