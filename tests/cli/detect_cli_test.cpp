@@ -71,7 +71,7 @@ TEST_F(DetectCliTest, BadInputExitsTwoWithOneLineAndNoOutput) {
   std::ofstream(bad_model) << "{\"format\": \"glassbot-reward-model\", \"version\": 99}";
   const std::pair<std::string, std::string> cases[] = {
       {"detect " + (dir_ / "missing.png").string(), "missing.png: no such image file"},
-      {"detect " + text, "notes.png: unreadable or empty image"},
+      {"detect " + text, "notes.png: not an image glassbot reads (PNG, JPEG, BMP or PNM)"},
       {"detect " + image_ + " --mode quick", "'quick' is not one of fast, native"},
       {"detect " + image_ + " --threads 0", "--threads: 0"},
       {"detect " + image_ + " --seed minus", "--seed"},
