@@ -64,8 +64,8 @@ void AppendMesh(const aiMesh& in, const Eigen::Vector3f& scale, Mesh& out) {
 }
 
 // assimp 5.2's PLY reader loops forever on a header without an `end_header` line: one cut off
-// (a truncated file) or run on into other text ("end_headervn ..."; found by fuzzing), so such
-// headers are refused before assimp sees them
+// (a truncated file), run on into other text ("end_headervn ...") or joined to the line before
+// ("propend_header"; both found by fuzzing), so such headers are refused before assimp sees them
 void RejectTruncatedPlyHeader(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string head(64 * 1024, '\0');
@@ -75,7 +75,9 @@ void RejectTruncatedPlyHeader(const std::string& path) {
   const std::string token = "end_header";
   for (std::size_t at = head.find(token); at != std::string::npos; at = head.find(token, at + 1)) {
     const std::size_t after = at + token.size();
-    if (after < head.size() && std::isspace(static_cast<unsigned char>(head[after]))) return;
+    const bool line_start = head[at - 1] == '\n' || head[at - 1] == '\r';  // at > 0: "ply" first
+    if (line_start && after < head.size() && std::isspace(static_cast<unsigned char>(head[after])))
+      return;
   }
   throw Error(path + ": cannot read mesh: PLY header has no end_header line (truncated file?)");
 }
