@@ -11,6 +11,7 @@
 
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
+#include "glassbot/scenes/fittings.hpp"
 #include "glassbot/scenes/mesh_io.hpp"
 #include "glassbot/scenes/primitives.hpp"
 #include "glassbot/scenes/yaml_reader.hpp"
@@ -58,7 +59,10 @@ class SceneParser {
       for (std::size_t i = 0; i < items.size(); ++i) AddObject(scene, ParseWall(items[i], i));
     }
     if (auto v = map.Get("objects"))
-      for (const Value& item : v->Items()) AddObject(scene, ParseObject(item));
+      for (const Value& item : v->Items()) {
+        AddObject(scene, ParseObject(item));
+        AddFittings(item, scene);
+      }
     if (auto v = map.Get("lights")) {
       for (const Value& item : v->Items()) scene.lights.push_back(ParseLight(item));
     } else {
@@ -76,8 +80,9 @@ class SceneParser {
 
  private:
   Material ParseMaterial(const Value& v) {
-    const Map m(v, {"name", "type", "color", "texture", "specular", "shininess", "tint", "opacity",
-                    "ior", "refraction", "blur"});
+    const Map m(v, {"name", "type", "color", "texture", "specular", "shininess", "reflectivity",
+                    "gloss_blur", "tint", "opacity", "ior", "refraction", "blur", "scatter",
+                    "manifestation", "dirt"});
     Material material;
     const Value name = m.Required("name");
     material.name = name.String();
@@ -89,8 +94,10 @@ class SceneParser {
     if (auto t = m.Get("type")) material.transparent = t->Choice({"opaque", "glass"}) == 1;
 
     if (material.transparent) {
-      for (const char* key : {"color", "texture"})
-        m.Forbid(key, "glass takes tint, opacity, ior, refraction, blur, specular, shininess");
+      for (const char* key : {"color", "texture", "reflectivity", "gloss_blur"})
+        m.Forbid(key,
+                 "glass takes tint, opacity, ior, refraction, blur, scatter, specular, shininess, "
+                 "manifestation, dirt");
       GlassMaterial& g = material.glass;
       g.tint = m.Color("tint", g.tint);
       g.opacity = float(m.InRange("opacity", 0.0, 1.0, g.opacity));
@@ -102,8 +109,12 @@ class SceneParser {
       g.blur_px = float(m.NonNegative("blur", g.blur_px));
       g.specular = float(m.InRange("specular", 0.0, 1.0, g.specular));
       g.shininess = float(m.Positive("shininess", g.shininess));
+      g.scatter_deg = float(m.InRange("scatter", 0.0, 45.0, g.scatter_deg));
+      if (auto v = m.Get("manifestation")) g.manifestation = ParseManifestation(*v);
+      if (auto v = m.Get("dirt")) g.dirt = ParseDirt(*v);
     } else {
-      for (const char* key : {"tint", "opacity", "ior", "refraction", "blur"})
+      for (const char* key :
+           {"tint", "opacity", "ior", "refraction", "blur", "scatter", "manifestation", "dirt"})
         m.Forbid(key, "it is a glass property; add 'type: glass' or remove it");
       OpaqueMaterial& o = material.opaque;
       // a texture carries its own colours; `color` then only tints it
@@ -111,8 +122,43 @@ class SceneParser {
       if (auto t = m.Get("texture")) o.texture = ParseTexture(*t);
       o.specular = float(m.InRange("specular", 0.0, 1.0, o.specular));
       o.shininess = float(m.Positive("shininess", o.shininess));
+      o.reflectivity = float(m.InRange("reflectivity", 0.0, 1.0, o.reflectivity));
+      o.gloss_blur_px = float(m.InRange("gloss_blur", 0.0, 50.0, o.gloss_blur_px));
     }
     return material;
+  }
+
+  // `manifestation: {kind: band | dots, heights: [1.0, 1.5], band, pitch, color, opacity}`
+  Manifestation ParseManifestation(const Value& v) {
+    const Map m(v, {"kind", "heights", "band", "pitch", "color", "opacity"});
+    Manifestation mark;
+    mark.kind = m.Required("kind").Choice({"band", "dots"}) == 0 ? Manifestation::Kind::kBand
+                                                                 : Manifestation::Kind::kDots;
+    if (auto h = m.Get("heights")) {
+      const std::vector<Value> items = h->Items();
+      if (items.empty() || items.size() > 2) h->Fail("give one or two heights (m above the floor)");
+      mark.heights_m.clear();
+      for (const Value& item : items) mark.heights_m.push_back(item.InRange(0.0, 10.0));
+    }
+    mark.band_m = m.Positive("band", mark.band_m);
+    if (mark.kind == Manifestation::Kind::kDots)
+      mark.dot_pitch_m = m.Positive("pitch", mark.dot_pitch_m);
+    else
+      m.Forbid("pitch", "only 'kind: dots' has a dot pitch");
+    mark.color = m.Color("color", mark.color);
+    mark.opacity = float(m.InRange("opacity", 0.0, 1.0, mark.opacity));
+    return mark;
+  }
+
+  // `dirt: {dust: 0.3, fingerprints: 0.5, scale: 0.6, seed: 4}`
+  Dirt ParseDirt(const Value& v) {
+    const Map m(v, {"dust", "fingerprints", "scale", "seed"});
+    Dirt dirt;
+    dirt.dust = float(m.InRange("dust", 0.0, 1.0, dirt.dust));
+    dirt.fingerprints = float(m.InRange("fingerprints", 0.0, 1.0, dirt.fingerprints));
+    dirt.scale_m = m.Positive("scale", dirt.scale_m);
+    if (auto seed = m.Get("seed")) dirt.seed = seed->Uint64();
+    return dirt;
   }
 
   // `texture: brick` or `texture: {kind: brick, scale: 0.25, ...}`
@@ -169,7 +215,8 @@ class SceneParser {
 
   Object ParseObject(const Value& v) {
     const Map m(v, {"name", "shape", "size", "width", "height", "thickness", "radius", "segments",
-                    "mesh", "scale", "pose", "material", "physics", "mass", "role"});
+                    "mesh", "scale", "pose", "material", "physics", "mass", "role", "frame",
+                    "mullions", "transoms", "floor_channel", "clamps", "handle"});
     Object object;
     const Value name = m.Required("name");
     object.name = ClaimName(name, name.String());
@@ -266,7 +313,172 @@ class SceneParser {
       m.Forbid("mass", "only 'physics: dynamic' bodies have a mass");
     if (auto r = m.Get("role"))
       object.role = r->Choice({"obstacle", "structure"}) == 0 ? Role::kObstacle : Role::kStructure;
+    ParseFittings(m, object);
     return object;
+  }
+
+  // --- fittings (scenes/README.md, "Fittings"): what holds a pane, read and range-checked here;
+  // whether they fit the pane is CheckFittings' call, and MakeFittings makes their objects
+
+  void ParseFittings(const Map& m, Object& object) {
+    static const char* const kKeys[] = {"frame",         "mullions", "transoms",
+                                        "floor_channel", "clamps",   "handle"};
+    if (object.shape != Shape::kPane) {
+      for (const char* key : kKeys)
+        m.Forbid(key, "fittings hold panes (shape: pane), not a " + ToString(object.shape));
+      return;
+    }
+    Fittings& f = object.fittings;
+    if (auto v = m.Get("frame")) f.frame = ParseFrame(*v);
+    if (auto v = m.Get("mullions")) f.mullions = ParseBars(*v);
+    if (auto v = m.Get("transoms")) f.transoms = ParseBars(*v);
+    if (auto v = m.Get("floor_channel")) {
+      const Map c(*v, {"height", "depth", "material"});
+      FloorChannelSpec& s = f.floor_channel.emplace();
+      s.height = c.Positive("height", s.height);
+      s.depth = c.Positive("depth", s.depth);
+      s.material = MaterialRef(c.Required("material"));
+    }
+    if (auto v = m.Get("clamps")) f.clamps = ParseClamps(*v);
+    if (auto v = m.Get("handle")) f.handle = ParseHandle(*v, object.size.y());
+  }
+
+  // `false` or `true`
+  static bool Flag(const Value& v) { return v.Choice({"false", "true"}) == 1; }
+
+  FrameSpec ParseFrame(const Value& v) {
+    const Map m(v, {"face_width", "depth", "sides", "to_floor", "material"});
+    FrameSpec s;
+    s.face_width = m.Positive("face_width", s.face_width);
+    s.depth = m.Positive("depth", s.depth);
+    if (auto sides = m.Get("sides")) {
+      s.head = s.sill = s.jamb_left = s.jamb_right = false;
+      const std::vector<Value> items = sides->Items();
+      if (items.empty()) sides->Fail("empty list: name the members (head, sill, jambs, ...)");
+      for (const Value& item : items) {
+        const int k = item.Choice({"head", "sill", "jamb_left", "jamb_right", "jambs"});
+        bool* const members[] = {&s.head, &s.sill, &s.jamb_left, &s.jamb_right};
+        const bool given = k == 4 ? s.jamb_left || s.jamb_right : *members[k];
+        if (given) item.Fail("member given twice");
+        if (k == 4)
+          s.jamb_left = s.jamb_right = true;
+        else
+          *members[k] = true;
+      }
+    }
+    if (auto t = m.Get("to_floor")) s.to_floor = Flag(*t);
+    s.material = MaterialRef(m.Required("material"));
+    return s;
+  }
+
+  // mullions or transoms
+  BarSpec ParseBars(const Value& v) {
+    const Map m(v, {"count", "face_width", "depth", "material"});
+    BarSpec s;
+    if (auto c = m.Get("count")) s.count = c->PositiveInt();
+    s.face_width = m.Positive("face_width", s.face_width);
+    s.depth = m.Positive("depth", s.depth);
+    s.material = MaterialRef(m.Required("material"));
+    return s;
+  }
+
+  ClampSpec ParseClamps(const Value& v) {
+    const Map m(v, {"count", "edges", "length", "depth", "height", "inset", "material"});
+    ClampSpec s;
+    if (auto c = m.Get("count")) s.count = c->PositiveInt();
+    if (auto e = m.Get("edges")) {
+      static const std::vector<std::string> kEdges = {"bottom", "top", "left", "right"};
+      const std::vector<Value> items = e->IsScalar() ? std::vector<Value>{*e} : e->Items();
+      if (items.empty()) e->Fail("empty list: name at least one edge (bottom, top, left, right)");
+      s.edges.clear();
+      for (const Value& item : items) {
+        const Edge edge = static_cast<Edge>(item.Choice(kEdges));
+        if (std::find(s.edges.begin(), s.edges.end(), edge) != s.edges.end())
+          item.Fail("edge given twice");
+        s.edges.push_back(edge);
+      }
+    }
+    s.length = m.Positive("length", s.length);
+    s.depth = m.Positive("depth", s.depth);
+    s.height = m.Positive("height", s.height);
+    if (s.count == 1)
+      m.Forbid("inset", "one clamp sits in the middle of its edge");
+    else
+      s.inset = m.Positive("inset", s.inset);
+    s.material = MaterialRef(m.Required("material"));
+    return s;
+  }
+
+  // each type has its own default sizes (HandleDefaults); the offset defaults to 0.1 m in from the
+  // left edge
+  HandleSpec ParseHandle(const Value& v, double pane_width) {
+    const Map m(v, {"type", "height", "offset", "length", "width", "projection", "faces",
+                    "material"});
+    const auto type = m.Get("type");
+    HandleSpec s = HandleDefaults(type ? static_cast<HandleType>(type->Choice(
+                                             {"pull_bar", "knob", "push_plate"}))
+                                       : HandleType::kPullBar);
+    if (s.type == HandleType::kKnob)
+      m.Forbid("length", "a knob is round: its size is its width (diameter)");
+    else
+      s.length = m.Positive("length", s.length);
+    s.width = m.Positive("width", s.width);
+    s.projection = m.Positive("projection", s.projection);
+    s.height = m.Positive("height", s.height);
+    s.offset = m.Number("offset", std::max(0.0, pane_width / 2 - 0.1));
+    if (auto f = m.Get("faces")) {
+      const int faces = f->Choice({"front", "back", "both"});
+      s.front = faces != 1;
+      s.back = faces != 0;
+    }
+    s.material = MaterialRef(m.Required("material"));
+    return s;
+  }
+
+  // The value at `key` ("clamps.inset") under the object entry `item`, or the deepest part of
+  // that path the file gives (a default was used).
+  static Value ValueAt(const Value& item, const std::string& key) {
+    Value at = item;
+    for (std::size_t start = 0; !key.empty() && start <= key.size();) {
+      const std::size_t dot = key.find('.', start);
+      const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
+      if (!at.IsMap() || !at.node()[part].IsDefined()) break;
+      at = Value(&at.source(), at.node()[part], at.path() + "." + part, at.mark());
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+    return at;
+  }
+
+  // the fittings of the pane just added (scene.objects.back()), checked against it and added
+  // after it as structure objects
+  void AddFittings(const Value& item, Scene& scene) {
+    const Object& pane = scene.objects.back();
+    const Fittings& f = pane.fittings;
+    if (!f.Any()) return;
+    // opaque structure: a glass material would make them transparent in the ground truth
+    const std::pair<const char*, std::optional<int>> materials[] = {
+        {"frame", f.frame ? std::optional(f.frame->material) : std::nullopt},
+        {"mullions", f.mullions ? std::optional(f.mullions->material) : std::nullopt},
+        {"transoms", f.transoms ? std::optional(f.transoms->material) : std::nullopt},
+        {"floor_channel", f.floor_channel ? std::optional(f.floor_channel->material) : std::nullopt},
+        {"clamps", f.clamps ? std::optional(f.clamps->material) : std::nullopt},
+        {"handle", f.handle ? std::optional(f.handle->material) : std::nullopt}};
+    for (const auto& [key, material] : materials)
+      if (material && scene.materials[*material].transparent)
+        ValueAt(item, std::string(key) + ".material")
+            .Fail("fittings are opaque: this is a glass material");
+    if (const auto problem = CheckFittings(pane)) {
+      const Value at = ValueAt(item, problem->key);
+      // a key left at its default is named in the message, which points at its section
+      if (!problem->key.empty() && at.path() != item.path() + "." + problem->key)
+        at.Fail(problem->key.substr(problem->key.find('.') + 1) + ": " + problem->what);
+      at.Fail(problem->what);
+    }
+    for (Object& part : MakeFittings(pane)) {  // made before the first AddObject moves `pane`
+      ClaimName(item, part.name);
+      AddObject(scene, std::move(part));
+    }
   }
 
   std::shared_ptr<const Mesh> LoadCached(const Value& at, const std::string& path,
@@ -364,13 +576,14 @@ class SceneParser {
   }
 
   Light ParseLight(const Value& v) {
-    const Map m(v, {"type", "direction", "position", "color", "intensity"});
+    const Map m(v, {"type", "direction", "position", "color", "intensity", "radius"});
     Light light;
     if (auto t = m.Get("type"))
       light.type = t->Choice({"directional", "point"}) == 0 ? Light::Type::kDirectional
                                                             : Light::Type::kPoint;
     if (light.type == Light::Type::kDirectional) {
       m.Forbid("position", "a directional light has a direction; use 'type: point' for a position");
+      m.Forbid("radius", "only a point light is drawn as a lamp");
       if (auto d = m.Get("direction")) {
         light.direction = Vec3(*d);
         if (light.direction.norm() < 1e-9) d->Fail("a direction must not be zero");
@@ -379,6 +592,7 @@ class SceneParser {
     } else {
       m.Forbid("direction", "a point light has a position");
       light.position = Vec3(m.Required("position"));
+      light.radius_m = m.InRange("radius", 0.0, 1.0, light.radius_m);
     }
     light.color = m.Color("color", light.color);
     light.intensity = float(m.NonNegative("intensity", light.intensity));

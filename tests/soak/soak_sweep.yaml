@@ -1,8 +1,10 @@
-# The soak's sweep (tests/soak/sweep_soak): 1000 grid samples x 2 controllers = 2000 short
-# episodes (1.5 s at 32x24, no detector), so the kills and resumes, not the episodes, take the time.
-description: soak sweep, 50 pane offsets x 20 yaws x oracle/blind
+# The soak's sweep (tests/soak/sweep_soak): 1000 grid samples x 2 detectors = 2000 short
+# episodes (1.5 s at 32x24, ground truth or no camera), so the kills and resumes, not the
+# episodes, take the time.
+description: soak sweep, 50 pane offsets x 20 yaws x truth/none
 scene: ../../scenes/corridor_pane.yaml
-controllers: [oracle, blind]
+detectors: [truth, none]
+controllers: [turn]
 sampling: {method: grid, seed: 5}
 episode: {max_time: 1.5, width: 32, height: 24}
 parameters:
