@@ -238,6 +238,9 @@ TEST(SceneErrorsTest, NonPositiveSizesAreRejected) {
               AllOf(HasSubstr("test.yaml:19:"), HasSubstr("objects[1].radius: must be > 0")));
   EXPECT_THAT(ErrorOf(Edit("size: [8, 4]", "size: [8, 0]")),
               HasSubstr("floor.size[1]: must be > 0, got '0'"));
+  // zero-size and zero-mass objects
+  EXPECT_THAT(ErrorOf(Edit("width: 1.0", "width: 0")), HasSubstr("objects[0].width: must be > 0, got '0'"));
+  EXPECT_THAT(ErrorOf(Edit("mass: 1.5", "mass: 0")), HasSubstr("objects[1].mass: must be > 0, got '0'"));
 }
 
 TEST(SceneErrorsTest, OutOfRangeValuesNameTheBound) {
@@ -381,6 +384,18 @@ TEST(SceneErrorsTest, ShorthandMistakes) {
               AllOf(HasSubstr("walls[0].to: a wall must have length"), HasSubstr("test.yaml:11:")));
   EXPECT_THAT(ErrorOf(Edit("height: 2.4", "height: 2.4, bottom: 3")),
               HasSubstr("walls[0].bottom: must be below the wall's height"));
+}
+
+// lights cast no shadows, so a lamp inside a wall would light the room through it; one inside a
+// glass object is a lamp in a glass shade and stays
+TEST(SceneErrorsTest, APointLightInsideAnOpaqueSolidIsRefused) {
+  EXPECT_THAT(ErrorOf(Edit("position: [0, 0, 2.5]", "position: [3, 2.02, 1]")),
+              AllOf(HasSubstr("test.yaml: lights[0].position: [3, 2.02, 1] is inside 'wall0'"),
+                    HasSubstr("lights cast no shadows")));
+  EXPECT_THAT(ErrorOf(Edit("position: [0, 0, 2.5]", "position: [3, 1, -0.05]")),
+              HasSubstr("lights[0].position: [3, 1, -0.05] is inside 'floor'"));
+  EXPECT_EQ(ErrorOf(Edit("position: [0, 0, 2.5]", "position: [2, 1, 0.2]")), "no error");  // the glass ball
+  EXPECT_EQ(ErrorOf(Edit("position: [0, 0, 2.5]", "position: [3, 1.9, 1]")), "no error");  // beside the wall
 }
 
 TEST(SceneErrorsTest, ImageTextureNeedsAnExistingFile) {
