@@ -6,10 +6,14 @@ glassbot_add_library(scenes
     src/mesh_io.cpp
     src/yaml_reader.cpp
     src/loader.cpp
+    src/scene_checks.cpp
+    src/fittings.cpp
     src/image_ops.cpp
     src/texture.cpp
+    src/dirt.cpp
     src/synth2d.cpp
     src/datagen_spec.cpp
+    src/datagen_fittings.cpp
   PUBLIC_DEPS Eigen3::Eigen glassbot::base ${OpenCV_LIBS} yaml-cpp
   PRIVATE_DEPS assimp::assimp nlohmann_json::nlohmann_json)
 
