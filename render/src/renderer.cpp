@@ -158,7 +158,6 @@ struct Renderer::Impl {
   GLuint color_tex = 0, background_tex = 0, instance_tex = 0, depth_tex = 0, depth_opaque_tex = 0,
          depth_rb = 0, opaque_fbo = 0, glass_fbo = 0, readback_fbo = 0;
   int background_levels = 1;  // mipmap levels of background_tex, for wide blur behind glass
-  GLuint level_fbo[kBackgroundLevels] = {};  // one per level of background_tex
   int mirror_w = 0, mirror_h = 0;  // the mirror images' size
   GLuint mirror_tex = 0, mirror_depth_rb = 0, mirror_fbo[kMaxMirrorLayers] = {};
   int cube_px = 0;
@@ -190,7 +189,8 @@ struct Renderer::Impl {
   // Whether a glass material of the scene may blur wider than kMipBlur_px at this camera (its
   // blur, its scatter or its dirt), so the frame needs the background's mipmap levels.
   bool WideBlur(const CameraModel& camera) const;
-  // Halves background_tex level by level (linear blits: a 2x2 box each).
+  // Halves background_tex level by level (a 2x2 box each) by glGenerateMipmap: llvmpipe's own
+  // mipmap path, a fifth of the CPU time of one framebuffer blit per level.
   void BuildBackgroundLevels();
   void ResizeMirrors(int w, int h);  // kMaxMirrorLayers layers
   void SetViewUniforms(GLuint program, const View& view);
@@ -217,7 +217,6 @@ Renderer::Impl::~Impl() {
   glDeleteFramebuffers(1, &opaque_fbo);
   glDeleteFramebuffers(1, &glass_fbo);
   glDeleteFramebuffers(1, &readback_fbo);
-  glDeleteFramebuffers(kBackgroundLevels, level_fbo);
   glDeleteFramebuffers(kMaxMirrorLayers, mirror_fbo);
   glDeleteFramebuffers(1, &cube_fbo);
   const GLuint textures[] = {color_tex,        background_tex, instance_tex, depth_tex,
@@ -524,7 +523,6 @@ void Renderer::Impl::Resize(int w, int h) {
   glDeleteFramebuffers(1, &opaque_fbo);
   glDeleteFramebuffers(1, &glass_fbo);
   glDeleteFramebuffers(1, &readback_fbo);
-  glDeleteFramebuffers(kBackgroundLevels, level_fbo);
   const GLuint old[] = {color_tex, background_tex, instance_tex, depth_tex, depth_opaque_tex};
   glDeleteTextures(5, old);
   glDeleteRenderbuffers(1, &depth_rb);
@@ -581,12 +579,6 @@ void Renderer::Impl::Resize(int w, int h) {
   glGenFramebuffers(1, &readback_fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, readback_fbo);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, depth_opaque_tex, 0);
-  glGenFramebuffers(background_levels, level_fbo);
-  for (int level = 0; level < background_levels; ++level) {
-    glBindFramebuffer(GL_FRAMEBUFFER, level_fbo[level]);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, background_tex,
-                           level);
-  }
 
   rgba.create(h, w, CV_8UC4);
   CheckGl("framebuffer setup");
@@ -826,13 +818,9 @@ bool Renderer::Impl::WideBlur(const CameraModel& camera) const {
 }
 
 void Renderer::Impl::BuildBackgroundLevels() {
-  for (int level = 1; level < background_levels; ++level) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, level_fbo[level - 1]);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, level_fbo[level]);
-    glBlitFramebuffer(0, 0, std::max(1, width >> (level - 1)), std::max(1, height >> (level - 1)),
-                      0, 0, std::max(1, width >> level), std::max(1, height >> level),
-                      GL_COLOR_BUFFER_BIT, GL_LINEAR);
-  }
+  glActiveTexture(GL_TEXTURE0 + kUnitMain);
+  glBindTexture(GL_TEXTURE_2D, background_tex);
+  glGenerateMipmap(GL_TEXTURE_2D);
 }
 
 bool Renderer::Impl::EnvironmentsCurrent() const {
