@@ -113,6 +113,7 @@ class NetDetector final : public GlassDetector {
       : name_(name), path_(path), options_(options) {
     const std::string bytes = ReadFile(path);
     const OnnxInfo info = ReadOnnxInfo(bytes, path);
+    CheckOnnxWiring(info, path);
     contract_ = ReadContract(path, info);
     metadata_ = info.metadata;
     hash_ = Hex(Fnv1a(bytes));

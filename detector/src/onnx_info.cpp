@@ -1,6 +1,7 @@
 // A reader of the few ONNX ModelProto fields the segmenter needs (onnx.proto3 field numbers):
-// ModelProto.graph = 7, .metadata_props = 14 {key = 1, value = 2}; GraphProto.initializer = 5
-// {TensorProto.name = 8}, .input = 11, .output = 12; ValueInfoProto {name = 1, type = 2};
+// ModelProto.graph = 7, .metadata_props = 14 {key = 1, value = 2}; GraphProto.node = 1
+// {NodeProto.input = 1, .output = 2, .op_type = 4}, .initializer = 5 {TensorProto.name = 8},
+// .input = 11, .output = 12; ValueInfoProto {name = 1, type = 2};
 // TypeProto.tensor_type = 1 {shape = 2}; TensorShapeProto.dim = 1 {dim_value = 1, dim_param = 2}.
 #include "onnx_info.hpp"
 
@@ -127,6 +128,22 @@ std::string StringField(std::string_view bytes, int wanted, const std::string& s
   return "";
 }
 
+OnnxNodeInfo Node(std::string_view bytes, const std::string& source) {
+  OnnxNodeInfo node;
+  Reader r(bytes, source);
+  for (int field, wire; r.Next(field, wire);) {
+    if (field == 1 && wire == 2)
+      node.inputs.emplace_back(r.Bytes());
+    else if (field == 2 && wire == 2)
+      node.outputs.emplace_back(r.Bytes());
+    else if (field == 4 && wire == 2)
+      node.op_type = std::string(r.Bytes());
+    else
+      r.Skip(wire);
+  }
+  return node;
+}
+
 }  // namespace
 
 OnnxInfo ReadOnnxInfo(std::string_view bytes, const std::string& source) {
@@ -146,12 +163,13 @@ OnnxInfo ReadOnnxInfo(std::string_view bytes, const std::string& source) {
     }
   }
   if (!has_graph) throw Error(source + ": not an ONNX model (no graph)");
-  std::set<std::string> initializers;
   std::vector<OnnxTensorInfo> inputs;
   Reader g(graph, source);
   for (int field, wire; g.Next(field, wire);) {
-    if (field == 5 && wire == 2)
-      initializers.insert(StringField(g.Bytes(), 8, source));
+    if (field == 1 && wire == 2)
+      info.nodes.push_back(Node(g.Bytes(), source));
+    else if (field == 5 && wire == 2)
+      info.initializers.push_back(StringField(g.Bytes(), 8, source));
     else if (field == 11 && wire == 2)
       inputs.push_back(ValueInfo(g.Bytes(), source));
     else if (field == 12 && wire == 2)
@@ -160,9 +178,26 @@ OnnxInfo ReadOnnxInfo(std::string_view bytes, const std::string& source) {
       g.Skip(wire);
   }
   // exports of old list the weights among the inputs too
+  const std::set<std::string> initializers(info.initializers.begin(), info.initializers.end());
   for (OnnxTensorInfo& input : inputs)
     if (!initializers.count(input.name)) info.inputs.push_back(std::move(input));
   return info;
+}
+
+void CheckOnnxWiring(const OnnxInfo& info, const std::string& source) {
+  std::set<std::string> made(info.initializers.begin(), info.initializers.end());
+  for (const OnnxTensorInfo& input : info.inputs) made.insert(input.name);
+  for (std::size_t i = 0; i < info.nodes.size(); ++i) {
+    const OnnxNodeInfo& node = info.nodes[i];
+    for (const std::string& input : node.inputs)
+      if (!input.empty() && !made.count(input))
+        throw Error(source + ": node " + std::to_string(i) + " (" + node.op_type + ") reads '" +
+                    input + "', which no graph input, initializer or earlier node makes");
+    made.insert(node.outputs.begin(), node.outputs.end());
+  }
+  for (const OnnxTensorInfo& output : info.outputs)
+    if (!made.count(output.name))
+      throw Error(source + ": graph output '" + output.name + "' is made by no node");
 }
 
 std::string ShapeText(const std::vector<std::int64_t>& dims) {

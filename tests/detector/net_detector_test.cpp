@@ -114,6 +114,17 @@ TEST_F(NetDetectorTest, AWrongModelFailsWhenItLoadsNamingWhatIsWrong) {
   Model two = BrightIsGlass(32, 24);
   two.inputs += Bytes(11, ValueInfo("depth", {1, 1, 24, 32}));
   EXPECT_THAT(LoadError(Write(two)), HasSubstr("has 2 inputs; a segmentation model takes one"));
+  // OpenCV 4.6's importer crashed on a weight no initializer makes (found by fuzzing:
+  // tests/data/fuzz/onnx/conv_weight_made_by_nothing.onnx); the wiring is checked first
+  Model unwired = BrightIsGlass(32, 24);
+  unwired.nodes = Bytes(1, Node("Conv", {"image", "w2", "bias"}, {"logits"},
+                                IntsAttribute("kernel_shape", {1, 1})));
+  EXPECT_THAT(LoadError(Write(unwired)),
+              HasSubstr("m.onnx: node 0 (Conv) reads 'w2', which no graph input, initializer or "
+                        "earlier node makes"));
+  unwired.nodes = Bytes(1, Node("Conv", {"image", "weight", "bias"}, {"other"},
+                                IntsAttribute("kernel_shape", {1, 1})));
+  EXPECT_THAT(LoadError(Write(unwired)), HasSubstr("graph output 'logits' is made by no node"));
   EXPECT_THAT(LoadError(Write(Passthrough({1, 3, 24, 32}))),
               HasSubstr("output 'out' has shape 1x3x24x32; expected 1 x 1 x H x W (glass) or "
                         "1 x 2 x H x W"));

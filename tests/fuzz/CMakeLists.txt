@@ -32,5 +32,4 @@ glassbot_add_fuzzer(sweep SOURCES fuzz_sweep.cpp LIBS glassbot::sim)
 glassbot_add_fuzzer(datagen SOURCES fuzz_datagen.cpp LIBS glassbot::scenes)
 glassbot_add_fuzzer(reward_model SOURCES fuzz_reward_model.cpp LIBS glassbot::detector)
 glassbot_add_fuzzer(image SOURCES fuzz_image.cpp LIBS glassbot::detector ${OpenCV_LIBS})
-# The learned detector's ONNX-model check (`--detector onnx:FILE`, issue 18) gets its harness
-# here when it lands: glassbot_add_fuzzer(onnx_model ...) over the check that loads the model.
+glassbot_add_fuzzer(onnx SOURCES fuzz_onnx.cpp LIBS glassbot::detector ${OpenCV_LIBS})
