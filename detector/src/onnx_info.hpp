@@ -31,8 +31,8 @@ struct OnnxInfo {
   std::vector<std::pair<std::string, std::string>> metadata;  // metadata_props, in file order
 };
 
-// Reads the model proto in `bytes`; throws Error naming `source` when it is not protobuf or has
-// no graph.
+// Reads the model proto in `bytes`; throws Error naming `source` when it is not protobuf, has
+// no graph, or holds a tensor (initializer, Constant value) whose data is not what its dims say.
 OnnxInfo ReadOnnxInfo(std::string_view bytes, const std::string& source);
 
 // Throws Error naming `source` when a node reads a tensor that no graph input, initializer or

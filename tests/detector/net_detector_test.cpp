@@ -125,6 +125,14 @@ TEST_F(NetDetectorTest, AWrongModelFailsWhenItLoadsNamingWhatIsWrong) {
   unwired.nodes = Bytes(1, Node("Conv", {"image", "weight", "bias"}, {"other"},
                                 IntsAttribute("kernel_shape", {1, 1})));
   EXPECT_THAT(LoadError(Write(unwired)), HasSubstr("graph output 'logits' is made by no node"));
+  // OpenCV 4.6's importer copied past the end of raw data shorter than its dims (found by
+  // fuzzing: tests/data/fuzz/onnx/initializer_raw_data_shorter_than_dims.onnx)
+  Model short_weight = BrightIsGlass(32, 24);
+  short_weight.initializers = Bytes(5, FloatTensor("weight", {1, 3, 1, 1}, {1.0f, 1.0f})) +
+                              Bytes(5, FloatTensor("bias", {1}, {0.0f}));
+  EXPECT_THAT(LoadError(Write(short_weight)),
+              HasSubstr("m.onnx: tensor 'weight' of shape 1x3x1x1 needs 12 bytes of raw data and "
+                        "has 8"));
   EXPECT_THAT(LoadError(Write(Passthrough({1, 3, 24, 32}))),
               HasSubstr("output 'out' has shape 1x3x24x32; expected 1 x 1 x H x W (glass) or "
                         "1 x 2 x H x W"));
