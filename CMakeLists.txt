@@ -13,6 +13,7 @@ endif()
 option(GLASSBOT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GLASSBOT_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
 option(GLASSBOT_FUZZ "Link the fuzz harnesses with libFuzzer (clang; the fuzz preset)" OFF)
+option(GLASSBOT_TSAN "Tests built for ThreadSanitizer (the tsan preset): OpenCV runs serially" OFF)
 
 include(cmake/GlassbotDependencies.cmake)
 include(cmake/GlassbotTargets.cmake)

@@ -21,6 +21,10 @@ endfunction()
 function(glassbot_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  if(GLASSBOT_TSAN)  # OpenCV's loops off TBB, whose synchronisation TSan cannot see
+    target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/tsan_serial_opencv.cpp)
+    target_link_libraries(${name} PRIVATE ${OpenCV_LIBS})
+  endif()
   target_compile_options(${name} PRIVATE ${GLASSBOT_WARNINGS})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE
