@@ -7,6 +7,7 @@ glassbot_add_library(render
     src/ground_truth.cpp
     src/options.cpp
     src/renderer.cpp
+    src/robot_view.cpp
     src/sensor.cpp
     src/shaders.cpp
     src/texture_tiles.cpp

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
-#include <numbers>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
@@ -17,6 +16,7 @@
 #include "glassbot/file_io.hpp"
 #include "glassbot/render/ground_truth.hpp"
 #include "glassbot/render/renderer.hpp"
+#include "glassbot/render/robot_view.hpp"
 #include "glassbot/scenes/loader.hpp"
 
 namespace glassbot::cli {
@@ -65,28 +65,30 @@ void Render(const RenderArgs& args) {
   if (!args.pose.empty()) {
     const std::vector<double> v = ParseNumbers(args.pose, ',', "--pose");
     if (v.size() != 3) throw Error("--pose: '" + args.pose + "' must be x,y,yaw (m, m, degrees)");
-    pose = {v[0], v[1], v[2] * std::numbers::pi / 180.0};
+    pose = render::PoseFromDegrees(v[0], v[1], v[2]);
   }
   int width = scene.robot.camera.width, height = scene.robot.camera.height;
   if (!args.size.empty()) {
     const std::vector<double> v = ParseNumbers(args.size, 'x', "--size");
-    if (v.size() != 2 || v[0] < 1 || v[1] < 1 || v[0] > 8192 || v[1] > 8192 ||
-        v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]))
-      throw Error("--size: '" + args.size + "' must be WxH, whole pixels in [1, 8192]");
+    if (v.size() != 2 || v[0] < 1 || v[1] < 1 || v[0] > render::kMaxImageSide ||
+        v[1] > render::kMaxImageSide || v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]))
+      throw Error("--size: '" + args.size + "' must be WxH, whole pixels in [1, " +
+                  std::to_string(render::kMaxImageSide) + "]");
     width = static_cast<int>(v[0]);
     height = static_cast<int>(v[1]);
   }
   render::Options options;
-  if (args.sensor == "webcam")
-    options = render::Options::Webcam();
-  else if (args.sensor != "clean")
-    throw Error("--sensor: '" + args.sensor + "' is not one of clean, webcam");
+  try {
+    options = render::Options::ForSensor(args.sensor);
+  } catch (const Error& e) {
+    throw Error(std::string("--sensor: ") + e.what());
+  }
   ApplyOverrides("--option", args.overrides, options);
   options.Validate();
 
-  const render::CameraModel camera =
-      render::CameraModel::FromFov(width, height, scene.robot.camera.hfov_deg);
-  const Eigen::Isometry3d X_WC = scenes::Scene::RobotPose(pose) * scene.robot.camera.X_RC();
+  const render::RobotView view = render::ViewFromRobot(scene, pose, width, height);
+  const render::CameraModel& camera = view.camera;
+  const Eigen::Isometry3d& X_WC = view.X_WC;
   render::Renderer renderer(scene, options);
   const render::Frame& frame = renderer.Render(camera, X_WC, {}, args.seed);
 

@@ -108,9 +108,7 @@ struct DetectorFlags {
   static void CheckModelFlag(const std::string& name, const CLI::Option* model_flag,
                              const std::string& flag) {
     if (model_flag == nullptr || model_flag->count() == 0) return;
-    if (detector::ParseDetectorName(name).kind != detector::DetectorKind::kCrba)
-      throw Error(flag + ": is the reward model of crba, and --detector " + name +
-                  " reads none; drop " + flag);
+    detector::CheckRewardModelGiven(name, flag);
   }
 };
 

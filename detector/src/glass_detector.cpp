@@ -122,6 +122,12 @@ std::string DetectorChoices() { return "crba, net, onnx:FILE, truth, none"; }
 
 std::string DefaultNetPath() { return std::string(GLASSBOT_DETECTOR_MODEL_DIR) + "/net.onnx"; }
 
+void CheckRewardModelGiven(const std::string& name, const std::string& flag) {
+  if (ParseDetectorName(name).kind != DetectorKind::kCrba)
+    throw Error(flag + ": is the reward model of crba, and detector " + name + " reads none; drop " +
+                flag);
+}
+
 std::unique_ptr<GlassDetector> MakeDetector(const std::string& name, const DetectorConfig& config) {
   const DetectorName parsed = ParseDetectorName(name);
   config.options.Validate();

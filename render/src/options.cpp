@@ -54,6 +54,12 @@ Options Options::Webcam() {
   return options;
 }
 
+Options Options::ForSensor(const std::string& sensor) {
+  if (sensor == "clean") return Options();
+  if (sensor == "webcam") return Webcam();
+  throw Error("sensor '" + sensor + "' is not one of clean, webcam");
+}
+
 void Options::Validate() const {
   if (!(near_m > 0.0) || !std::isfinite(near_m)) CheckRange("near_m", near_m, 1e-6, 1e6);
   if (!(far_m > near_m) || !std::isfinite(far_m)) {

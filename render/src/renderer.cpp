@@ -1139,6 +1139,12 @@ const Frame& Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d
   return f;
 }
 
+Frame Renderer::ReleaseFrame() {
+  Frame frame = std::move(impl_->frame);
+  impl_->frame = Frame();
+  return frame;
+}
+
 void UseWorkerThreadRasterisation(int workers) {
   if (workers > 1) setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);  // a user's value wins
 }

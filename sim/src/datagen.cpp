@@ -237,7 +237,7 @@ DatagenRenderer::DatagenRenderer(DatagenRenderer&&) noexcept = default;
 const cv::Mat& DatagenRenderer::last_bgr() const { return impl_->bgr; }
 const cv::Mat& DatagenRenderer::last_mask() const { return impl_->mask; }
 
-DatagenFiles DatagenRenderer::Render(const scenes::DatagenSample& sample) {
+DatagenView DatagenRenderer::RenderView(const scenes::DatagenSample& sample) {
   Impl& r = *impl_;
   render::Options options;
   options.bake_lights = false;  // one program per light layout, not per image
@@ -254,7 +254,8 @@ DatagenFiles DatagenRenderer::Render(const scenes::DatagenSample& sample) {
   r.scene = std::move(scene);
   const render::CameraModel camera =
       render::CameraModel::FromFov(sample.width, sample.height, sample.hfov_deg);
-  const render::Frame& frame = r.renderer->Render(camera, sample.X_WC, {}, sample.noise_seed);
+  r.renderer->Render(camera, sample.X_WC, {}, sample.noise_seed);
+  const render::Frame frame = r.renderer->ReleaseFrame();
   r.bgr = frame.bgr;
   r.mask = render::TransparentMask(frame.labels);
 
@@ -286,17 +287,22 @@ DatagenFiles DatagenRenderer::Render(const scenes::DatagenSample& sample) {
   meta["glass_px"] = glass_px;
   meta["opaque_px"] = opaque_px;
 
+  return {r.bgr, r.mask, frame.labels, frame.depth, meta.dump()};
+}
+
+DatagenFiles DatagenRenderer::Render(const scenes::DatagenSample& sample) {
+  const DatagenView view = RenderView(sample);
   DatagenFiles files;
   // without a level OpenCV encodes for speed (the SUB filter, zlib level 1): about three times
   // faster than any explicit level, which also tries every row filter
   std::vector<int> png;
-  if (r.png_compression >= 0) png = {cv::IMWRITE_PNG_COMPRESSION, r.png_compression};
-  if (!cv::imencode(".png", r.bgr, files.image, png) ||
-      !cv::imencode(".png", r.mask, files.mask, png) ||
-      !cv::imencode(".png", frame.labels, files.labels, png) ||
-      !cv::imencode(".png", render::DepthToMillimetres(frame.depth), files.depth, png))
+  if (impl_->png_compression >= 0) png = {cv::IMWRITE_PNG_COMPRESSION, impl_->png_compression};
+  if (!cv::imencode(".png", view.bgr, files.image, png) ||
+      !cv::imencode(".png", view.mask, files.mask, png) ||
+      !cv::imencode(".png", view.labels, files.labels, png) ||
+      !cv::imencode(".png", render::DepthToMillimetres(view.depth), files.depth, png))
     throw Error("datagen: PNG encoding failed", Error::Kind::kInternal);
-  files.meta_line = meta.dump();
+  files.meta_line = view.meta_line;
   return files;
 }
 

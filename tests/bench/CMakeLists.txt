@@ -18,3 +18,13 @@ glassbot_add_benchmark(datagen_bench
 glassbot_add_benchmark(sweep_bench
   SOURCES sweep_bench.cpp
   LIBS glassbot::sim glassbot::scenes nlohmann_json::nlohmann_json)
+
+# rendering through the Python module against the C++ renderer (an embedded interpreter)
+if(GLASSBOT_BUILD_PYTHON)
+  glassbot_add_benchmark(python_bench
+    SOURCES python_bench.cpp
+    LIBS glassbot::render glassbot::scenes pybind11::embed)
+  target_compile_definitions(python_bench PRIVATE
+    GLASSBOT_PYTHON_DIR="${PROJECT_BINARY_DIR}/python")
+  add_dependencies(python_bench glassbot_python)
+endif()

@@ -86,6 +86,11 @@ std::unique_ptr<GlassDetector> MakeDetector(const std::string& name, const Detec
 // invalid options.
 std::unique_ptr<GlassDetector> MakeCrbaDetector(RewardModel model, const Options& options);
 
+// A reward model given for a detector that reads none would be silently ignored: throws Error
+// "FLAG: is the reward model of crba, and detector NAME reads none; drop FLAG" unless `name` is
+// crba (FLAG is how the caller spells the argument: `--model`, `model=`). Throws for a bad name.
+void CheckRewardModelGiven(const std::string& name, const std::string& flag);
+
 // The file the detector `name` loads its model from ("" when it has none): what a sweep hashes
 // to tell a retrained model apart. Throws Error for a bad name.
 std::string DetectorModelPath(const std::string& name, const DetectorConfig& config);

@@ -75,6 +75,9 @@ struct Options {
 
   // A mild webcam: noise 2 levels, blur 0.5 px, 25 % vignetting, no JPEG.
   static Options Webcam();
+  // The options of a sensor model by name: "clean" (the defaults) or "webcam" (Webcam()); throws
+  // Error naming the value otherwise.
+  static Options ForSensor(const std::string& sensor);
   // Throws Error naming the field and its bound.
   void Validate() const;
   // Sets the field called `name` (as spelled above, e.g. "reflections") from `value`; throws
@@ -143,6 +146,11 @@ class Renderer {
   const Frame& Render(const CameraModel& camera, const Eigen::Isometry3d& X_WC,
                       std::span<const Eigen::Isometry3d> X_WO = {}, std::uint64_t seed = 0,
                       Outputs outputs = Outputs::All());
+
+  // Moves the last rendered frame's buffers out to the caller, who then owns them; the next
+  // Render allocates new ones instead of overwriting them. For a caller that keeps every frame
+  // (the Python module hands them to NumPy) without copying it. Empty before the first Render.
+  Frame ReleaseFrame();
 
   // The GL version string of the context (e.g. "4.5 (Core Profile) Mesa 22.3.6").
   std::string GlVersion() const;

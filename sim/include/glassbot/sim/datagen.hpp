@@ -60,6 +60,15 @@ DatagenReport WriteDatagenDataset(const std::string& dir, const DatagenOptions& 
                                   const std::string& manifest_json,
                                   const DatagenWorkerFactory& make_worker, std::ostream& log);
 
+// One rendered sample in memory, before encoding: what DatagenRenderer::Render writes as files.
+struct DatagenView {
+  cv::Mat bgr;     // CV_8UC3, the image with the sample's sensor effects
+  cv::Mat mask;    // CV_8UC1, 255 = transparent (render::TransparentMask)
+  cv::Mat labels;  // CV_8UC1, render::Label per pixel
+  cv::Mat depth;   // CV_32FC1, metres along the optical axis to the first surface; 0 = none
+  std::string meta_line;  // the meta.jsonl line (no newline)
+};
+
 // Renders one sample and encodes its files; the meta line adds the rendered statistics to the
 // sampled parameters: glass_px, opaque_px, per glass object visible_px, and `family` (the shape
 // of the most visible glass object, "none" when no glass pixel is in view).
@@ -69,6 +78,8 @@ class DatagenRenderer {
   ~DatagenRenderer();
   DatagenRenderer(DatagenRenderer&&) noexcept;
   DatagenFiles Render(const scenes::DatagenSample& sample);
+  // The same sample unencoded; its buffers are the caller's (the next call makes new ones).
+  DatagenView RenderView(const scenes::DatagenSample& sample);
   // The last rendered frame's mask and image (CV_8UC1 / CV_8UC3), for tests and previews.
   const cv::Mat& last_bgr() const;
   const cv::Mat& last_mask() const;
