@@ -14,10 +14,6 @@ option(GLASSBOT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GLASSBOT_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
 option(GLASSBOT_FUZZ "Link the fuzz harnesses with libFuzzer (clang; the fuzz preset)" OFF)
 option(GLASSBOT_BUILD_PYTHON "Build the Python module glassbot (pybind11) in build/*/python" ON)
-if(GLASSBOT_BUILD_PYTHON)
-  # the static libraries are linked into the module, a shared object
-  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-endif()
 
 include(cmake/GlassbotDependencies.cmake)
 include(cmake/GlassbotTargets.cmake)

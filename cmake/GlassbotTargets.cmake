@@ -13,6 +13,8 @@ function(glassbot_add_library name)
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_options(glassbot_${name} PRIVATE ${GLASSBOT_WARNINGS})
   target_link_libraries(glassbot_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  # linked into the Python module, a shared object (executables keep their flags)
+  set_target_properties(glassbot_${name} PROPERTIES POSITION_INDEPENDENT_CODE ${GLASSBOT_BUILD_PYTHON})
 endfunction()
 
 # glassbot_add_test(NAME SOURCES ... LIBS ...)

@@ -54,15 +54,21 @@ def test_an_endless_stream_and_bad_specs(tmp_path, tiny_spec):
         glassbot.DatagenSampler(tiny_spec, 1).sample(-1)
 
 
+def index_and_image(sample: dict):
+    return sample["index"], sample["image"]
+
+
 def test_torch_workers_share_out_the_indices(tiny_spec):
     torch = pytest.importorskip("torch")
     from glassbot.torch_data import DatagenDataset
 
-    data = DatagenDataset(tiny_spec, seed=3, count=6,
-                          transform=lambda s: (s["index"], torch.from_numpy(s["image"])))
+    data = DatagenDataset(tiny_spec, seed=3, count=6, transform=index_and_image)
     assert isinstance(data, torch.utils.data.IterableDataset)
-    loader = torch.utils.data.DataLoader(data, batch_size=None, num_workers=2)
-    seen = {int(index): image.numpy() for index, image in loader}
+    # spawned: this process has rendered, and a forked child would inherit llvmpipe's state
+    # without its threads
+    loader = torch.utils.data.DataLoader(data, batch_size=None, num_workers=2,
+                                         multiprocessing_context="spawn")
+    seen = {int(index): np.asarray(image) for index, image in loader}
     assert sorted(seen) == list(range(6))  # every index once over both workers
     alone = glassbot.DatagenStream(tiny_spec, seed=3)
     for index, image in seen.items():
