@@ -27,6 +27,9 @@ class DatagenStream:
     indices start + k, start + k + n, ...: together they give every index once, and the
     order of each worker does not depend on the others. Each process renders with its own
     renderer, made on first use (so a forked worker never shares its parent's GL context).
+    A process that has rendered already (any Renderer, stream or episode) must start its
+    workers with multiprocessing_context="spawn": a forked child inherits llvmpipe's state
+    without its rasteriser threads and hangs on its first frame.
     """
 
     def __init__(self, spec: str, seed: int = 1, count: Optional[int] = None, start: int = 0,
