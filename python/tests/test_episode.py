@@ -71,3 +71,23 @@ def test_sweep_runs_through_the_runner_as_the_cli_does(cli, tmp_path):
     assert first["id"] == 1
     assert replay["summary"]["outcome"] == first["outcome"]
     assert replay["summary"]["frames"] == first["frames"]
+
+
+def test_an_episode_releases_the_gil_for_other_python_threads():
+    import threading
+    scene = glassbot.Scene.load(SCENE)
+    started, done = [], []
+
+    def episode():
+        started.append(True)
+        done.append(glassbot.run_episode(scene, detector="truth", max_time=2))
+
+    worker = threading.Thread(target=episode)
+    worker.start()
+    spins = 0
+    while worker.is_alive():
+        if started and not done:  # counts only while the episode runs and leaves the GIL free
+            spins += 1
+    worker.join()
+    assert done and done[0]["summary"]["frames"] > 10
+    assert spins > 10_000
