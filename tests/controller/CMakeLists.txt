@@ -1,3 +1,12 @@
 glassbot_add_test(controller_test
   SOURCES controller_test.cpp
   LIBS glassbot::controller)
+glassbot_add_test(floor_evidence_test
+  SOURCES floor_evidence_test.cpp
+  LIBS glassbot::controller)
+glassbot_add_test(occupancy_grid_test
+  SOURCES occupancy_grid_test.cpp
+  LIBS glassbot::controller)
+glassbot_add_test(planner_test
+  SOURCES planner_test.cpp
+  LIBS glassbot::controller)

@@ -1,0 +1,62 @@
+// Sensor readings turned into evidence on the floor plane z = 0, robot frame: floor seen free
+// (segments) and obstacles seen (points). The camera's glass: the lowest glass pixel of each
+// image column is the foot of what stands there (a pane, a bottle, a door) or the near edge of
+// what lies there (a spill), and the floor below it in the image is free. The laser: free up to
+// each return, which is an opaque obstacle (it sees through glass and over spills).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "glassbot/controller/observation.hpp"
+#include "glassbot/controller/planner_options.hpp"
+#include "glassbot/detector/detection.hpp"
+
+namespace glassbot::controller {
+
+struct FloorSegment {
+  Eigen::Vector2d from = Eigen::Vector2d::Zero(), to = Eigen::Vector2d::Zero();  // m
+};
+
+struct FloorEvidence {
+  std::vector<FloorSegment> free;     // floor seen free along each segment
+  std::vector<Eigen::Vector2d> hits;  // obstacles seen at these points
+  void clear() {
+    free.clear();
+    hits.clear();
+  }
+};
+
+// The lowest glass pixel of every column of a detection's image, in that image's pixels
+// (width x height: the probability map's size where there is one, else the detection's).
+// With a probability map: the lowest pixel >= glass_probability. Without one (the
+// collective-reward detector classifies point nodes on a grid, not pixels): every transparent
+// node stands for the stride x stride block of pixels around it, the stride being the smallest
+// gap between two nodes of a row, so a column's lowest glass pixel is the bottom of the lowest
+// transparent node's block that covers it. The region grid alone is not read: a highlighted
+// bottom region spans the image's lower third and would put glass under the robot's nose.
+struct GlassColumns {
+  int width = 0, height = 0;
+  std::vector<int> lowest_row;  // width entries; -1 = no glass in the column
+};
+GlassColumns LowestGlass(const detector::Detection& detection, double glass_probability);
+
+// The point of the floor plane (robot frame, z = 0) seen at pixel (u, v) of the camera (pixel
+// centres at integer coordinates); none when that ray does not descend (at or above the horizon).
+std::optional<Eigen::Vector3d> FloorPoint(const CameraGeometry& camera, double u, double v);
+
+// Camera evidence of one frame (robot frame). Each column of `columns` (scaled to the camera's
+// pixels when its size differs) is a line on the floor, seen from the image's bottom edge up:
+// with glass whose foot lies within camera_max_range_m, a hit at the foot and free floor up to
+// free_margin_m short of it; without (or farther), free floor up to camera_max_range_m or as far
+// as the image's top edge reaches. Appends to `out`.
+void AddCameraEvidence(const GlassColumns& columns, const CameraGeometry& camera,
+                       const PlannerOptions& options, FloorEvidence& out);
+
+// Laser evidence of one scan (robot frame): free from the mount to each reading, a hit at each
+// reading shorter than the sensor's max range. Appends to `out`.
+void AddLaserEvidence(const RangeScan& scan, const LaserGeometry& laser, FloorEvidence& out);
+
+}  // namespace glassbot::controller

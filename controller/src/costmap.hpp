@@ -1,0 +1,71 @@
+// What the planner computes from the occupancy grid each frame: the distance from every cell to
+// the nearest obstacle, and a navigation function (cost to the goal) on a coarser copy of it.
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "glassbot/controller/occupancy_grid.hpp"
+#include "glassbot/controller/planner_options.hpp"
+
+namespace glassbot::controller::internal {
+
+// Exact Euclidean distance from each cell centre to the nearest occupied cell centre (m), by
+// Felzenszwalb and Huttenlocher's lower envelope of parabolas, one pass per axis.
+class DistanceField {
+ public:
+  void Compute(const OccupancyGrid& grid);
+  // Distance at the cell holding p (odometry frame), or `outside` beyond the window, where
+  // nothing is known: free.
+  double At(const Eigen::Vector2d& p, double outside) const;
+  double AtCell(int i, int j) const { return distance_[j * cells_ + i]; }
+  int cells() const { return cells_; }
+
+ private:
+  int cells_ = 0;
+  double resolution_ = 0.0;
+  Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
+  std::vector<float> distance_;
+  // scratch of the 1-D passes
+  std::vector<double> rows_, f_, d_, z_;
+  std::vector<int> v_;
+};
+
+// Dijkstra from the goal (or, for a goal outside the window, from every border cell at its
+// straight-line distance to the goal: beyond the window nothing is known, so free) over cells of
+// navfn_resolution_m. A cell costs 1 per metre in the open, more near obstacles (obstacle_cost
+// over inflation_m beyond the footprint's reach) and lethal_cost where the footprint does not
+// fit, so every cell has a finite value and paths keep to the middle of gaps.
+class NavigationFunction {
+ public:
+  // `reach_m`: the clearance the footprint needs at its circles' centres (radius plus margin).
+  void Compute(const OccupancyGrid& grid, const DistanceField& distance,
+               const Eigen::Vector2d& goal, double reach_m, const PlannerOptions& options);
+  // Cost to the goal at p (m, bilinear between cell centres, clamped to the window).
+  double At(const Eigen::Vector2d& p) const;
+  // The path of steepest descent from p to where the function is lowest (the goal's cell or a
+  // border cell), as cell centres, p first; empty outside the window.
+  std::vector<Eigen::Vector2d> PathFrom(const Eigen::Vector2d& p) const;
+
+  int cells() const { return cells_; }
+  double resolution() const { return resolution_; }
+  double ValueAtCell(int a, int b) const { return value_[b * cells_ + a]; }
+
+ private:
+  Eigen::Vector2d Centre(int a, int b) const {
+    return origin_ + resolution_ * Eigen::Vector2d(a + 0.5, b + 0.5);
+  }
+
+  int cells_ = 0;
+  int factor_ = 1;  // grid cells per side of one of ours
+  double resolution_ = 0.0;
+  Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
+  std::vector<float> cost_;   // per metre
+  std::vector<float> value_;  // cost to the goal (m)
+  std::vector<std::pair<float, int>> heap_;
+};
+
+}  // namespace glassbot::controller::internal
