@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
 
 #include "glassbot/error.hpp"
@@ -14,13 +13,22 @@ namespace {
 // squared distance in cells standing for "no obstacle in this line": larger than any real one
 constexpr double kFar = 1e12;
 
-// One 1-D pass of Felzenszwalb & Huttenlocher (2012): d[q] = min_p (q - p)^2 + f[p].
+// One 1-D pass of Felzenszwalb & Huttenlocher (2012): d[q] = min_p (q - p)^2 + f[p]. Only the
+// p with f[p] < kFar can be on the lower envelope, so only those are put on it (in a map with a
+// few obstacles most are far); all far gives all far.
 void Transform1D(const double* f, int n, double* d, int* v, double* z) {
+  int first = 0;
+  while (first < n && f[first] >= kFar) ++first;
+  if (first == n) {
+    std::fill(d, d + n, kFar);
+    return;
+  }
   int k = 0;
-  v[0] = 0;
+  v[0] = first;
   z[0] = -std::numeric_limits<double>::infinity();
   z[1] = std::numeric_limits<double>::infinity();
-  for (int q = 1; q < n; ++q) {
+  for (int q = first + 1; q < n; ++q) {
+    if (f[q] >= kFar) continue;
     // drop the parabolas the new one hides (z[0] = -inf stops this at the first)
     double s = ((f[q] + double(q) * q) - (f[v[k]] + double(v[k]) * v[k])) / (2.0 * (q - v[k]));
     while (s <= z[k]) {
@@ -48,60 +56,74 @@ void DistanceField::Compute(const OccupancyGrid& grid) {
   resolution_ = grid.resolution();
   origin_ = {grid.origin_x(), grid.origin_y()};
   const std::vector<std::uint8_t>& occupied = grid.occupied();
-  distance_.resize(static_cast<std::size_t>(n) * n);
-  f_.resize(n);
+  const std::size_t count = static_cast<std::size_t>(n) * n;
+  distance_.resize(count);
+  columns_.resize(count);
   d_.resize(n);
   z_.resize(n + 1);
   v_.resize(n);
-  std::vector<double>& rows = rows_;
-  rows.resize(static_cast<std::size_t>(n) * n);
 
-  // along x, row by row (a row without obstacles stays far)
+  // along x: the squared distance to the nearest obstacle of the row, by a scan each way,
+  // stored by column for the second pass
   for (int j = 0; j < n; ++j) {
-    bool any = false;
+    const std::uint8_t* row = occupied.data() + static_cast<std::size_t>(j) * n;
+    int last = -1;  // the last obstacle seen
     for (int i = 0; i < n; ++i) {
-      f_[i] = occupied[j * n + i] ? 0.0 : kFar;
-      any |= occupied[j * n + i] != 0;
+      if (row[i]) last = i;
+      columns_[static_cast<std::size_t>(i) * n + j] =
+          last < 0 ? kFar : double(i - last) * (i - last);
     }
-    double* out = rows.data() + static_cast<std::size_t>(j) * n;
-    if (!any) {
-      std::fill(out, out + n, kFar);
-      continue;
+    last = -1;
+    for (int i = n - 1; i >= 0; --i) {
+      if (row[i]) last = i;
+      double& out = columns_[static_cast<std::size_t>(i) * n + j];
+      if (last >= 0) out = std::min(out, double(last - i) * (last - i));
     }
-    Transform1D(f_.data(), n, out, v_.data(), z_.data());
   }
-  // along y, column by column
+  // along y, column by column (both buffers are by column: contiguous here)
   for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) f_[j] = rows[static_cast<std::size_t>(j) * n + i];
-    Transform1D(f_.data(), n, d_.data(), v_.data(), z_.data());
-    for (int j = 0; j < n; ++j)
-      distance_[static_cast<std::size_t>(j) * n + i] =
-          static_cast<float>(std::sqrt(d_[j]) * resolution_);
+    Transform1D(columns_.data() + static_cast<std::size_t>(i) * n, n, d_.data(), v_.data(),
+                z_.data());
+    float* out = distance_.data() + static_cast<std::size_t>(i) * n;
+    const float resolution = static_cast<float>(resolution_);
+    for (int j = 0; j < n; ++j) out[j] = std::sqrt(static_cast<float>(d_[j])) * resolution;
   }
 }
 
 double DistanceField::At(const Eigen::Vector2d& p, double outside) const {
-  const double gx = std::floor((p.x() - origin_.x()) / resolution_);
-  const double gy = std::floor((p.y() - origin_.y()) / resolution_);
-  if (!(gx >= 0 && gy >= 0 && gx < cells_ && gy < cells_)) return outside;
-  return distance_[static_cast<std::size_t>(gy) * cells_ + static_cast<std::size_t>(gx)];
+  // bilinear between cell centres, so that the clearance of a moving footprint changes
+  // smoothly rather than in steps of a cell
+  const double gx = (p.x() - origin_.x()) / resolution_ - 0.5;
+  const double gy = (p.y() - origin_.y()) / resolution_ - 0.5;
+  if (!(gx >= -0.5 && gy >= -0.5 && gx < cells_ - 0.5 && gy < cells_ - 0.5)) return outside;
+  const double x = std::clamp(gx, 0.0, cells_ - 1.0), y = std::clamp(gy, 0.0, cells_ - 1.0);
+  const int i = std::min(static_cast<int>(x), cells_ - 2),
+            j = std::min(static_cast<int>(y), cells_ - 2);
+  const double fx = x - i, fy = y - j;
+  const float* column = distance_.data() + static_cast<std::size_t>(i) * cells_ + j;  // (i, j)
+  return (1 - fx) * ((1 - fy) * column[0] + fy * column[1]) +
+         fx * ((1 - fy) * column[cells_] + fy * column[cells_ + 1]);
 }
 
 void NavigationFunction::Compute(const OccupancyGrid& grid, const DistanceField& distance,
                                  const Eigen::Vector2d& goal, double reach_m,
                                  const PlannerOptions& options) {
   const int n = grid.cells();
-  factor_ = std::max(1, static_cast<int>(std::lround(options.navfn_resolution_m /
-                                                      options.grid_resolution_m)));
+  factor_ = std::max(
+      1, static_cast<int>(std::lround(options.navfn_resolution_m / options.grid_resolution_m)));
   cells_ = (n + factor_ - 1) / factor_;
   resolution_ = factor_ * grid.resolution();
   origin_ = {grid.origin_x(), grid.origin_y()};
+  goal_ = goal;
+  grid_cells_ = n;
   const int m = cells_;
-  const std::size_t count = static_cast<std::size_t>(m) * m;
+  stride_ = m + 2;  // a border of cells that are never entered saves the bounds checks
+  const std::size_t count = static_cast<std::size_t>(stride_) * stride_;
 
   // cost per metre from the clearance of the cell's nearest obstacle (half a grid cell nearer
   // than the obstacle cell's centre)
-  cost_.resize(count);
+  cost_.assign(count, 0.0f);
+  done_.assign(count, 1);
   for (int b = 0; b < m; ++b)
     for (int a = 0; a < m; ++a) {
       double nearest = std::numeric_limits<double>::infinity();
@@ -116,17 +138,18 @@ void NavigationFunction::Compute(const OccupancyGrid& grid, const DistanceField&
             options.inflation_m > 0 ? std::max(0.0, 1.0 - beyond / options.inflation_m) : 0.0;
         cost = 1.0 + options.obstacle_cost * near;
       }
-      cost_[b * m + a] = static_cast<float>(cost);
+      cost_[Index(a, b)] = static_cast<float>(cost);
+      done_[Index(a, b)] = 0;
     }
 
   // seeds: the goal's cell, or the border at the straight-line distance to a goal outside
   value_.assign(count, std::numeric_limits<float>::infinity());
-  heap_.clear();
+  seeds_.clear();
   auto seed = [&](int a, int b, double value) {
-    const int index = b * m + a;
+    const int index = Index(a, b);
     if (value < value_[index]) {
       value_[index] = static_cast<float>(value);
-      heap_.emplace_back(static_cast<float>(value), index);
+      seeds_.push_back(index);
     }
   };
   const Eigen::Vector2d g = (goal - origin_) / resolution_;
@@ -134,55 +157,93 @@ void NavigationFunction::Compute(const OccupancyGrid& grid, const DistanceField&
     const int a = static_cast<int>(g.x()), b = static_cast<int>(g.y());
     seed(a, b, (Centre(a, b) - goal).norm());
   } else {
-    for (int pass = 0; pass < 2 && heap_.empty(); ++pass)
+    for (int pass = 0; pass < 2 && seeds_.empty(); ++pass)
       for (int b = 0; b < m; ++b)
         for (int a = 0; a < m; ++a) {
           if (a != 0 && b != 0 && a != m - 1 && b != m - 1) continue;
           // first pass: only cells the footprint fits in (else a wall crossing the border
           // would look like a way out)
-          if (pass == 0 && cost_[b * m + a] >= options.lethal_cost) continue;
+          if (pass == 0 && cost_[Index(a, b)] >= options.lethal_cost) continue;
           seed(a, b, (Centre(a, b) - goal).norm());
         }
   }
-  std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
 
-  // Dijkstra, 8-connected; an edge costs its length times the mean of its two cells' costs
-  constexpr int kDa[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-  constexpr int kDb[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  const double diagonal = std::sqrt(2.0) * resolution_;
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-    const auto [value, index] = heap_.back();
-    heap_.pop_back();
-    if (value > value_[index]) continue;  // a stale entry
-    const int a = index % m, b = index / m;
-    for (int k = 0; k < 8; ++k) {
-      const int na = a + kDa[k], nb = b + kDb[k];
-      if (na < 0 || nb < 0 || na >= m || nb >= m) continue;
-      const int next = nb * m + na;
-      const double step = k < 4 ? resolution_ : diagonal;
-      const float candidate =
-          static_cast<float>(value + step * 0.5 * (cost_[index] + cost_[next]));
-      if (candidate < value_[next]) {
-        value_[next] = candidate;
-        heap_.emplace_back(candidate, next);
-        std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+  // Dijkstra, 8-connected; an edge costs its length times the mean of its two cells' costs.
+  // Dial's bucket queue: buckets as wide as the cheapest edge (one cell in the open), so every
+  // cell of the lowest bucket is final when taken (Dinitz 1978); a ring of buckets spans the
+  // seeds' spread and the dearest edge.
+  const double width = resolution_, per_width = 1.0 / width;
+  const double half_straight = 0.5 * resolution_,
+               half_diagonal = 0.5 * std::sqrt(2.0) * resolution_;
+  double lowest = std::numeric_limits<double>::infinity(), highest = 0.0;
+  for (int index : seeds_) {
+    lowest = std::min<double>(lowest, value_[index]);
+    highest = std::max<double>(highest, value_[index]);
+  }
+  const double dearest =
+      2 * half_diagonal * std::max(options.lethal_cost, 1.0 + options.obstacle_cost);
+  const long ring = static_cast<long>(std::ceil((highest - lowest + dearest) * per_width)) + 2;
+  if (static_cast<long>(buckets_.size()) < ring) buckets_.resize(ring);
+  for (std::vector<int>& bucket : buckets_) bucket.clear();
+  // values are >= 0, so truncation is the floor
+  auto bucket_of = [per_width](double value) { return static_cast<long>(value * per_width); };
+  long pending = 0;
+  for (int index : seeds_) {
+    buckets_[bucket_of(value_[index]) % ring].push_back(index);
+    ++pending;
+  }
+  const int offsets[8] = {1,           -1,          stride_,      -stride_,
+                          stride_ + 1, stride_ - 1, -stride_ + 1, -stride_ - 1};
+  for (long current = seeds_.empty() ? 0 : bucket_of(lowest); pending > 0; ++current) {
+    std::vector<int>& bucket = buckets_[current % ring];
+    // the bucket may grow while it is taken (an edge of exactly its width can round into it)
+    for (std::size_t k = 0; k < bucket.size(); ++k) {
+      const int index = bucket[k];
+      --pending;
+      if (done_[index] || bucket_of(value_[index]) != current) continue;  // stale
+      done_[index] = 1;
+      const double value = value_[index];
+      const float cost = cost_[index];
+      for (int e = 0; e < 8; ++e) {
+        const int next = index + offsets[e];
+        if (done_[next]) continue;
+        const float candidate = static_cast<float>(value + (e < 4 ? half_straight : half_diagonal) *
+                                                               (cost + cost_[next]));
+        if (candidate < value_[next]) {
+          value_[next] = candidate;
+          buckets_[std::max(current, bucket_of(candidate)) % ring].push_back(next);
+          ++pending;
+        }
       }
     }
+    bucket.clear();
   }
 }
 
 double NavigationFunction::At(const Eigen::Vector2d& p) const {
   GLASSBOT_CHECK(cells_ > 0);
+  if (cells_ == 1) return value_[Index(0, 0)];
   const Eigen::Vector2d g = (p - origin_) / resolution_ - Eigen::Vector2d(0.5, 0.5);
   const double x = std::clamp(g.x(), 0.0, cells_ - 1.0), y = std::clamp(g.y(), 0.0, cells_ - 1.0);
-  const int a = std::min(static_cast<int>(x), cells_ - 2 < 0 ? 0 : cells_ - 2);
-  const int b = std::min(static_cast<int>(y), cells_ - 2 < 0 ? 0 : cells_ - 2);
-  if (cells_ == 1) return value_[0];
+  const int a = std::min(static_cast<int>(x), cells_ - 2);
+  const int b = std::min(static_cast<int>(y), cells_ - 2);
   const double fa = x - a, fb = y - b;
-  const double v00 = value_[b * cells_ + a], v10 = value_[b * cells_ + a + 1];
-  const double v01 = value_[(b + 1) * cells_ + a], v11 = value_[(b + 1) * cells_ + a + 1];
+  const double v00 = value_[Index(a, b)], v10 = value_[Index(a + 1, b)];
+  const double v01 = value_[Index(a, b + 1)], v11 = value_[Index(a + 1, b + 1)];
   return (1 - fb) * ((1 - fa) * v00 + fa * v10) + fb * ((1 - fa) * v01 + fa * v11);
+}
+
+double NavigationFunction::CostAt(const Eigen::Vector2d& p) const {
+  GLASSBOT_CHECK(cells_ > 0);
+  const Eigen::Vector2d g = (p - origin_) / resolution_;
+  const int a = std::clamp(static_cast<int>(std::floor(g.x())), 0, cells_ - 1);
+  const int b = std::clamp(static_cast<int>(std::floor(g.y())), 0, cells_ - 1);
+  return cost_[Index(a, b)];
+}
+
+bool NavigationFunction::ComputedFor(const OccupancyGrid& grid, const Eigen::Vector2d& goal) const {
+  return grid_cells_ == grid.cells() &&
+         origin_ == Eigen::Vector2d(grid.origin_x(), grid.origin_y()) && goal_ == goal;
 }
 
 std::vector<Eigen::Vector2d> NavigationFunction::PathFrom(const Eigen::Vector2d& p) const {
@@ -192,20 +253,21 @@ std::vector<Eigen::Vector2d> NavigationFunction::PathFrom(const Eigen::Vector2d&
   int a = static_cast<int>(g.x()), b = static_cast<int>(g.y());
   path.push_back(p);
   for (int guard = 0; guard < cells_ * cells_; ++guard) {
-    int best = -1;
-    float best_value = value_[b * cells_ + a];
+    int best_a = -1, best_b = -1;
+    float best_value = value_[Index(a, b)];
     for (int db = -1; db <= 1; ++db)
       for (int da = -1; da <= 1; ++da) {
-        const int na = a + da, nb = b + db;
-        if ((da == 0 && db == 0) || na < 0 || nb < 0 || na >= cells_ || nb >= cells_) continue;
-        if (value_[nb * cells_ + na] < best_value) {
-          best_value = value_[nb * cells_ + na];
-          best = nb * cells_ + na;
+        // the border cells are infinite: never lower
+        const float value = value_[Index(a + da, b + db)];
+        if (value < best_value) {
+          best_value = value;
+          best_a = a + da;
+          best_b = b + db;
         }
       }
-    if (best < 0) break;  // the goal's cell or a border seed
-    a = best % cells_;
-    b = best / cells_;
+    if (best_a < 0) break;  // the goal's cell or a border seed
+    a = best_a;
+    b = best_b;
     path.push_back(Centre(a, b));
   }
   return path;

@@ -2,11 +2,9 @@
 // the nearest obstacle, and a navigation function (cost to the goal) on a coarser copy of it.
 #pragma once
 
-#include <cstdint>
-#include <utility>
-#include <vector>
-
 #include <Eigen/Core>
+#include <cstdint>
+#include <vector>
 
 #include "glassbot/controller/occupancy_grid.hpp"
 #include "glassbot/controller/planner_options.hpp"
@@ -18,19 +16,19 @@ namespace glassbot::controller::internal {
 class DistanceField {
  public:
   void Compute(const OccupancyGrid& grid);
-  // Distance at the cell holding p (odometry frame), or `outside` beyond the window, where
-  // nothing is known: free.
+  // Distance at p (odometry frame; bilinear between cell centres), or `outside` beyond the
+  // window, where nothing is known: free.
   double At(const Eigen::Vector2d& p, double outside) const;
-  double AtCell(int i, int j) const { return distance_[j * cells_ + i]; }
+  double AtCell(int i, int j) const { return distance_[i * cells_ + j]; }
   int cells() const { return cells_; }
 
  private:
   int cells_ = 0;
   double resolution_ = 0.0;
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
-  std::vector<float> distance_;
-  // scratch of the 1-D passes
-  std::vector<double> rows_, f_, d_, z_;
+  std::vector<float> distance_;  // by column: (i, j) at i * cells_ + j
+  // scratch of the passes
+  std::vector<double> columns_, d_, z_;
   std::vector<int> v_;
 };
 
@@ -46,26 +44,38 @@ class NavigationFunction {
                const Eigen::Vector2d& goal, double reach_m, const PlannerOptions& options);
   // Cost to the goal at p (m, bilinear between cell centres, clamped to the window).
   double At(const Eigen::Vector2d& p) const;
+  // The cost per metre of the cell holding p (clamped to the window).
+  double CostAt(const Eigen::Vector2d& p) const;
+  // Whether it was computed for this window (origin and size) and goal.
+  bool ComputedFor(const OccupancyGrid& grid, const Eigen::Vector2d& goal) const;
   // The path of steepest descent from p to where the function is lowest (the goal's cell or a
   // border cell), as cell centres, p first; empty outside the window.
   std::vector<Eigen::Vector2d> PathFrom(const Eigen::Vector2d& p) const;
 
   int cells() const { return cells_; }
   double resolution() const { return resolution_; }
-  double ValueAtCell(int a, int b) const { return value_[b * cells_ + a]; }
+  double ValueAtCell(int a, int b) const { return value_[Index(a, b)]; }
 
  private:
+  // cells are stored with a border of one cell that is never entered
+  int Index(int a, int b) const { return (b + 1) * stride_ + (a + 1); }
   Eigen::Vector2d Centre(int a, int b) const {
     return origin_ + resolution_ * Eigen::Vector2d(a + 0.5, b + 0.5);
   }
 
   int cells_ = 0;
   int factor_ = 1;  // grid cells per side of one of ours
+  int stride_ = 0;
   double resolution_ = 0.0;
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();
+  int grid_cells_ = -1;
   std::vector<float> cost_;   // per metre
   std::vector<float> value_;  // cost to the goal (m)
-  std::vector<std::pair<float, int>> heap_;
+  // Compute's scratch
+  std::vector<int> seeds_;
+  std::vector<std::vector<int>> buckets_;
+  std::vector<std::uint8_t> done_;
 };
 
 }  // namespace glassbot::controller::internal

@@ -12,8 +12,9 @@ namespace glassbot::controller {
 namespace {
 
 void RequireCamera(bool ok, const char* field, double value) {
-  if (!ok) throw Error("camera geometry " + std::string(field) + " = " + std::to_string(value) +
-                       " is invalid (sizes and focal lengths > 0, finite, camera above the floor)");
+  if (!ok)
+    throw Error("camera geometry " + std::string(field) + " = " + std::to_string(value) +
+                " is invalid (sizes and focal lengths > 0, finite, camera above the floor)");
 }
 
 // the smallest positive gap between nodes on one row (or, failing that, one column): the
@@ -23,7 +24,8 @@ int NodeStride(const std::vector<detector::Node>& nodes) {
   for (int pass = 0; pass < 2 && best == std::numeric_limits<int>::max(); ++pass) {
     std::vector<std::pair<int, int>> keys;  // (line, position along it)
     keys.reserve(nodes.size());
-    for (const detector::Node& n : nodes) keys.emplace_back(pass == 0 ? n.y : n.x, pass == 0 ? n.x : n.y);
+    for (const detector::Node& n : nodes)
+      keys.emplace_back(pass == 0 ? n.y : n.x, pass == 0 ? n.x : n.y);
     std::sort(keys.begin(), keys.end());
     for (std::size_t i = 1; i < keys.size(); ++i)
       if (keys[i].first == keys[i - 1].first && keys[i].second > keys[i - 1].second)
@@ -62,17 +64,13 @@ GlassColumns LowestGlass(const detector::Detection& detection, double glass_prob
     columns.width = map.width;
     columns.height = map.height;
     columns.lowest_row.assign(map.width, -1);
-    // row by row from the bottom (the map is row-major), until every column has its glass
-    int open = map.width;
+    // row by row from the top (the map is row-major): the last glass row of a column is its
+    // lowest (a branch-free pass the compiler vectorises)
     const float threshold = static_cast<float>(glass_probability);
-    for (int y = map.height - 1; y >= 0 && open > 0; --y) {
+    int* lowest = columns.lowest_row.data();
+    for (int y = 0; y < map.height; ++y) {
       const float* row = map.values.data() + static_cast<std::size_t>(y) * map.width;
-      for (int x = 0; x < map.width; ++x) {
-        if (columns.lowest_row[x] < 0 && row[x] >= threshold) {
-          columns.lowest_row[x] = y;
-          --open;
-        }
-      }
+      for (int x = 0; x < map.width; ++x) lowest[x] = row[x] >= threshold ? y : lowest[x];
     }
     return columns;
   }
@@ -88,8 +86,7 @@ GlassColumns LowestGlass(const detector::Detection& detection, double glass_prob
     const int x0 = std::max(0, node.x - stride / 2);
     const int x1 = std::min(columns.width, node.x - stride / 2 + stride);
     const int bottom = std::clamp(node.y - stride / 2 + stride - 1, 0, columns.height - 1);
-    for (int x = x0; x < x1; ++x)
-      columns.lowest_row[x] = std::max(columns.lowest_row[x], bottom);
+    for (int x = x0; x < x1; ++x) columns.lowest_row[x] = std::max(columns.lowest_row[x], bottom);
   }
   return columns;
 }
@@ -116,6 +113,10 @@ void AddCameraEvidence(const GlassColumns& columns, const CameraGeometry& camera
   // pixel-centre coordinates: the image's bottom edge is at height - 0.5, its top at -0.5
   const double v_bottom = camera.height - 0.5, v_top = -0.5;
   auto within = [&](const Eigen::Vector2d& p) { return (p - c).norm() <= range; };
+  // free floor from every stride-th column only: neighbouring columns are much closer than a
+  // grid cell even at the range (every column's glass foot is still a hit)
+  const int stride =
+      std::max(1, static_cast<int>(options.grid_resolution_m * camera.fx / (range * sx)));
 
   for (int u = 0; u < columns.width; ++u) {
     const double uc = (u + 0.5) * sx - 0.5;
@@ -133,12 +134,14 @@ void AddCameraEvidence(const GlassColumns& columns, const CameraGeometry& camera
         const Eigen::Vector2d foot = foot3->head<2>();
         out.hits.push_back(foot);
         const double length = (foot - near).norm();
-        if (length > options.free_margin_m)
-          out.free.push_back({near, near + (foot - near) * ((length - options.free_margin_m) / length)});
+        if (u % stride == 0 && length > options.free_margin_m)
+          out.free.push_back(
+              {near, near + (foot - near) * ((length - options.free_margin_m) / length)});
         continue;
       }
     }
     // no glass within range: free as far as the column sees the floor, or to the range
+    if (u % stride != 0) continue;
     if (const auto far3 = FloorPoint(camera, uc, v_limit); far3 && within(far3->head<2>())) {
       out.free.push_back({near, far3->head<2>()});
       continue;

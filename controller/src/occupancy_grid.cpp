@@ -133,7 +133,8 @@ void OccupancyGrid::Integrate(Layer layer, const FloorEvidence& evidence, const 
   auto to_odom = [&](const Eigen::Vector2d& p_R) {
     return Eigen::Vector2d(X_OR.x + c * p_R.x() - s * p_R.y(), X_OR.y + s * p_R.x() + c * p_R.y());
   };
-  for (const FloorSegment& segment : evidence.free) Traverse(to_odom(segment.from), to_odom(segment.to));
+  for (const FloorSegment& segment : evidence.free)
+    Traverse(to_odom(segment.from), to_odom(segment.to));
   for (const Eigen::Vector2d& hit : evidence.hits)
     if (const auto cell = CellOf(to_odom(hit))) Touch(Index(cell->x(), cell->y()), 2);
 

@@ -62,7 +62,9 @@ struct Planner::Impl {
   }
 
   double Clearance(double x, double y, double yaw) const {
-    const double c = std::cos(yaw), s = std::sin(yaw);
+    return Clearance(x, y, std::cos(yaw), std::sin(yaw));
+  }
+  double Clearance(double x, double y, double c, double s) const {
     double clearance = std::numeric_limits<double>::infinity();
     for (double cx : circles_x) {
       // an occupied cell's obstacle may lie anywhere in it: half a cell nearer than its centre
@@ -77,29 +79,33 @@ struct Planner::Impl {
   double Rollout(const Pose& start, double v, double omega, double duration,
                  std::vector<Pose>& poses) const {
     poses.clear();
-    const int steps = std::max(1, static_cast<int>(std::ceil(duration / options.rollout_dt_s - 1e-9)));
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil(duration / options.rollout_dt_s - 1e-9)));
     double clearance = std::numeric_limits<double>::infinity();
+    const double c0 = std::cos(start.yaw), s0 = std::sin(start.yaw);
     for (int k = 1; k <= steps; ++k) {
       const double t = std::min(k * options.rollout_dt_s, duration);
       Pose pose;
       pose.yaw = start.yaw + omega * t;
+      const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
       if (std::abs(omega) < 1e-9) {
-        pose.x = start.x + v * t * std::cos(start.yaw);
-        pose.y = start.y + v * t * std::sin(start.yaw);
+        pose.x = start.x + v * t * c0;
+        pose.y = start.y + v * t * s0;
       } else {
-        pose.x = start.x + v / omega * (std::sin(pose.yaw) - std::sin(start.yaw));
-        pose.y = start.y - v / omega * (std::cos(pose.yaw) - std::cos(start.yaw));
+        pose.x = start.x + v / omega * (s - s0);
+        pose.y = start.y - v / omega * (c - c0);
       }
       poses.push_back(pose);
-      clearance = std::min(clearance, Clearance(pose.x, pose.y, pose.yaw));
+      clearance = std::min(clearance, Clearance(pose.x, pose.y, c, s));
     }
     return clearance;
   }
 
   // the least clearance an arc may keep: the margin, or, where the robot already stands nearer
-  // (an obstacle seen late), no nearer than now
+  // (an obstacle seen late, a tight spot), no nearer than now (give or take a millimetre of
+  // interpolation)
   double Floor(const Pose& now) const {
-    return std::min(options.safety_margin_m, Clearance(now.x, now.y, now.yaw)) - 1e-6;
+    return std::min(options.safety_margin_m, Clearance(now.x, now.y, now.yaw)) - 1e-3;
   }
 
   void StartRecovery(const Observation& obs) {
@@ -147,8 +153,10 @@ struct Planner::Impl {
     const Pose& now = obs.odometry;
     const double v_lo = std::clamp(last.v - o.max_accel * dt, 0.0, o.max_speed);
     const double v_hi = std::clamp(last.v + o.max_accel * dt, 0.0, o.max_speed);
-    const double w_lo = std::clamp(last.omega - o.max_yaw_accel * dt, -o.max_yaw_rate, o.max_yaw_rate);
-    const double w_hi = std::clamp(last.omega + o.max_yaw_accel * dt, -o.max_yaw_rate, o.max_yaw_rate);
+    const double w_lo =
+        std::clamp(last.omega - o.max_yaw_accel * dt, -o.max_yaw_rate, o.max_yaw_rate);
+    const double w_hi =
+        std::clamp(last.omega + o.max_yaw_accel * dt, -o.max_yaw_rate, o.max_yaw_rate);
     const double floor = Floor(now);
 
     Command best_command;
@@ -166,7 +174,8 @@ struct Planner::Impl {
     };
     for (int a = 0; a < o.speed_samples; ++a) {
       const double v = Sample(v_lo, v_hi, a, o.speed_samples);
-      for (int b = 0; b < o.yaw_rate_samples; ++b) consider(v, Sample(w_lo, w_hi, b, o.yaw_rate_samples));
+      for (int b = 0; b < o.yaw_rate_samples; ++b)
+        consider(v, Sample(w_lo, w_hi, b, o.yaw_rate_samples));
       // straight ahead is worth a sample wherever the window holds it
       if (w_lo < 0 && w_hi > 0) consider(v, 0.0);
     }
@@ -240,9 +249,9 @@ struct Planner::Impl {
     double best_cost = std::numeric_limits<double>::infinity();
     for (int b = 0; b <= o.yaw_rate_samples; ++b) {
       // straight back first, then arcs across the recovery's yaw rates
-      const double w = b == 0 ? 0.0
-                              : Sample(-o.recovery_yaw_rate, o.recovery_yaw_rate, b - 1,
-                                       o.yaw_rate_samples);
+      const double w =
+          b == 0 ? 0.0
+                 : Sample(-o.recovery_yaw_rate, o.recovery_yaw_rate, b - 1, o.yaw_rate_samples);
       const double clearance = Rollout(now, -o.backoff_speed, w, duration, candidate);
       if (clearance < floor) continue;
       const double cost = Cost(candidate.back(), clearance, /*reverse=*/true);
@@ -311,6 +320,7 @@ struct Planner::Impl {
   bool rotate_reversed = false;   // turned round to the other way once already
   double rotate_last_yaw = 0.0;
   double rotate_start_t = 0.0;
+  double navfn_t = 0.0;  // when the navigation function was last computed
   std::vector<Pose> arc, candidate;
   std::vector<Eigen::Vector2d> path;
   Eigen::Vector2d lookahead = Eigen::Vector2d::Zero();
@@ -354,10 +364,23 @@ Command Planner::Step(const Observation& obs) {
     s.grid.Integrate(Layer::kGlass, s.evidence, obs.odometry);
   }
 
-  // the costmap and the path toward the goal
+  // the costmap and the path toward the goal: the navigation function afresh every
+  // replan_period_s, or sooner when it no longer fits the window or the goal, or when the path
+  // it gives now crosses cells the footprint no longer fits in that it did fit in
   s.distance.Compute(s.grid);
-  s.navfn.Compute(s.grid, s.distance, obs.goal, s.radius + o.safety_margin_m, o);
-  s.path = s.navfn.PathFrom(p);
+  const double reach = s.radius + o.safety_margin_m;
+  bool replan = !s.navfn.ComputedFor(s.grid, obs.goal) || obs.t - s.navfn_t >= o.replan_period_s;
+  if (!replan) {
+    s.path = s.navfn.PathFrom(p);
+    for (const Eigen::Vector2d& q : s.path)
+      replan |= s.distance.At(q, kOutsideClearance) - s.grid.resolution() / 2 < reach &&
+                s.navfn.CostAt(q) < o.lethal_cost;
+  }
+  if (replan) {
+    s.navfn.Compute(s.grid, s.distance, obs.goal, reach, o);
+    s.navfn_t = obs.t;
+    s.path = s.navfn.PathFrom(p);
+  }
   s.lookahead = s.path.size() >= 2 ? PointAlong(s.path, o.lookahead_m) : obs.goal;
   if (s.path.size() >= 2 && (obs.goal - p).norm() <= o.lookahead_m) s.lookahead = obs.goal;
 

@@ -11,7 +11,8 @@
 namespace glassbot::controller {
 namespace {
 
-#define GLASSBOT_FIELD(name) NamedField<PlannerOptions>{#name, &PlannerOptions::name}
+#define GLASSBOT_FIELD(name) \
+  NamedField<PlannerOptions> { #name, &PlannerOptions::name }
 constexpr std::array kFields{
     GLASSBOT_FIELD(glass_probability),  GLASSBOT_FIELD(camera_max_range_m),
     GLASSBOT_FIELD(free_margin_m),      GLASSBOT_FIELD(grid_resolution_m),
@@ -30,11 +31,11 @@ constexpr std::array kFields{
     GLASSBOT_FIELD(clearance_soft_m),   GLASSBOT_FIELD(lookahead_m),
     GLASSBOT_FIELD(navfn_resolution_m), GLASSBOT_FIELD(inflation_m),
     GLASSBOT_FIELD(obstacle_cost),      GLASSBOT_FIELD(lethal_cost),
-    GLASSBOT_FIELD(goal_tolerance_m),   GLASSBOT_FIELD(stuck_time_s),
-    GLASSBOT_FIELD(stuck_distance_m),   GLASSBOT_FIELD(blocked_frames),
-    GLASSBOT_FIELD(backoff_speed),      GLASSBOT_FIELD(backoff_m),
-    GLASSBOT_FIELD(recovery_yaw_rate),  GLASSBOT_FIELD(recovery_turn_rad),
-    GLASSBOT_FIELD(heading_tolerance),
+    GLASSBOT_FIELD(replan_period_s),    GLASSBOT_FIELD(goal_tolerance_m),
+    GLASSBOT_FIELD(stuck_time_s),       GLASSBOT_FIELD(stuck_distance_m),
+    GLASSBOT_FIELD(blocked_frames),     GLASSBOT_FIELD(backoff_speed),
+    GLASSBOT_FIELD(backoff_m),          GLASSBOT_FIELD(recovery_yaw_rate),
+    GLASSBOT_FIELD(recovery_turn_rad),  GLASSBOT_FIELD(heading_tolerance),
 };
 #undef GLASSBOT_FIELD
 
@@ -46,7 +47,9 @@ void Require(bool ok, const char* field, const std::string& bound, double value)
 }
 
 // a finite value within [lo, hi] (a bound of NaN is no bound)
-bool In(double value, double lo, double hi) { return std::isfinite(value) && value >= lo && value <= hi; }
+bool In(double value, double lo, double hi) {
+  return std::isfinite(value) && value >= lo && value <= hi;
+}
 bool Positive(double value) { return std::isfinite(value) && value > 0; }
 bool NonNegative(double value) { return std::isfinite(value) && value >= 0; }
 
@@ -95,8 +98,8 @@ void PlannerOptions::Validate() const {
   Require(yaw_rate_samples >= 1 && yaw_rate_samples <= 100, "yaw_rate_samples", "in [1, 100]",
           yaw_rate_samples);
   Require(Positive(horizon_s) && horizon_s <= 10, "horizon_s", "in (0, 10]", horizon_s);
-  Require(Positive(rollout_dt_s) && rollout_dt_s <= horizon_s, "rollout_dt_s",
-          "in (0, horizon_s]", rollout_dt_s);
+  Require(Positive(rollout_dt_s) && rollout_dt_s <= horizon_s, "rollout_dt_s", "in (0, horizon_s]",
+          rollout_dt_s);
   Require(NonNegative(progress_weight), "progress_weight", ">= 0", progress_weight);
   Require(NonNegative(heading_weight), "heading_weight", ">= 0", heading_weight);
   Require(NonNegative(clearance_weight), "clearance_weight", ">= 0", clearance_weight);
@@ -108,6 +111,7 @@ void PlannerOptions::Validate() const {
   Require(NonNegative(inflation_m), "inflation_m", ">= 0", inflation_m);
   Require(NonNegative(obstacle_cost), "obstacle_cost", ">= 0", obstacle_cost);
   Require(std::isfinite(lethal_cost) && lethal_cost >= 1, "lethal_cost", ">= 1", lethal_cost);
+  Require(In(replan_period_s, 0, 10), "replan_period_s", "in [0, 10]", replan_period_s);
   Require(NonNegative(goal_tolerance_m), "goal_tolerance_m", ">= 0", goal_tolerance_m);
   Require(Positive(stuck_time_s), "stuck_time_s", "> 0", stuck_time_s);
   Require(NonNegative(stuck_distance_m), "stuck_distance_m", ">= 0", stuck_distance_m);

@@ -18,3 +18,6 @@ glassbot_add_benchmark(datagen_bench
 glassbot_add_benchmark(sweep_bench
   SOURCES sweep_bench.cpp
   LIBS glassbot::sim glassbot::scenes nlohmann_json::nlohmann_json)
+glassbot_add_benchmark(planner_bench
+  SOURCES planner_bench.cpp
+  LIBS glassbot::controller)

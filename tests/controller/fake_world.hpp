@@ -4,15 +4,14 @@
 // a perfect detector would give), and a kinematic unicycle.
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "glassbot/controller/controller.hpp"
 #include "glassbot/controller/observation.hpp"
@@ -25,8 +24,8 @@ struct Segment {
   Eigen::Vector2d a, b;  // m, world frame
 };
 struct Pane {
-  Segment foot;          // where it stands
-  double height = 1.3;   // m
+  Segment foot;         // where it stands
+  double height = 1.3;  // m
 };
 struct Spill {
   Eigen::Vector2d centre;
@@ -108,7 +107,8 @@ inline RangeScan Scan(const World& world, const Pose& X_WR, const LaserGeometry&
 
 // What a perfect glass detector reports at robot pose X_WR: probability 1 where the first
 // surface a pixel's ray meets is a pane or a spill, 0 elsewhere (walls and the floor).
-inline detector::Detection View(const World& world, const Pose& X_WR, const CameraGeometry& camera) {
+inline detector::Detection View(const World& world, const Pose& X_WR,
+                                const CameraGeometry& camera) {
   detector::Detection detection;
   detection.width = camera.width;
   detection.height = camera.height;
@@ -125,7 +125,8 @@ inline detector::Detection View(const World& world, const Pose& X_WR, const Came
       const double planar = d2.norm();
       if (planar < 1e-12) continue;
       // distances along the ray's planar direction (the ray's length per planar metre)
-      double nearest = d.z() < 0 ? -o.z() / d.z() * planar : std::numeric_limits<double>::infinity();
+      double nearest =
+          d.z() < 0 ? -o.z() / d.z() * planar : std::numeric_limits<double>::infinity();
       bool glass = false;
       if (d.z() < 0) {
         const Eigen::Vector3d floor = o + (-o.z() / d.z()) * d;
@@ -151,7 +152,8 @@ inline detector::Detection View(const World& world, const Pose& X_WR, const Came
           glass = true;
         }
       }
-      if (glass) detection.probability.values[static_cast<std::size_t>(v) * camera.width + u] = 1.0f;
+      if (glass)
+        detection.probability.values[static_cast<std::size_t>(v) * camera.width + u] = 1.0f;
     }
   return detection;
 }
@@ -164,8 +166,9 @@ inline double TrueClearance(const World& world, const Pose& X_WR, const PlannerO
     return Eigen::Vector2d(X_WR.x + c * x - s * y, X_WR.y + s * x + c * y);
   };
   const double w = o.footprint_half_width_m;
-  const Eigen::Vector2d corners[4] = {to_world(o.footprint_front_m, w), to_world(-o.footprint_rear_m, w),
-                                      to_world(-o.footprint_rear_m, -w), to_world(o.footprint_front_m, -w)};
+  const Eigen::Vector2d corners[4] = {
+      to_world(o.footprint_front_m, w), to_world(-o.footprint_rear_m, w),
+      to_world(-o.footprint_rear_m, -w), to_world(o.footprint_front_m, -w)};
   auto point_segment = [](const Eigen::Vector2d& p, const Segment& seg) {
     const Eigen::Vector2d e = seg.b - seg.a;
     const double t = std::clamp((p - seg.a).dot(e) / e.squaredNorm(), 0.0, 1.0);
@@ -198,13 +201,17 @@ inline double TrueClearance(const World& world, const Pose& X_WR, const PlannerO
     // the ellipse's outline as a polygon
     constexpr int kSides = 48;
     for (int k = 0; k < kSides; ++k) {
-      const double a0 = 2 * std::numbers::pi * k / kSides, a1 = 2 * std::numbers::pi * (k + 1) / kSides;
-      const Segment edge{spill.centre + Eigen::Vector2d(spill.radius_x * std::cos(a0), spill.radius_y * std::sin(a0)),
-                         spill.centre + Eigen::Vector2d(spill.radius_x * std::cos(a1), spill.radius_y * std::sin(a1))};
+      const double a0 = 2 * std::numbers::pi * k / kSides,
+                   a1 = 2 * std::numbers::pi * (k + 1) / kSides;
+      const Segment edge{spill.centre + Eigen::Vector2d(spill.radius_x * std::cos(a0),
+                                                        spill.radius_y * std::sin(a0)),
+                         spill.centre + Eigen::Vector2d(spill.radius_x * std::cos(a1),
+                                                        spill.radius_y * std::sin(a1))};
       clearance = std::min(clearance, segment_distance(edge));
     }
     // the robot wholly inside the spill
-    const double x = (X_WR.x - spill.centre.x()) / spill.radius_x, y = (X_WR.y - spill.centre.y()) / spill.radius_y;
+    const double x = (X_WR.x - spill.centre.x()) / spill.radius_x,
+                 y = (X_WR.y - spill.centre.y()) / spill.radius_y;
     if (x * x + y * y <= 1.0) clearance = 0.0;
   }
   return clearance;
@@ -253,7 +260,8 @@ inline Run Drive(const World& world, Planner& planner, const RunSetup& setup) {
   const CameraGeometry camera = Camera(setup.camera_width, setup.camera_height);
   const LaserGeometry laser = Laser();
   for (double t = 0; t < setup.time_limit_s; t += setup.period_s) {
-    const detector::Detection detection = setup.camera ? View(world, pose, camera) : detector::Detection{};
+    const detector::Detection detection =
+        setup.camera ? View(world, pose, camera) : detector::Detection{};
     const RangeScan scan = Scan(world, pose, laser, setup.laser_rays, setup.laser_fov_deg);
     Observation obs;
     obs.t = t;
@@ -270,7 +278,8 @@ inline Run Drive(const World& world, Planner& planner, const RunSetup& setup) {
     constexpr int kSubsteps = 5;
     for (int k = 0; k < kSubsteps; ++k) {
       pose = Drive(pose, command, setup.period_s / kSubsteps);
-      run.min_clearance_m = std::min(run.min_clearance_m, TrueClearance(world, pose, planner.options()));
+      run.min_clearance_m =
+          std::min(run.min_clearance_m, TrueClearance(world, pose, planner.options()));
     }
     run.poses.push_back(pose);
     run.time_s = t + setup.period_s;

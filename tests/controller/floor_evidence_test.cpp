@@ -22,7 +22,7 @@ Eigen::Vector2d Pixel(const CameraGeometry& camera, const Eigen::Vector3d& p_R) 
 TEST(FloorEvidenceTest, FloorPointInvertsThePinholeProjection) {
   const CameraGeometry camera = testing::Camera();
   for (const Eigen::Vector3d& p : {Eigen::Vector3d(1.0, 0.0, 0.0), Eigen::Vector3d(2.5, 0.7, 0.0),
-                                  Eigen::Vector3d(0.8, -0.3, 0.0)}) {
+                                   Eigen::Vector3d(0.8, -0.3, 0.0)}) {
     const Eigen::Vector2d uv = Pixel(camera, p);
     ASSERT_GE(uv.x(), 0);
     ASSERT_LT(uv.x(), camera.width);
@@ -88,22 +88,27 @@ TEST(FloorEvidenceTest, ColumnsMarkTheGlassFootAndFreeTheFloorBelowIt) {
   columns.width = camera.width;
   columns.height = camera.height;
   columns.lowest_row.assign(camera.width, -1);
-  columns.lowest_row[100] = 150;
+  for (int u = 96; u <= 104; ++u) columns.lowest_row[u] = 150;  // a pane's foot, 0.9 m ahead
   FloorEvidence evidence;
   AddCameraEvidence(columns, camera, options, evidence);
 
-  ASSERT_EQ(evidence.hits.size(), 1u);
-  const Eigen::Vector3d foot = *FloorPoint(camera, 100, 150.5);  // the glass pixel's lower edge
-  EXPECT_NEAR((evidence.hits[0] - foot.head<2>()).norm(), 0.0, 1e-9);
-  ASSERT_EQ(evidence.free.size(), static_cast<std::size_t>(camera.width));
+  // every glass column's foot is a hit: the glass pixel's lower edge on the floor
+  ASSERT_EQ(evidence.hits.size(), 9u);
+  for (int u = 96; u <= 104; ++u)
+    EXPECT_NEAR((evidence.hits[u - 96] - FloorPoint(camera, u, 150.5)->head<2>()).norm(), 0.0,
+                1e-9);
+  // free floor from every third column (at 320 px, 3 columns span 5 cm at 3.5 m)
+  ASSERT_EQ(evidence.free.size(), 107u);
   const Eigen::Vector2d c = camera.X_RC.translation().head<2>();
-  for (int u = 0; u < camera.width; ++u) {
-    const FloorSegment& s = evidence.free[u];
+  for (int k = 0; k < 107; ++k) {
+    const int u = 3 * k;
+    const FloorSegment& s = evidence.free[k];
     // from the image's bottom edge ...
     EXPECT_NEAR((s.from - FloorPoint(camera, u, camera.height - 0.5)->head<2>()).norm(), 0, 1e-9);
     // ... to the range, or to the margin short of the glass foot
-    if (u == 100)
-      EXPECT_NEAR((s.to - foot.head<2>()).norm(), options.free_margin_m, 1e-9);
+    if (u >= 96 && u <= 104)
+      EXPECT_NEAR((s.to - FloorPoint(camera, u, 150.5)->head<2>()).norm(), options.free_margin_m,
+                  1e-9);
     else
       EXPECT_NEAR((s.to - c).norm(), options.camera_max_range_m, 1e-9) << u;
   }
@@ -122,7 +127,7 @@ TEST(FloorEvidenceTest, GlassBeyondTheRangeIsNoHitButLimitsTheFreeFloor) {
   AddCameraEvidence(columns, camera, options, evidence);
   EXPECT_TRUE(evidence.hits.empty());
   const Eigen::Vector2d c = camera.X_RC.translation().head<2>();
-  EXPECT_NEAR((evidence.free[160].to - c).norm(), 1.0, 1e-9);
+  for (const FloorSegment& s : evidence.free) EXPECT_NEAR((s.to - c).norm(), 1.0, 1e-9);
 }
 
 TEST(FloorEvidenceTest, LaserReadingsShorterThanTheRangeAreHits) {
@@ -134,7 +139,9 @@ TEST(FloorEvidenceTest, LaserReadingsShorterThanTheRangeAreHits) {
   AddLaserEvidence(scan, laser, evidence);
   ASSERT_EQ(evidence.free.size(), 3u);
   ASSERT_EQ(evidence.hits.size(), 2u);
-  EXPECT_NEAR((evidence.hits[0] - (laser.p_RL + Eigen::Vector2d(std::cos(0.5), std::sin(0.5)))).norm(), 0, 1e-12);
+  EXPECT_NEAR(
+      (evidence.hits[0] - (laser.p_RL + Eigen::Vector2d(std::cos(0.5), std::sin(0.5)))).norm(), 0,
+      1e-12);
   EXPECT_NEAR((evidence.free[1].to - Eigen::Vector2d(4.12, 0.0)).norm(), 0, 1e-12);
   EXPECT_EQ(evidence.free[2].from, laser.p_RL);
 }

@@ -81,7 +81,7 @@ TEST(OccupancyGridTest, EachCellChangesOncePerFrameAndAHitWins) {
 TEST(OccupancyGridTest, EvidenceIsInTheRobotFrameAtItsPose) {
   PlannerOptions options;
   OccupancyGrid grid(options);
-  const Pose robot{1.0, 2.0, std::numbers::pi / 2};  // facing +y
+  const Pose robot{1.0, 2.0, std::numbers::pi / 2};       // facing +y
   grid.Integrate(Layer::kGlass, Hit({1.0, 0.0}), robot);  // 1 m ahead of it
   EXPECT_TRUE(OccupiedAt(grid, {1.0, 3.0}));
   EXPECT_FALSE(OccupiedAt(grid, {2.0, 2.0}));

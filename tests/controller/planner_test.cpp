@@ -46,7 +46,8 @@ struct Frame {
 };
 
 TEST(PlannerTest, ModesRoundTripAndRejectUnknownNames) {
-  for (PlannerMode m : {PlannerMode::kPlan, PlannerMode::kBackOff, PlannerMode::kRotate, PlannerMode::kGoal})
+  for (PlannerMode m :
+       {PlannerMode::kPlan, PlannerMode::kBackOff, PlannerMode::kRotate, PlannerMode::kGoal})
     EXPECT_EQ(PlannerModeFromString(ToString(m)), m);
   EXPECT_THROW(PlannerModeFromString("spin"), Error);
 }
@@ -59,9 +60,10 @@ TEST(PlannerTest, AKnownFloorPointLandsInItsCell) {
   const int u0 = 200, v0 = 130;
   const Eigen::Isometry3d X_WC = testing::RobotPose(robot) * camera.X_RC;
   auto floor_at = [&](double u, double v) {
-    const Eigen::Vector3d d_W =
-        X_WC.linear() * Eigen::Vector3d((u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, 1.0);
-    return Eigen::Vector2d((X_WC.translation() + (-X_WC.translation().z() / d_W.z()) * d_W).head<2>());
+    const Eigen::Vector3d d_W = X_WC.linear() * Eigen::Vector3d((u - camera.cx) / camera.fx,
+                                                                (v - camera.cy) / camera.fy, 1.0);
+    return Eigen::Vector2d(
+        (X_WC.translation() + (-X_WC.translation().z() / d_W.z()) * d_W).head<2>());
   };
   const Eigen::Vector2d p_W = floor_at(u0, v0 + 0.5);
 
@@ -162,7 +164,8 @@ TEST(PlannerTest, DrivesAroundAGlassWallAndAnOpaqueOneToTheGoal) {
         run.commands[k].v != 0) {
       EXPECT_LE(std::abs(run.commands[k].v - run.commands[k - 1].v), o.max_accel * 0.1 + 1e-9) << k;
       EXPECT_LE(std::abs(run.commands[k].omega - run.commands[k - 1].omega),
-                o.max_yaw_accel * 0.1 + 1e-9) << k;
+                o.max_yaw_accel * 0.1 + 1e-9)
+          << k;
     }
   }
 }
@@ -216,11 +219,11 @@ TEST(PlannerTest, RecoveryFiresWhenBoxedIn) {
 }
 
 TEST(PlannerTest, RecoveryBacksOutOfADeadEndTooNarrowToTurnIn) {
-  // the robot starts 1 m deep in an opaque dead end 0.8 m wide, facing its end, the goal
-  // beyond it; it cannot turn there, so it has to back out (a laser all round, so that it
-  // knows the walls beside it)
+  // the robot starts 1 m deep in an opaque dead end 0.6 m wide, facing its end, the goal
+  // beyond it; it cannot turn there (its corners sweep a circle 0.62 m across), so it has to
+  // back out (a laser all round, so that it knows the walls beside it)
   testing::World world;
-  world.walls = {{{0.0, 0.4}, {1.6, 0.4}}, {{0.0, -0.4}, {1.6, -0.4}}, {{1.6, -0.4}, {1.6, 0.4}}};
+  world.walls = {{{0.0, 0.3}, {1.6, 0.3}}, {{0.0, -0.3}, {1.6, -0.3}}, {{1.6, -0.3}, {1.6, 0.3}}};
   Planner planner;
   testing::RunSetup setup;
   setup.start = {1.0, 0.0, 0.0};
@@ -265,13 +268,13 @@ TEST(PlannerTest, StopsAtTheGoalAndIsDeterministic) {
 
 TEST(PlannerTest, BadOptionsNameTheField) {
   const std::vector<std::pair<std::string, std::string>> bad = {
-      {"glass_probability", "1.5"},  {"grid_resolution_m", "0"},   {"grid_size_m", "0.2"},
-      {"grid_recenter_m", "5"},      {"log_odds_max", "0.5"},      {"log_odds_min", "0"},
-      {"occupied_log_odds", "9"},    {"footprint_half_width_m", "0"}, {"footprint_circles", "0"},
-      {"max_speed", "-1"},           {"max_yaw_accel", "nan"},     {"speed_samples", "0"},
-      {"horizon_s", "20"},           {"rollout_dt_s", "2"},        {"navfn_resolution_m", "0.01"},
-      {"lethal_cost", "0.5"},        {"blocked_frames", "0"},      {"recovery_yaw_rate", "3"},
-      {"recovery_turn_rad", "7"},    {"heading_tolerance", "0"},   {"camera_max_range_m", "0"},
+      {"glass_probability", "1.5"}, {"grid_resolution_m", "0"},      {"grid_size_m", "0.2"},
+      {"grid_recenter_m", "5"},     {"log_odds_max", "0.5"},         {"log_odds_min", "0"},
+      {"occupied_log_odds", "9"},   {"footprint_half_width_m", "0"}, {"footprint_circles", "0"},
+      {"max_speed", "-1"},          {"max_yaw_accel", "nan"},        {"speed_samples", "0"},
+      {"horizon_s", "20"},          {"rollout_dt_s", "2"},           {"navfn_resolution_m", "0.01"},
+      {"lethal_cost", "0.5"},       {"blocked_frames", "0"},         {"recovery_yaw_rate", "3"},
+      {"recovery_turn_rad", "7"},   {"heading_tolerance", "0"},      {"camera_max_range_m", "0"},
   };
   for (const auto& [name, value] : bad) {
     PlannerOptions options;
@@ -292,7 +295,7 @@ TEST(PlannerTest, BadOptionsNameTheField) {
     EXPECT_NE(std::string(e.what()).find("max_speed"), std::string::npos) << e.what();
   }
   EXPECT_THROW(options.Set("speed_samples", "2.5"), Error);
-  EXPECT_EQ(PlannerOptions::FieldNames().size(), 43u);
+  EXPECT_EQ(PlannerOptions::FieldNames().size(), 44u);
   EXPECT_NO_THROW(PlannerOptions{}.Validate());
 }
 

@@ -5,10 +5,9 @@
 // each return, which is an opaque obstacle (it sees through glass and over spills).
 #pragma once
 
+#include <Eigen/Core>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "glassbot/controller/observation.hpp"
 #include "glassbot/controller/planner_options.hpp"

@@ -42,9 +42,9 @@ struct Observation {
   Pose odometry;                                   // X_OR: the robot in the odometry frame O
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();  // m, odometry frame
   const detector::Detection* detection = nullptr;
-  CameraGeometry camera;                           // read when detection is set
+  CameraGeometry camera;  // read when detection is set
   const RangeScan* scan = nullptr;
-  LaserGeometry laser;                             // read when scan is set
+  LaserGeometry laser;  // read when scan is set
 };
 
 }  // namespace glassbot::controller

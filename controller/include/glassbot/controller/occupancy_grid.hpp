@@ -5,11 +5,10 @@
 // evidence against a wall that the floor-plane projection cannot see.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "glassbot/controller/controller.hpp"
 #include "glassbot/controller/floor_evidence.hpp"
@@ -56,8 +55,9 @@ class OccupancyGrid {
 
   // Preconditions: Contains(i, j) (checked).
   float LogOdds(Layer layer, int i, int j) const;
-  bool Occupied(int i, int j) const;    // some layer at or above occupied_log_odds
-  CellState State(int i, int j) const;  // occupied; else free if some layer saw it free; else unknown
+  bool Occupied(int i, int j) const;  // some layer at or above occupied_log_odds
+  CellState State(int i,
+                  int j) const;  // occupied; else free if some layer saw it free; else unknown
   // Every cell's Occupied as 0/1, row-major (index j * cells() + i), for whole-grid passes.
   const std::vector<std::uint8_t>& occupied() const { return occupied_; }
 

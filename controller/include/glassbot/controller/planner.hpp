@@ -5,11 +5,10 @@
 // Options + state + a pure Step(observation) -> command: a test drives it without a simulator.
 #pragma once
 
+#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "glassbot/controller/controller.hpp"
 #include "glassbot/controller/observation.hpp"
@@ -47,7 +46,7 @@ class Planner {
   PlannerMode mode() const;
   const std::vector<Pose>& arc() const;  // the chosen arc's poses (odometry frame); empty if none
   const std::vector<Eigen::Vector2d>& path() const;  // navigation path from the robot (odometry)
-  int recoveries() const;                // recoveries started since Reset
+  int recoveries() const;                            // recoveries started since Reset
   // Clearance of the footprint at `pose` (m, negative = overlapping an obstacle cell) on the
   // last Step's grid, with the footprint's circles.
   double Clearance(const Pose& pose) const;
