@@ -242,8 +242,11 @@ double NavigationFunction::CostAt(const Eigen::Vector2d& p) const {
 }
 
 bool NavigationFunction::ComputedFor(const OccupancyGrid& grid, const Eigen::Vector2d& goal) const {
+  // a goal that moved less than half a cell (as one given through drifting odometry does from
+  // frame to frame) would seed the same cell
   return grid_cells_ == grid.cells() &&
-         origin_ == Eigen::Vector2d(grid.origin_x(), grid.origin_y()) && goal_ == goal;
+         origin_ == Eigen::Vector2d(grid.origin_x(), grid.origin_y()) &&
+         (goal_ - goal).norm() < resolution_ / 2;
 }
 
 std::vector<Eigen::Vector2d> NavigationFunction::PathFrom(const Eigen::Vector2d& p) const {

@@ -46,7 +46,7 @@ class NavigationFunction {
   double At(const Eigen::Vector2d& p) const;
   // The cost per metre of the cell holding p (clamped to the window).
   double CostAt(const Eigen::Vector2d& p) const;
-  // Whether it was computed for this window (origin and size) and goal.
+  // Whether it was computed for this window (origin and size) and goal (within half a cell).
   bool ComputedFor(const OccupancyGrid& grid, const Eigen::Vector2d& goal) const;
   // The path of steepest descent from p to where the function is lowest (the goal's cell or a
   // border cell), as cell centres, p first; empty outside the window.

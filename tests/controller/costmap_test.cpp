@@ -75,7 +75,8 @@ TEST(CostmapTest, PathGoesThroughTheMiddleOfAGapToAGoalBeyondTheWindow) {
   EXPECT_EQ(navfn.CostAt({1.0, -2.0}), options.lethal_cost);
   EXPECT_EQ(navfn.CostAt({-2.0, -2.0}), 1.0);
   EXPECT_TRUE(navfn.ComputedFor(grid, {10.0, 0.0}));
-  EXPECT_FALSE(navfn.ComputedFor(grid, {10.0, 1.0}));
+  EXPECT_TRUE(navfn.ComputedFor(grid, {10.0, 0.04}));
+  EXPECT_FALSE(navfn.ComputedFor(grid, {10.0, 0.1}));
 }
 
 TEST(CostmapTest, AGoalInsideIsTheLowestCellAndDistancesAreMetric) {
