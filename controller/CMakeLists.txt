@@ -8,4 +8,5 @@ glassbot_add_library(controller
     src/occupancy_grid.cpp
     src/planner.cpp
     src/planner_options.cpp
+    src/turn.cpp
   PUBLIC_DEPS glassbot::base glassbot::detector Eigen3::Eigen)

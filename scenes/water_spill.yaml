@@ -57,6 +57,7 @@ sky: [0.80, 0.82, 0.85]
 
 robot:
   start: {x: 0.0, y: 0.0, yaw: 0}
+  range_sensor: {}   # a laser scanner: keeps it off the walls, blind to the glass
   camera: {width: 320, height: 240, hfov: 60, mount_height: 0.35, pitch: 15, rate: 10}
 
 goal: {position: [7.5, 0.0], radius: 0.3}

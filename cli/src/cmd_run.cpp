@@ -35,6 +35,7 @@ struct RunArgs {
   std::string model;
   std::vector<std::string> overrides;  // --option NAME=VALUE
   std::vector<std::string> controller_overrides;  // --controller-option NAME=VALUE
+  std::vector<std::string> planner_overrides;     // --planner-option NAME=VALUE
   std::string sweep;  // replay an episode of a sweep: its varied scene, controller and seed
   int episode = -1;
   bool seed_given = false;
@@ -78,7 +79,7 @@ void Run(const RunArgs& args) {
       throw Error("--detector " + agent.detector + ": " + e.what());
     }
     try {
-      sim::CheckControllerName(agent.controller);
+      controller::CheckControllerName(agent.controller);
     } catch (const Error& e) {
       throw Error("--controller " + agent.controller + ": " + e.what());
     }
@@ -93,6 +94,7 @@ void Run(const RunArgs& args) {
   if (!args.model.empty()) options.model_path = args.model;
   ApplyDetectorOptions(args.overrides, options.detector);
   ApplyOverrides("--controller-option", args.controller_overrides, options.controller);
+  ApplyOverrides("--planner-option", args.planner_overrides, options.planner);
   options.Validate();
 
   const std::filesystem::path out(args.out);
@@ -143,8 +145,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--detector", args->detectors,
                   DetectorFlagHelp() + "; default crba. With --sweep: replaces the sweep's list");
   cmd->add_option("--controller", args->controllers,
-                  "Controller: " + sim::ControllerChoices() +
-                      " (Algorithm 1, the turn maneuver); default turn. With --sweep: replaces "
+                  "Controller: " + controller::ControllerChoices() +
+                      " (turn = Algorithm 1, the turn maneuver; planner = the local planner on a "
+                      "floor grid from camera and laser); default turn. With --sweep: replaces "
                       "the sweep's list");
   CLI::Option* seed = cmd->add_option("--seed", args->seed,
                                       "Seed of the episode (renderer noise, detector, odometry)")
@@ -171,9 +174,14 @@ void AddRunCommand(CLI::App& app) {
   args->model_flag = cmd->add_option("--model", args->model,
                                      "Reward model file for crba (default: the shipped one)");
   AddDetectorOptionFlag(*cmd, args->overrides);
-  AddOverrideFlag<controller::Options>(*cmd, "--controller-option", "controller (turn maneuver)",
-                                       "controller/include/glassbot/controller/controller.hpp",
-                                       args->controller_overrides);
+  AddOverrideFlag<controller::TurnOptions>(*cmd, "--controller-option", "turn-maneuver",
+                                           "controller/include/glassbot/controller/turn.hpp",
+                                           args->controller_overrides);
+  AddOverrideFlag<controller::PlannerOptions>(
+      *cmd, "--planner-option", "local-planner",
+      "controller/include/glassbot/controller/planner_options.hpp; the footprint is the scene "
+      "robot's",
+      args->planner_overrides);
   cmd->callback([args, seed] {
     args->seed_given = seed->count() > 0;
     Run(*args);

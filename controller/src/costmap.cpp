@@ -1,4 +1,4 @@
-// The distance field (exact EDT) and the navigation function (Dijkstra on a coarser grid).
+// The distance field (exact EDT) and the navigation function (fast marching on a coarser grid).
 #include "costmap.hpp"
 
 #include <algorithm>
@@ -168,20 +168,21 @@ void NavigationFunction::Compute(const OccupancyGrid& grid, const DistanceField&
         }
   }
 
-  // Dijkstra, 8-connected; an edge costs its length times the mean of its two cells' costs.
-  // Dial's bucket queue: buckets as wide as the cheapest edge (one cell in the open), so every
-  // cell of the lowest bucket is final when taken (Dinitz 1978); a ring of buckets spans the
-  // seeds' spread and the dearest edge.
-  const double width = resolution_, per_width = 1.0 / width;
-  const double half_straight = 0.5 * resolution_,
-               half_diagonal = 0.5 * std::sqrt(2.0) * resolution_;
+  // The fast marching method (Sethian 1996): each cell's value solves the eikonal equation
+  // |grad T| = cost from its accepted neighbours, so that in the open the value is the
+  // straight-line distance to the goal in every direction (an 8-connected Dijkstra's would be
+  // the octile distance, whose gradient points along the axes and diagonals only). Cells are
+  // taken in order from Dial's bucket queue ("untidy" fast marching, Yatziv et al. 2006):
+  // buckets as wide as the least step a value makes (a cell's side over sqrt 2, in the open),
+  // in a ring that spans the seeds' spread and the dearest step.
+  const double h = resolution_;
+  const double width = h / std::sqrt(2.0), per_width = 1.0 / width;
   double lowest = std::numeric_limits<double>::infinity(), highest = 0.0;
   for (int index : seeds_) {
     lowest = std::min<double>(lowest, value_[index]);
     highest = std::max<double>(highest, value_[index]);
   }
-  const double dearest =
-      2 * half_diagonal * std::max(options.lethal_cost, 1.0 + options.obstacle_cost);
+  const double dearest = h * std::max(options.lethal_cost, 1.0 + options.obstacle_cost);
   const long ring = static_cast<long>(std::ceil((highest - lowest + dearest) * per_width)) + 2;
   if (static_cast<long>(buckets_.size()) < ring) buckets_.resize(ring);
   for (std::vector<int>& bucket : buckets_) bucket.clear();
@@ -192,23 +193,29 @@ void NavigationFunction::Compute(const OccupancyGrid& grid, const DistanceField&
     buckets_[bucket_of(value_[index]) % ring].push_back(index);
     ++pending;
   }
-  const int offsets[8] = {1,           -1,          stride_,      -stride_,
-                          stride_ + 1, stride_ - 1, -stride_ + 1, -stride_ - 1};
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // an accepted cell's value; the border (never entered) and cells not yet taken count as none
+  auto accepted = [&](int index) { return done_[index] && std::isfinite(value_[index]) ? double(value_[index]) : kInf; };
+  const int offsets[4] = {1, -1, stride_, -stride_};
   for (long current = seeds_.empty() ? 0 : bucket_of(lowest); pending > 0; ++current) {
     std::vector<int>& bucket = buckets_[current % ring];
-    // the bucket may grow while it is taken (an edge of exactly its width can round into it)
+    // the bucket may grow while it is taken (a step of exactly its width can round into it)
     for (std::size_t k = 0; k < bucket.size(); ++k) {
       const int index = bucket[k];
       --pending;
       if (done_[index] || bucket_of(value_[index]) != current) continue;  // stale
       done_[index] = 1;
-      const double value = value_[index];
-      const float cost = cost_[index];
-      for (int e = 0; e < 8; ++e) {
+      for (int e = 0; e < 4; ++e) {
         const int next = index + offsets[e];
         if (done_[next]) continue;
-        const float candidate = static_cast<float>(value + (e < 4 ? half_straight : half_diagonal) *
-                                                               (cost + cost_[next]));
+        // the least accepted neighbour along each axis, and the upwind update from them
+        const double tx = std::min(accepted(next - 1), accepted(next + 1));
+        const double ty = std::min(accepted(next - stride_), accepted(next + stride_));
+        const double f = h * cost_[next];
+        const double t = std::abs(tx - ty) >= f
+                             ? std::min(tx, ty) + f
+                             : 0.5 * (tx + ty + std::sqrt(2 * f * f - (tx - ty) * (tx - ty)));
+        const float candidate = static_cast<float>(t);
         if (candidate < value_[next]) {
           value_[next] = candidate;
           buckets_[std::max(current, bucket_of(candidate)) % ring].push_back(next);
@@ -256,14 +263,18 @@ std::vector<Eigen::Vector2d> NavigationFunction::PathFrom(const Eigen::Vector2d&
   int a = static_cast<int>(g.x()), b = static_cast<int>(g.y());
   path.push_back(p);
   for (int guard = 0; guard < cells_ * cells_; ++guard) {
+    // the neighbour the value falls to fastest per metre (the steepest descent; by value alone
+    // the longer diagonal steps would win)
     int best_a = -1, best_b = -1;
-    float best_value = value_[Index(a, b)];
+    const float here = value_[Index(a, b)];
+    double best_slope = 0.0;
     for (int db = -1; db <= 1; ++db)
       for (int da = -1; da <= 1; ++da) {
+        if (da == 0 && db == 0) continue;
         // the border cells are infinite: never lower
-        const float value = value_[Index(a + da, b + db)];
-        if (value < best_value) {
-          best_value = value;
+        const double slope = (here - value_[Index(a + da, b + db)]) / (da && db ? std::sqrt(2.0) : 1.0);
+        if (slope > best_slope) {
+          best_slope = slope;
           best_a = a + da;
           best_b = b + db;
         }

@@ -32,9 +32,9 @@ class DistanceField {
   std::vector<int> v_;
 };
 
-// Dijkstra from the goal (or, for a goal outside the window, from every border cell at its
-// straight-line distance to the goal: beyond the window nothing is known, so free) over cells of
-// navfn_resolution_m. A cell costs 1 per metre in the open, more near obstacles (obstacle_cost
+// The cost to the goal by fast marching from the goal (or, for a goal outside the window, from
+// every border cell at its straight-line distance to the goal: beyond the window nothing is
+// known, so free) over cells of navfn_resolution_m. A cell costs 1 per metre in the open, more near obstacles (obstacle_cost
 // over inflation_m beyond the footprint's reach) and lethal_cost where the footprint does not
 // fit, so every cell has a finite value and paths keep to the middle of gaps.
 class NavigationFunction {

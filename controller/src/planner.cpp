@@ -414,6 +414,10 @@ Command Planner::Step(const Observation& obs) {
   return command;
 }
 
+const std::string& Planner::name() const {
+  static const std::string kName = "planner";
+  return kName;
+}
 const PlannerOptions& Planner::options() const { return impl_->options; }
 const OccupancyGrid& Planner::grid() const { return impl_->grid; }
 PlannerMode Planner::mode() const { return impl_->mode; }

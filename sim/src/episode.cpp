@@ -111,6 +111,7 @@ class Perception {
   }
 
   bool renders() const { return renderer_ != nullptr; }
+  const render::CameraModel& camera() const { return camera_; }
 
   // Renders the frame at X_WR (when this perception renders) into input `slot`; `view` points
   // at the renderer's buffers, valid until the next Capture.
@@ -162,6 +163,7 @@ struct Shot {
   double t = 0.0;
   scenes::Pose2 pose;
   controller::Pose odometry;
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();  // in the odometry frame
   controller::RangeScan range;
 };
 
@@ -203,21 +205,9 @@ std::string Fixed(double value, int digits) {
 
 std::string ToString(Outcome outcome) { return EnumName(kOutcomes, outcome); }
 
-std::string ControllerChoices() { return "turn"; }
-
-void CheckControllerName(const std::string& name) {
-  if (name == "turn") return;
-  const std::map<std::string, std::string> detectors = {
-      {"crba", "crba"}, {"oracle", "truth"}, {"blind", "none"}};
-  if (const auto old = detectors.find(name); old != detectors.end())
-    throw Error("controller: '" + name + "' is a detector now: write detector " + old->second +
-                " and controller turn (perception and control are named apart)");
-  throw Error("controller: '" + name + "' is not one of " + ControllerChoices());
-}
-
 void CheckAgent(const Agent& agent) {
   detector::ParseDetectorName(agent.detector);
-  CheckControllerName(agent.controller);
+  controller::CheckControllerName(agent.controller);
 }
 
 Outcome OutcomeFromString(const std::string& text) {
@@ -235,6 +225,7 @@ void EpisodeOptions::Validate() const {
   Require(threads >= 1 && threads <= 64, "threads", "in [1, 64]", threads);
   world.Validate();
   controller.Validate();
+  planner.Validate();
   detector::Options used = detector;  // as the episode runs it: `threads` above wins
   used.threads = threads;
   used.Validate();
@@ -275,7 +266,21 @@ EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, const Agent& agent,
   const double t_max = steps.limit_s;
 
   World world(scene, options.world, Mix(seed, 100));
-  controller::Controller control(options.controller);
+  // the planner plans for the robot it drives: the footprint of its chassis and wheels
+  controller::PlannerOptions planner = options.planner;
+  {
+    double front = 0, rear = 0, half_width = 0;
+    for (const Eigen::Vector2d& p : world.RobotFootprint()) {
+      front = std::max(front, p.x());
+      rear = std::max(rear, -p.x());
+      half_width = std::max(half_width, std::abs(p.y()));
+    }
+    planner.footprint_front_m = front;
+    planner.footprint_rear_m = rear;
+    planner.footprint_half_width_m = half_width;
+  }
+  const std::unique_ptr<controller::Controller> control =
+      controller::MakeController(agent.controller, options.controller, planner);
   const bool overlap = !on_frame && OverlapsFrames(scene, options);
   Perception perception(scene, agent.detector, options, static_cast<bool>(on_frame), overlap,
                         impl_->shared);
@@ -319,6 +324,21 @@ EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, const Agent& agent,
 
   // the range sensor reads with every camera frame (bearings fixed, ranges per frame)
   const scenes::RangeSensorSpec& sensor = scene.robot.range_sensor;
+  // what the controller knows of its sensors: the camera model and mount, the laser's mount
+  controller::Observation observation;
+  {
+    const render::CameraModel& model = perception.camera();
+    controller::CameraGeometry& geometry = observation.camera;
+    geometry.width = model.width;
+    geometry.height = model.height;
+    geometry.fx = model.fx;
+    geometry.fy = model.fy;
+    geometry.cx = model.cx;
+    geometry.cy = model.cy;
+    geometry.X_RC = camera.X_RC();
+    observation.laser.p_RL = {sensor.mount_x, 0.0};
+    observation.laser.max_range_m = sensor.max_range_m;
+  }
   Shot shots[2];
   for (Shot& shot : shots)
     for (int ray = 0; sensor.enabled && ray < sensor.rays; ++ray)
@@ -337,6 +357,10 @@ EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, const Agent& agent,
     shot.t = state.t;
     shot.pose = state.pose;
     shot.odometry = {state.odometry.x, state.odometry.y, state.odometry.yaw};
+    // the goal in the odometry frame, as a localised robot knows it: X_OW = X_OR X_RW
+    const Eigen::Rotation2Dd R_OW(state.odometry.yaw - state.pose.yaw);
+    shot.goal = Eigen::Vector2d(state.odometry.x, state.odometry.y) +
+                R_OW * (goal - Eigen::Vector2d(state.pose.x, state.pose.y));
     view = FrameView{};
     view.index = frame;
     view.t = state.t;
@@ -352,8 +376,12 @@ EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, const Agent& agent,
   };
   auto issue_command = [&](const Shot& shot) {
     const auto start = Clock::now();
-    const controller::Command command =
-        control.Step(detection, sensor.enabled ? &shot.range : nullptr, shot.odometry, goal);
+    observation.t = shot.t;
+    observation.odometry = shot.odometry;
+    observation.goal = shot.goal;
+    observation.detection = detection;
+    observation.scan = sensor.enabled ? &shot.range : nullptr;
+    const controller::Command command = control->Step(observation);
     control_ms += MsSince(start);
     pending.emplace_back(shot.step + latency_steps, command);
 
@@ -364,7 +392,7 @@ EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, const Agent& agent,
     row.yaw = shot.pose.yaw;
     row.v = command.v;
     row.omega = command.omega;
-    row.state = control.state();
+    row.state = control->StateName();
     row.highlighted = detection ? detection->HighlightedCount() : 0;
     if (row.highlighted > 0) ++summary.highlighted_frames;
     result.trajectory.push_back(row);
@@ -372,7 +400,7 @@ EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, const Agent& agent,
     if (on_frame) {
       view.detection = detection;
       view.range = sensor.enabled ? &shot.range : nullptr;
-      view.controller_state = control.state();
+      view.controller = control.get();
       view.command = command;
       on_frame(view);
     }
@@ -490,7 +518,7 @@ std::string TrajectoryToCsv(const std::vector<TrajectoryRow>& trajectory) {
   std::string out = "t,x,y,yaw,v,omega,state,highlighted\n";
   for (const TrajectoryRow& r : trajectory) {
     out += Fixed(r.t, 4) + "," + Fixed(r.x, 5) + "," + Fixed(r.y, 5) + "," + Fixed(r.yaw, 5) + "," +
-           Fixed(r.v, 4) + "," + Fixed(r.omega, 4) + "," + controller::ToString(r.state) + "," +
+           Fixed(r.v, 4) + "," + Fixed(r.omega, 4) + "," + r.state + "," +
            std::to_string(r.highlighted) + "\n";
   }
   return out;

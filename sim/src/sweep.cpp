@@ -335,7 +335,7 @@ std::vector<std::string> AgentNames(const Value& list, const std::string& what, 
   return names;
 }
 
-// `NAME: number` entries that set fields of an Options struct with Set (controller::Options,
+// `NAME: number` entries that set fields of an Options struct with Set (controller::TurnOptions,
 // detector::Options); an unknown name fails at its key, a bad number at its value.
 template <typename Options>
 void SetOptions(const Value& value, Options& options) {
@@ -393,7 +393,8 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
   sweep.scene_path = sweep.base.source_path;
 
   // the controllers first: an old file names its detectors there, and is told what to write
-  sweep.controllers = AgentNames(map.Required("controllers"), "controller", CheckControllerName);
+  sweep.controllers =
+      AgentNames(map.Required("controllers"), "controller", controller::CheckControllerName);
   sweep.detectors = AgentNames(map.Required("detectors"), "detector",
                                [](const std::string& name) { detector::ParseDetectorName(name); });
 
@@ -411,7 +412,7 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
 
   if (auto e = map.Get("episode")) {
     const Map m(*e, {"max_time", "width", "height", "camera_rate", "latency",
-                     "continue_after_collision", "goal", "controller", "detector"});
+                     "continue_after_collision", "goal", "controller", "planner", "detector"});
     EpisodeOptions& o = sweep.episode;
     o.max_time_s = m.Positive("max_time", 0.0);
     if (auto w = m.Get("width")) o.width = w->PositiveInt();
@@ -422,6 +423,7 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
       o.continue_after_collision = c->Choice({"false", "true"}) == 1;
     if (auto g = m.Get("goal")) sweep.goal = g->Numbers(2);
     if (auto c = m.Get("controller")) SetOptions(*c, o.controller);
+    if (auto p = m.Get("planner")) SetOptions(*p, o.planner);
     if (auto d = m.Get("detector")) SetOptions(*d, o.detector);
     try {
       o.Validate();
@@ -493,7 +495,7 @@ void OverrideAgents(Sweep& sweep, const std::vector<std::string>& detectors,
   };
   replace(detectors, "--detector", sweep.detectors,
           [](const std::string& name) { detector::ParseDetectorName(name); });
-  replace(controllers, "--controller", sweep.controllers, CheckControllerName);
+  replace(controllers, "--controller", sweep.controllers, controller::CheckControllerName);
   if (!sweep.agent_flags.empty())
     sweep.fingerprint = Hex(Fnv1a(sweep.agent_flags, Fnv1a(sweep.fingerprint)));
 }

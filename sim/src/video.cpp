@@ -1,4 +1,5 @@
-// The run video: detector overlay beside a top-down map (footprints, goal, path, robot).
+// The run video: detector overlay beside a top-down map (footprints, goal, path, robot, and for
+// the planner its grid, its path and the arc it chose).
 #include "glassbot/sim/video.hpp"
 
 #include <opencv2/imgcodecs.hpp>
@@ -11,6 +12,7 @@
 #include <limits>
 
 #include "footprint.hpp"
+#include "glassbot/controller/planner.hpp"
 #include "glassbot/detector/detector.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/render/renderer.hpp"
@@ -76,6 +78,13 @@ struct EpisodeVideo::Impl {
     const double fit = std::min(scale, (width - 1) / extent.x());
     cv::Mat map(height, width, CV_8UC3, cv::Scalar(245, 245, 245));
     const State& state = *view.state;
+    // the planner's grid and plan are in its odometry frame: X_WO = X_WR X_OR^-1 (true pose
+    // and odometry of this frame)
+    const auto* planner = dynamic_cast<const controller::Planner*>(view.controller);
+    const Eigen::Rotation2Dd R_WO(state.pose.yaw - state.odometry.yaw);
+    const Eigen::Vector2d p_WR(state.pose.x, state.pose.y), p_OR(state.odometry.x, state.odometry.y);
+    auto to_world = [&](const Eigen::Vector2d& p_O) { return Eigen::Vector2d(p_WR + R_WO * (p_O - p_OR)); };
+    if (planner) DrawGrid(map, planner->grid(), to_world, fit, height, /*occupied=*/false);
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
       const scenes::Object& object = scene.objects[i];
       if (object.physics == scenes::Physics::kNone && object.role == scenes::Role::kStructure)
@@ -101,6 +110,19 @@ struct EpisodeVideo::Impl {
       cv::line(map, ToPixel({path_W[k - 1].x, path_W[k - 1].y}, fit, height),
                ToPixel({path_W[k].x, path_W[k].y}, fit, height), cv::Scalar(40, 40, 220), 2,
                cv::LINE_AA);
+    if (planner) {
+      // marked cells over the true footprints; the path towards the goal; the chosen arc
+      DrawGrid(map, planner->grid(), to_world, fit, height, /*occupied=*/true);
+      auto polyline = [&](const std::vector<Eigen::Vector2d>& p_O, const cv::Scalar& color) {
+        for (std::size_t k = 1; k < p_O.size(); ++k)
+          cv::line(map, ToPixel(to_world(p_O[k - 1]), fit, height),
+                   ToPixel(to_world(p_O[k]), fit, height), color, 1, cv::LINE_AA);
+      };
+      polyline(planner->path(), cv::Scalar(200, 60, 200));  // magenta
+      std::vector<Eigen::Vector2d> arc{p_OR};
+      for (const controller::Pose& pose : planner->arc()) arc.emplace_back(pose.x, pose.y);
+      polyline(arc, cv::Scalar(0, 140, 255));  // orange
+    }
     for (const CollisionEvent& e : state.collisions)
       cv::drawMarker(map, ToPixel(e.point.head<2>(), fit, height), cv::Scalar(0, 0, 255),
                      cv::MARKER_TILTED_CROSS, 12, 2);
@@ -127,6 +149,29 @@ struct EpisodeVideo::Impl {
     return map;
   }
 
+  // The grid's free cells (a light tint), or its occupied ones (glass dark blue, laser black),
+  // each a square at its centre.
+  template <typename ToWorld>
+  void DrawGrid(cv::Mat& map, const controller::OccupancyGrid& grid, const ToWorld& to_world,
+                double scale, int height, bool occupied) const {
+    const int half = std::max(1, static_cast<int>(std::lround(grid.resolution() * scale / 2)));
+    for (int j = 0; j < grid.cells(); ++j)
+      for (int i = 0; i < grid.cells(); ++i) {
+        const controller::CellState cell = grid.State(i, j);
+        if (cell != (occupied ? controller::CellState::kOccupied : controller::CellState::kFree))
+          continue;
+        cv::Scalar color(225, 240, 225);  // free: a pale green
+        if (occupied) {
+          const bool glass = grid.LogOdds(controller::Layer::kGlass, i, j) >=
+                             grid.LogOdds(controller::Layer::kLaser, i, j);
+          color = glass ? cv::Scalar(140, 50, 0) : cv::Scalar(0, 0, 0);
+        }
+        const cv::Point c = ToPixel(to_world(grid.CellCentre(i, j)), scale, height);
+        cv::rectangle(map, c - cv::Point(half, half), c + cv::Point(half - 1, half - 1), color,
+                      cv::FILLED);
+      }
+  }
+
   void Add(const FrameView& view) {
     GLASSBOT_CHECK(view.bgr != nullptr && !view.bgr->empty() && view.state != nullptr);
     path_W.emplace_back(view.state->pose.x, view.state->pose.y);
@@ -137,7 +182,7 @@ struct EpisodeVideo::Impl {
     if (zoom > 1) cv::resize(camera, camera, {}, zoom, zoom, cv::INTER_NEAREST);
     char text[160];
     std::snprintf(text, sizeof text, "t %.1f s  %s  v %.2f  w %+.2f", view.t,
-                  controller::ToString(view.controller_state).c_str(), view.command.v,
+                  view.controller ? view.controller->StateName().c_str() : "", view.command.v,
                   view.command.omega);
     cv::putText(camera, text, {8, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 3,
                 cv::LINE_AA);

@@ -569,6 +569,7 @@ const State& World::state() const { return impl_->state; }
 double World::dt() const { return impl_->dt; }
 double World::Clearance(int object) const { return impl_->Clearance(object); }
 std::vector<double> World::RangeScan() const { return impl_->RangeScan(); }
+std::vector<Eigen::Vector2d> World::RobotFootprint() const { return impl_->robot_footprint_R; }
 bool World::IsCollider(int object) const {
   GLASSBOT_CHECK(object >= 0 && object < static_cast<int>(impl_->bodies.size()));
   return impl_->bodies[object].collider;

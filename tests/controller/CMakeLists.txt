@@ -1,5 +1,5 @@
 glassbot_add_test(controller_test
-  SOURCES controller_test.cpp
+  SOURCES controller_test.cpp turn_test.cpp
   LIBS glassbot::controller)
 glassbot_add_test(floor_evidence_test
   SOURCES floor_evidence_test.cpp

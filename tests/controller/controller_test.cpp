@@ -1,315 +1,81 @@
-// Every branch of the turn-maneuver state machine, driven with hand-made region grids.
+// The controllers by name: each name makes its controller, the old names that were detectors
+// say what to write, bad options are refused.
 #include "glassbot/controller/controller.hpp"
 
-#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <initializer_list>
-#include <limits>
-#include <numbers>
-#include <utility>
-#include <vector>
+#include <string>
 
+#include "glassbot/controller/planner.hpp"
+#include "glassbot/controller/turn.hpp"
 #include "glassbot/error.hpp"
 
 namespace glassbot::controller {
 namespace {
 
-using detector::Detection;
+TEST(ControllerTest, NamesMakeTheirControllers) {
+  const TurnOptions turn;
+  const PlannerOptions planner;
+  for (const std::string name : {"turn", "planner"}) {
+    const auto made = MakeController(name, turn, planner);
+    EXPECT_EQ(made->name(), name);
+  }
+  EXPECT_NE(dynamic_cast<Planner*>(MakeController("planner", turn, planner).get()), nullptr);
+  EXPECT_EQ(MakeController("turn", turn, planner)->StateName(), "cruise");
+  EXPECT_EQ(MakeController("planner", turn, planner)->StateName(), "plan");
+  EXPECT_EQ(ControllerChoices(), "turn, planner");
+}
 
-// A rows x cols detection with the listed (row, col) regions highlighted.
-Detection Grid(std::initializer_list<std::pair<int, int>> highlighted, int rows = 3, int cols = 4) {
-  Detection d;
-  d.rows = rows;
-  d.cols = cols;
-  d.width = 320;
-  d.height = 240;
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < cols; ++c) {
+TEST(ControllerTest, BadNamesAndOptionsAreRefused) {
+  const TurnOptions turn;
+  const PlannerOptions planner;
+  try {
+    MakeController("oracle", turn, planner);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("truth"), std::string::npos) << e.what();
+  }
+  try {
+    CheckControllerName("dwa");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'dwa'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("planner"), std::string::npos) << e.what();
+  }
+  PlannerOptions bad = planner;
+  bad.max_speed = 0;
+  EXPECT_THROW(MakeController("planner", turn, bad), Error);
+  EXPECT_NO_THROW(MakeController("turn", turn, bad));  // the other controller's are not read
+  TurnOptions bad_turn = turn;
+  bad_turn.turn_rate = -1;
+  EXPECT_THROW(MakeController("turn", bad_turn, planner), Error);
+}
+
+// The turn maneuver behind the interface reads the observation's detection, scan, odometry
+// and goal, as its own Step does.
+TEST(ControllerTest, TurnThroughTheInterfaceIsTheTurnManeuver) {
+  detector::Detection detection;
+  detection.rows = 3;
+  detection.cols = 4;
+  detection.width = 320;
+  detection.height = 240;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) {
       detector::Region region;
       region.row = r;
       region.col = c;
-      d.regions.push_back(region);
+      region.highlighted = r == 2 && c == 0;
+      detection.regions.push_back(region);
     }
-  for (auto [r, c] : highlighted) {
-    d.regions[r * cols + c].highlighted = true;
-    d.regions[r * cols + c].ratio = 0.5;
-  }
-  return d;
-}
-
-const Eigen::Vector2d kGoal(5.0, 0.0);
-const Pose kStart{0.0, 0.0, 0.0};
-
-TEST(ControllerTest, EnumsRoundTripAndRejectUnknownNames) {
-  for (State s : {State::kCruise, State::kSlow, State::kTurnLeft, State::kTurnRight,
-                  State::kDriveOn, State::kReturnToGoal})
-    EXPECT_EQ(StateFromString(ToString(s)), s);
-  try {
-    StateFromString("spin");
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("'spin'"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("turn_left"), std::string::npos);
-  }
-}
-
-TEST(ControllerTest, InvalidOptionsNameTheField) {
-  Options o;
-  o.slow_speed = 2.0 * o.cruise_speed;
-  try {
-    Controller c(o);
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("slow_speed"), std::string::npos) << e.what();
-  }
-  o = Options{};
-  o.clear_frames = 0;
-  EXPECT_THROW(Controller{o}, Error);
-  o = Options{};
-  o.turn_rate = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(Controller{o}, Error);
-}
-
-// The parsing behind Set is the detector's (glassbot/named_fields.hpp, tested there); this is
-// the controller's table of names.
-TEST(ControllerTest, EveryOptionIsSetByNameAndAnUnknownNameListsThem) {
-  using ::testing::HasSubstr;
-  using ::testing::ThrowsMessage;
-  const auto sum = [](const Options& o) {
-    return o.cruise_speed + o.slow_speed + o.turn_speed + o.turn_rate + o.clear_frames + o.drive_on_m +
-           o.heading_gain + o.max_goal_rate + o.heading_tolerance + o.range_turn_m;
-  };
-  EXPECT_EQ(Options::FieldNames().size(), 10u);
-  for (const std::string& name : Options::FieldNames()) {
-    Options o;
-    o.Set(name, "7");
-    EXPECT_NE(sum(o), sum(Options{})) << name << " set nothing";
-  }
-  Options o;
-  o.Set("clear_frames", "4");
-  EXPECT_EQ(o.clear_frames, 4);
-  EXPECT_THAT([] { Options{}.Set("drive_on", "1"); },
-              ThrowsMessage<Error>(HasSubstr("controller option 'drive_on' is unknown (known: cruise_speed, ")));
-  EXPECT_THAT([] { Options{}.Set("clear_frames", "2.5"); },
-              ThrowsMessage<Error>(HasSubstr("controller option clear_frames = '2.5' is not an integer")));
-}
-
-TEST(ControllerTest, CountsTopRowAndBottomHalves) {
-  RegionCounts c = CountRegions(Grid({{0, 1}, {0, 2}, {2, 0}, {2, 1}, {2, 3}, {1, 1}}));
-  EXPECT_EQ(c.top, 2);
-  EXPECT_EQ(c.bottom_left, 2);
-  EXPECT_EQ(c.bottom_right, 1);
-  EXPECT_EQ(c.total, 6);
-  // odd grid: the middle column is straight ahead and counts on both sides
-  RegionCounts odd = CountRegions(Grid({{2, 1}}, 3, 3));
-  EXPECT_EQ(odd.bottom_left, 1);
-  EXPECT_EQ(odd.bottom_right, 1);
-}
-
-TEST(ControllerTest, CruisesTowardsTheGoalWhenNothingIsSeen) {
-  Controller c;
-  Detection empty = Grid({});
-  Command cmd = c.Step(&empty, nullptr, kStart, kGoal);
-  EXPECT_EQ(c.state(), State::kCruise);
-  EXPECT_DOUBLE_EQ(cmd.v, c.options().cruise_speed);
-  EXPECT_DOUBLE_EQ(cmd.omega, 0.0);
-  // goal on the left: steers left, speed limited
-  cmd = c.Step(&empty, nullptr, kStart, Eigen::Vector2d(1.0, 1.0));
-  EXPECT_GT(cmd.omega, 0.0);
-  EXPECT_LE(cmd.omega, c.options().max_goal_rate);
-  // goal behind: turns on the spot instead of driving away
-  cmd = c.Step(&empty, nullptr, kStart, Eigen::Vector2d(-3.0, -0.1));
-  EXPECT_DOUBLE_EQ(cmd.v, 0.0);
-  EXPECT_LT(cmd.omega, 0.0);
-}
-
-TEST(ControllerTest, BlindNeverLeavesCruise) {
-  Controller c;
-  for (int i = 0; i < 5; ++i) {
-    Command cmd = c.Step(nullptr, nullptr, kStart, kGoal);
-    EXPECT_EQ(c.state(), State::kCruise);
-    EXPECT_DOUBLE_EQ(cmd.v, c.options().cruise_speed);
-  }
-}
-
-TEST(ControllerTest, TopRowSlowsDownAndClearingResumesCruise) {
-  Controller c;
-  Detection top = Grid({{0, 2}});
-  Command cmd = c.Step(&top, nullptr, kStart, kGoal);
-  EXPECT_EQ(c.state(), State::kSlow);
-  EXPECT_DOUBLE_EQ(cmd.v, c.options().slow_speed);
-  Detection middle_only = Grid({{1, 2}});  // the middle row neither slows nor turns
-  cmd = c.Step(&middle_only, nullptr, kStart, kGoal);
-  EXPECT_EQ(c.state(), State::kCruise);
-  EXPECT_DOUBLE_EQ(cmd.v, c.options().cruise_speed);
-}
-
-TEST(ControllerTest, BottomLeftAtLeastRightTurnsRight) {
-  Controller c;
-  Detection tie = Grid({{2, 1}, {2, 2}});
-  Command cmd = c.Step(&tie, nullptr, kStart, kGoal);
-  EXPECT_EQ(c.state(), State::kTurnRight);
-  EXPECT_DOUBLE_EQ(cmd.omega, -c.options().turn_rate);
-  EXPECT_DOUBLE_EQ(cmd.v, c.options().turn_speed);
-}
-
-TEST(ControllerTest, BottomRightHeavierTurnsLeftEvenFromSlow) {
-  Controller c;
-  Detection top = Grid({{0, 0}});
-  c.Step(&top, nullptr, kStart, kGoal);
-  ASSERT_EQ(c.state(), State::kSlow);
-  Detection right = Grid({{0, 0}, {2, 2}, {2, 3}});
-  Command cmd = c.Step(&right, nullptr, kStart, kGoal);
-  EXPECT_EQ(c.state(), State::kTurnLeft);
-  EXPECT_DOUBLE_EQ(cmd.omega, c.options().turn_rate);
-}
-
-TEST(ControllerTest, TurnIsCommittedUntilTheBottomRowStaysClear) {
-  Options o;
-  o.clear_frames = 3;
-  Controller c(o);
-  Detection right = Grid({{2, 3}});
-  Detection left = Grid({{2, 0}, {2, 1}});
-  Detection clear = Grid({});
-  c.Step(&right, nullptr, kStart, kGoal);
-  ASSERT_EQ(c.state(), State::kTurnLeft);
-  // the glass now shows on the left: no flip-flop, keep turning left
-  Command cmd = c.Step(&left, nullptr, kStart, kGoal);
-  EXPECT_EQ(c.state(), State::kTurnLeft);
-  EXPECT_GT(cmd.omega, 0.0);
-  // two clear frames, then a sighting: the clear count starts again
-  c.Step(&clear, nullptr, kStart, kGoal);
-  c.Step(&clear, nullptr, kStart, kGoal);
-  c.Step(&right, nullptr, kStart, kGoal);
-  c.Step(&clear, nullptr, kStart, kGoal);
-  c.Step(&clear, nullptr, kStart, kGoal);
-  EXPECT_EQ(c.state(), State::kTurnLeft);
-  cmd = c.Step(&clear, nullptr, kStart, kGoal);
-  EXPECT_EQ(c.state(), State::kDriveOn);
-  EXPECT_DOUBLE_EQ(cmd.omega, 0.0);
-  EXPECT_DOUBLE_EQ(cmd.v, o.cruise_speed);
-}
-
-// Brings a controller to kDriveOn at `pose` after a right turn.
-Controller AfterTurn(const Pose& pose) {
-  Options o;
-  o.clear_frames = 1;
-  o.drive_on_m = 0.5;
-  Controller c(o);
-  Detection bottom = Grid({{2, 0}});
-  Detection clear = Grid({});
-  c.Step(&bottom, nullptr, pose, kGoal);
-  c.Step(&clear, nullptr, pose, kGoal);
-  GLASSBOT_CHECK(c.state() == State::kDriveOn);
-  return c;
-}
-
-TEST(ControllerTest, DriveOnGoesStraightForItsDistanceThenReturnsToGoal) {
-  const Pose turned{0.0, 0.0, -1.0};  // heading away from the goal after a right turn
-  Controller c = AfterTurn(turned);
-  Detection clear = Grid({});
-  Command cmd = c.Step(&clear, nullptr, Pose{0.3 * std::cos(-1.0), 0.3 * std::sin(-1.0), -1.0}, kGoal);
-  EXPECT_EQ(c.state(), State::kDriveOn);
-  EXPECT_DOUBLE_EQ(cmd.omega, 0.0);
-  const Pose further{0.6 * std::cos(-1.0), 0.6 * std::sin(-1.0), -1.0};
-  cmd = c.Step(&clear, nullptr, further, kGoal);
-  EXPECT_EQ(c.state(), State::kReturnToGoal);
-  EXPECT_GT(cmd.omega, 0.0);  // the goal is to the left now
-  // still far off the goal heading: stays in kReturnToGoal
-  cmd = c.Step(&clear, nullptr, further, kGoal);
-  EXPECT_EQ(c.state(), State::kReturnToGoal);
-  // heading onto the goal: cruise again
-  const Eigen::Vector2d to_goal = kGoal - Eigen::Vector2d(further.x, further.y);
-  const Pose aligned{further.x, further.y, std::atan2(to_goal.y(), to_goal.x()) + 0.05};
-  c.Step(&clear, nullptr, aligned, kGoal);
-  EXPECT_EQ(c.state(), State::kCruise);
-}
-
-TEST(ControllerTest, TopRowCapsTheSpeedWhileDrivingOn) {
-  Controller c = AfterTurn(kStart);
-  Detection top = Grid({{0, 1}});
-  Command cmd = c.Step(&top, nullptr, kStart, kGoal);
-  EXPECT_EQ(c.state(), State::kDriveOn);
-  EXPECT_DOUBLE_EQ(cmd.v, c.options().slow_speed);
-}
-
-TEST(ControllerTest, ReturnToGoalEndsInSlowWhenTopIsHighlighted) {
-  Options o;
-  o.clear_frames = 1;
-  o.drive_on_m = 0.0;
-  Controller c(o);
-  Detection bottom = Grid({{2, 3}});
-  Detection clear = Grid({});
-  Detection top = Grid({{0, 0}});
-  c.Step(&bottom, nullptr, kStart, kGoal);
-  c.Step(&clear, nullptr, kStart, kGoal);
-  ASSERT_EQ(c.state(), State::kDriveOn);
-  c.Step(&clear, nullptr, kStart, kGoal);
-  ASSERT_EQ(c.state(), State::kReturnToGoal);
-  c.Step(&top, nullptr, kStart, kGoal);  // aligned with the goal already
-  EXPECT_EQ(c.state(), State::kSlow);
-}
-
-TEST(ControllerTest, NewSightingAfterATurnDecidesAfresh) {
-  Controller c = AfterTurn(kStart);  // turned right before
-  Detection right = Grid({{2, 3}});
-  c.Step(&right, nullptr, kStart, kGoal);
-  EXPECT_EQ(c.state(), State::kTurnLeft);  // paper Fig. 9: left, then right between two panes
-}
-
-// Three rays (left, ahead, right) of a range sensor with the given readings (m).
-RangeScan Scan(double left, double ahead, double right) { return {{0.5, 0.0, -0.5}, {left, ahead, right}}; }
-
-TEST(ControllerTest, CountRangesMarksTheHalvesWithASurfaceWithinReach) {
-  const RegionCounts left = CountRanges(Scan(0.2, 2.0, 2.0), 0.35);
-  EXPECT_EQ(left.bottom_left, 1);
-  EXPECT_EQ(left.bottom_right, 0);
-  const RegionCounts ahead = CountRanges(Scan(2.0, 0.3, 2.0), 0.35);
-  EXPECT_EQ(ahead.bottom_left + ahead.bottom_right, 2);  // straight ahead is both halves
-  const RegionCounts far = CountRanges(Scan(0.4, 0.4, 0.4), 0.35);
-  EXPECT_EQ(far.bottom_left + far.bottom_right + far.top, 0);
-}
-
-TEST(ControllerTest, ANearWallTurnsAwayAsGlassDoesEvenWithoutACamera) {
-  Controller c;
-  const Detection empty = Grid({});
-  RangeScan wall_left = Scan(0.2, 2.0, 2.0);
-  c.Step(&empty, &wall_left, kStart, kGoal);
-  EXPECT_EQ(c.state(), State::kTurnRight);
-  // the wall blocks its whole half: it outweighs one highlighted region on the other side
-  c.Reset();
-  const Detection glass_right = Grid({{2, 3}});
-  c.Step(&glass_right, &wall_left, kStart, kGoal);
-  EXPECT_EQ(c.state(), State::kTurnRight);
-  // the turn lasts until the scan is clear too, for clear_frames frames
-  const RangeScan clear = Scan(2.0, 2.0, 2.0);
-  c.Step(&empty, &wall_left, kStart, kGoal);
-  EXPECT_EQ(c.state(), State::kTurnRight);
-  for (int i = 0; i < c.options().clear_frames; ++i) c.Step(&empty, &clear, kStart, kGoal);
-  EXPECT_EQ(c.state(), State::kDriveOn);
-  // blind (no camera) with a range sensor: the laser alone still turns it
-  Controller blind;
-  RangeScan wall_right = Scan(2.0, 2.0, 0.2);
-  const Command cmd = blind.Step(nullptr, &wall_right, kStart, kGoal);
-  EXPECT_EQ(blind.state(), State::kTurnLeft);
-  EXPECT_DOUBLE_EQ(cmd.omega, blind.options().turn_rate);
-  // range_turn_m = 0 ignores the sensor
-  Options o;
-  o.range_turn_m = 0.0;
-  Controller deaf(o);
-  deaf.Step(nullptr, &wall_right, kStart, kGoal);
-  EXPECT_EQ(deaf.state(), State::kCruise);
-}
-
-TEST(ControllerTest, ResetReturnsToCruise) {
-  Controller c;
-  Detection bottom = Grid({{2, 0}});
-  c.Step(&bottom, nullptr, kStart, kGoal);
-  ASSERT_EQ(c.state(), State::kTurnRight);
-  c.Reset();
-  EXPECT_EQ(c.state(), State::kCruise);
+  Observation obs;
+  obs.detection = &detection;
+  obs.goal = {5.0, 0.0};
+  TurnController through, direct;
+  const Command a = through.Step(obs);
+  const Command b = direct.Step(&detection, nullptr, obs.odometry, obs.goal);
+  EXPECT_EQ(a.v, b.v);
+  EXPECT_EQ(a.omega, b.omega);
+  EXPECT_EQ(through.StateName(), "turn_right");
 }
 
 }  // namespace

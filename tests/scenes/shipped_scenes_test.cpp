@@ -77,6 +77,9 @@ TEST_P(ShippedSceneTest, LoadsWithTheRobotDefaultsAndEveryMesh) {
   EXPECT_DOUBLE_EQ(scene.robot.camera.hfov_deg, 60.0);
   EXPECT_DOUBLE_EQ(scene.robot.camera.mount_height, 0.35);
   EXPECT_DOUBLE_EQ(scene.robot.camera.rate_hz, 10.0);
+  // every robot carries a laser, as a real one would: the walls and opaque obstacles are its,
+  // the glass the camera's
+  EXPECT_TRUE(scene.robot.range_sensor.enabled);
   EXPECT_GE(scene.lights.size(), 2u);
   for (const Object& o : scene.objects) {
     ASSERT_TRUE(o.mesh) << o.name;

@@ -98,13 +98,18 @@ TEST(EpisodeTest, LatencyDelaysTheStart) {
 TEST(EpisodeTest, SameSeedGivesAnIdenticalTrajectory) {
   scenes::Scene scene = GoalAhead();
   AddBox(scene, "carton", 1.2, 0.3, {0.3, 0.3, 0.3}, scenes::Physics::kDynamic);
+  scene.robot.range_sensor.enabled = true;
   EpisodeOptions options;
   options.world.odometry_noise = 0.02;
   options.continue_after_collision = true;
   options.max_time_s = 6.0;
-  const std::string a = TrajectoryToCsv(RunEpisode(scene, Agent{"none"}, 5, options).trajectory);
-  const std::string b = TrajectoryToCsv(RunEpisode(scene, Agent{"none"}, 5, options).trajectory);
-  const std::string c = TrajectoryToCsv(RunEpisode(scene, Agent{"none"}, 6, options).trajectory);
+  // the planner keeps what its laser saw in the odometry frame, so the odometry's noise moves
+  // the carton in its grid (the goal comes to a controller localised, in the odometry frame:
+  // the noise does not move it)
+  const Agent agent{"none", "planner"};
+  const std::string a = TrajectoryToCsv(RunEpisode(scene, agent, 5, options).trajectory);
+  const std::string b = TrajectoryToCsv(RunEpisode(scene, agent, 5, options).trajectory);
+  const std::string c = TrajectoryToCsv(RunEpisode(scene, agent, 6, options).trajectory);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);  // the seed drives the odometry noise
 }

@@ -194,14 +194,18 @@ parameters:
   EXPECT_DOUBLE_EQ(Named(sweep.base, "glass_pane").size.z(), base.size.z());
 }
 
-TEST(SweepTest, EpisodeOptionsSetTheControllerAndTheDetectorOfEveryEpisode) {
+TEST(SweepTest, EpisodeOptionsSetTheControllersAndTheDetectorOfEveryEpisode) {
   const Sweep sweep = Parse(R"(sampling: {method: grid}
-episode: {controller: {drive_on_m: 0.3, clear_frames: 5}, detector: {k: 16}}
+episode: {controller: {drive_on_m: 0.3, clear_frames: 5}, planner: {max_speed: 0.4, speed_samples: 8},
+          detector: {k: 16}}
 parameters: []
 )");
+  EXPECT_DOUBLE_EQ(sweep.episode.planner.max_speed, 0.4);
+  EXPECT_EQ(sweep.episode.planner.speed_samples, 8);
+  EXPECT_DOUBLE_EQ(sweep.episode.planner.horizon_s, controller::PlannerOptions{}.horizon_s);
   EXPECT_DOUBLE_EQ(sweep.episode.controller.drive_on_m, 0.3);
   EXPECT_EQ(sweep.episode.controller.clear_frames, 5);
-  EXPECT_DOUBLE_EQ(sweep.episode.controller.turn_rate, controller::Options{}.turn_rate);  // unset: kept
+  EXPECT_DOUBLE_EQ(sweep.episode.controller.turn_rate, controller::TurnOptions{}.turn_rate);  // unset: kept
   EXPECT_EQ(sweep.episode.detector.k, 16);
 }
 
@@ -268,7 +272,7 @@ TEST(SweepTest, BadSweepFilesNameTheFileLineKeyAndValue) {
        "expected at least one detector"},
       {"scene: scenes/corridor_pane.yaml\ndetectors: [truth]\ncontrollers: [planer]\n"
        "sampling: {method: grid}\nparameters: []\n",
-       "controller: 'planer' is not one of turn"},
+       "controller: 'planer' is not one of turn, planner"},
       // a sweep file from before detectors and controllers were named apart
       {"scene: scenes/corridor_pane.yaml\ncontrollers: [crba, oracle]\n"
        "sampling: {method: grid}\nparameters: []\n",
@@ -293,6 +297,10 @@ TEST(SweepTest, BadSweepFilesNameTheFileLineKeyAndValue) {
       {grid + "episode: {controller: {turn_rate: -1}}\nparameters: []\n",
        "controller option turn_rate = -1 must be > 0"},
       {grid + "episode: {detector: {k: 0}}\nparameters: []\n", "detector option k = 0 violates"},
+      {grid + "episode: {planner: {max_speed: 0}}\nparameters: []\n",
+       "planner option max_speed = 0 must be > 0"},
+      {grid + "episode: {planner: {max_sped: 1}}\nparameters: []\n",
+       "episode.planner.max_sped: unknown key 'max_sped'; did you mean 'max_speed'?"},
   };
   for (const auto& c : kCases) EXPECT_THAT(ParseError(c.text), HasSubstr(c.expected)) << c.text;
 }

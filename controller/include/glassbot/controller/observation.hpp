@@ -1,15 +1,34 @@
-// What a controller is given each camera frame: the detection, the camera model it was taken
-// with, odometry, the laser scan with its mount, the goal and the time. Plain types: whoever runs
-// the controller (the simulator, a test, a robot) fills them; the controller sees nothing else.
+// What a controller is given each camera frame (the detection, the camera model it was taken
+// with, odometry, the laser scan with its mount, the goal and the time) and what it returns.
+// Plain types: whoever runs the controller (the simulator, a test, a robot) fills them; the
+// controller sees nothing else.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
-#include "glassbot/controller/controller.hpp"
 #include "glassbot/detector/detection.hpp"
 
 namespace glassbot::controller {
+
+// Velocity command of the differential drive: forward speed (m/s) and yaw rate (rad/s, + = left).
+struct Command {
+  double v = 0.0;
+  double omega = 0.0;
+};
+
+// A planar pose: x, y (m), yaw (rad); the robot in the odometry frame, for instance.
+struct Pose {
+  double x = 0.0, y = 0.0, yaw = 0.0;
+};
+
+// One reading of a planar range sensor (a laser scanner), robot frame: range_m[i] along
+// bearing_rad[i] (+ = left). It answers from opaque surfaces (walls, boxes) and not from glass.
+struct RangeScan {
+  std::vector<double> bearing_rad;
+  std::vector<double> range_m;
+};
 
 // A pinhole camera on the robot: intrinsics in the OpenCV convention (x right, y down, z forward,
 // pixel centres at integer coordinates, no distortion) and its mount X_RC, the camera C in the
@@ -40,7 +59,9 @@ struct LaserGeometry {
 struct Observation {
   double t = 0.0;                                  // s, the frame's capture time
   Pose odometry;                                   // X_OR: the robot in the odometry frame O
-  Eigen::Vector2d goal = Eigen::Vector2d::Zero();  // m, odometry frame
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();  // m, odometry frame (as a localised robot
+                                                   // knows it: the simulator transforms the
+                                                   // scene's goal with the true pose)
   const detector::Detection* detection = nullptr;
   CameraGeometry camera;  // read when detection is set
   const RangeScan* scan = nullptr;

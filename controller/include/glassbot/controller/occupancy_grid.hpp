@@ -10,8 +10,8 @@
 #include <optional>
 #include <vector>
 
-#include "glassbot/controller/controller.hpp"
 #include "glassbot/controller/floor_evidence.hpp"
+#include "glassbot/controller/observation.hpp"
 #include "glassbot/controller/planner_options.hpp"
 
 namespace glassbot::controller {

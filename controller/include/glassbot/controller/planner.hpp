@@ -26,10 +26,11 @@ enum class PlannerMode {
 std::string ToString(PlannerMode mode);
 PlannerMode PlannerModeFromString(const std::string& text);  // throws Error naming the value
 
-class Planner {
+// The `planner` controller.
+class Planner final : public Controller {
  public:
   explicit Planner(PlannerOptions options = {});  // throws Error if options are invalid
-  ~Planner();
+  ~Planner() override;
   Planner(Planner&&) noexcept;
   Planner& operator=(Planner&&) noexcept;
 
@@ -37,7 +38,9 @@ class Planner {
   // the odometry frame at observation.odometry), re-plans, and returns the command to hold
   // until the next frame. Deterministic: the same observations from Reset give the same
   // commands. Throws Error when the observation's camera or laser geometry is invalid.
-  Command Step(const Observation& observation);
+  Command Step(const Observation& observation) override;
+  std::string StateName() const override { return ToString(mode()); }
+  const std::string& name() const override;
   void Reset();  // forgets the grid, the velocities and the recovery state
 
   // Read-only state for the video and the tests (as of the last Step).

@@ -66,8 +66,8 @@ struct PlannerOptions {
   double clearance_soft_m = 0.3;  // m, > 0: clearance beyond which an arc pays nothing for it
   double lookahead_m = 1.0;       // m, > 0: how far along the path the heading score looks
 
-  // --- the navigation function: Dijkstra from the goal over a coarser copy of the grid (or from
-  // the window's border, at the straight-line distance to a goal outside it)
+  // --- the navigation function: fast marching from the goal over a coarser copy of the grid (or
+  // from the window's border, at the straight-line distance to a goal outside it)
   double navfn_resolution_m = 0.1;  // m, >= grid_resolution_m: its cell (rounded to a whole
                                     // number of grid cells; coarser = faster, gaps less exact)
   double inflation_m = 0.4;         // m, >= 0: distance beyond the footprint over which cells near

@@ -12,6 +12,8 @@
 #include <opencv2/core.hpp>
 
 #include "glassbot/controller/controller.hpp"
+#include "glassbot/controller/planner_options.hpp"
+#include "glassbot/controller/turn.hpp"
 #include "glassbot/detector/detection.hpp"
 #include "glassbot/detector/options.hpp"
 #include "glassbot/render/renderer.hpp"
@@ -32,14 +34,10 @@ Outcome OutcomeFromString(const std::string& text);  // throws Error naming the 
 // What drives an episode, perception and control named apart: any detector with any controller.
 struct Agent {
   std::string detector = "crba";    // a detector name (detector::ParseDetectorName)
-  std::string controller = "turn";  // a controller name (ControllerChoices)
+  std::string controller = "turn";  // a controller name (controller::ControllerChoices)
 };
-// The controller names: "turn" (Algorithm 1 with its closed-loop turn).
-std::string ControllerChoices();
-// Throws Error naming the value and the choices; the old names that were detectors (crba,
-// oracle, blind) get a message saying what to write instead.
-void CheckControllerName(const std::string& name);
-// Both names of `agent`, as CheckControllerName and detector::ParseDetectorName check them.
+// Both names of `agent`, as controller::CheckControllerName and detector::ParseDetectorName
+// check them.
 void CheckAgent(const Agent& agent);
 
 struct EpisodeOptions {
@@ -55,7 +53,10 @@ struct EpisodeOptions {
   int threads = 1;                // [1, 64]: detector threads (results identical for any value)
   std::string model_path;         // reward model for crba; empty = detector::DefaultModelPath()
   WorldOptions world;             // physics
-  controller::Options controller; // the turn maneuver
+  controller::TurnOptions controller;  // the turn maneuver
+  // The local planner. Its footprint fields are set from the scene's robot (the chassis and
+  // the wheels) when an episode runs: the planner plans for the robot it drives.
+  controller::PlannerOptions planner;
   detector::Options detector;     // region grid and detector; `threads` above overrides its threads
   render::Options render;         // sensor model of the camera
 
@@ -67,7 +68,7 @@ struct TrajectoryRow {
   double t = 0.0;                  // s
   double x = 0.0, y = 0.0, yaw = 0.0;  // true robot pose (m, rad)
   double v = 0.0, omega = 0.0;     // the command issued at this frame (m/s, rad/s)
-  controller::State state = controller::State::kCruise;  // after this frame
+  std::string state;               // the controller's state after this frame (StateName)
   int highlighted = 0;             // highlighted regions in this frame
 };
 
@@ -116,7 +117,8 @@ struct FrameView {
   const detector::Detection* detection = nullptr;
   const controller::RangeScan* range = nullptr;    // null without a range sensor
   const State* state = nullptr;
-  controller::State controller_state = controller::State::kCruise;
+  // the controller after this frame's Step (its state, and for the planner its grid and path)
+  const controller::Controller* controller = nullptr;
   controller::Command command;
 };
 using FrameCallback = std::function<void(const FrameView&)>;

@@ -82,6 +82,10 @@ class World {
   // footprint (convex hull in the floor plane); 0 when they overlap; +inf for objects that
   // have no footprint near the robot's height (the floor, visual-only objects).
   double Clearance(int object) const;
+  // The robot's footprint in the floor plane, robot frame (x forward, origin between the
+  // wheels): the rectangle of the chassis and the wheels that Clearance measures from, as its
+  // four corners counter-clockwise.
+  std::vector<Eigen::Vector2d> RobotFootprint() const;
   // One reading of the scene's range sensor (RangeSensorSpec), m per ray, left to right: the
   // nearest opaque surface along each ray, or max_range_m. Glass does not answer, as it does not
   // answer a laser. All max_range_m when the robot has no range sensor.
