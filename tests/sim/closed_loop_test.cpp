@@ -1,8 +1,11 @@
-// The closed loop on the shipped scenes, headless at 320x240: the paper's maneuver avoids the
-// glass that the camera-less baseline (detector none) hits, and opaque objects raise no alarm.
+// The closed loop on the shipped scenes, headless at 320x240: the paper's maneuver and the local
+// planner avoid the glass that the camera-less baseline (detector none) hits, and opaque objects
+// raise no alarm.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+#include <tuple>
 #include <opencv2/core.hpp>
 
 #include "glassbot/detector/reward_model.hpp"
@@ -86,16 +89,65 @@ void ExpectThroughTheGap(const Agent& agent) {
   EXPECT_TRUE(PassedBetween(scene, r)) << "the path did not cross the gap between the panes";
 }
 
-TEST(ClosedLoopTest, CorridorPaneNoneHitsThePane) {
-  REQUIRE_SCENE("corridor_pane");
-  const scenes::Scene scene = Load("corridor_pane");
-  const EpisodeResult r = RunEpisode(scene, Agent{"none"}, 1, Small());
+void ExpectHitsTheGlass(const std::string& name, const Agent& agent) {
+  const scenes::Scene scene = Load(name);
+  const EpisodeResult r = RunEpisode(scene, agent, 1, Small());
   ASSERT_EQ(r.summary.outcome, Outcome::kCollision) << Describe(r.summary);
   const std::string& hit = r.summary.collisions.front().obstacle;
   bool is_glass = false;
   for (int i : GlassObstacles(scene)) is_glass |= scene.objects[i].name == hit;
   EXPECT_TRUE(is_glass) << hit << " is not a glass obstacle of " << scene.name;
 }
+
+TEST(ClosedLoopTest, CorridorPaneNoneHitsThePane) {
+  REQUIRE_SCENE("corridor_pane");
+  ExpectHitsTheGlass("corridor_pane", Agent{"none"});
+}
+
+// The local planner drives each shipped scene for three seeds with the ground truth (a perfect
+// detector) and noisy odometry (the seed's; the grid drifts with it): the goal, with no
+// collision and no hazard entered; through the gap of two_panes_gap, through the opening beside
+// glass_door. The glass it stays clear of is what the camera saw: without the camera (detector
+// none) the same planner drives into it (below).
+class PlannerTruthTest : public ::testing::TestWithParam<std::tuple<const char*, int>> {};
+
+TEST_P(PlannerTruthTest, ReachesTheGoalClear) {
+  const auto [name, seed] = GetParam();
+  REQUIRE_SCENE(name);
+  const scenes::Scene scene = Load(name);
+  EpisodeOptions options = Small();
+  options.world.odometry_noise = 0.05;
+  const EpisodeResult r = RunEpisode(scene, Agent{"truth", "planner"}, seed, options);
+  ExpectCleanGoal(r);
+  const std::string scene_name = name;
+  if (scene_name == "two_panes_gap")
+    EXPECT_TRUE(PassedBetween(scene, r)) << "the path did not cross the gap between the panes";
+  if (scene_name == "glass_door") {
+    // the partition stands at x = 4 from the right wall to y = 0.75; the opening is beyond it
+    bool through_opening = false;
+    for (std::size_t k = 1; k < r.trajectory.size(); ++k)
+      if (r.trajectory[k - 1].x < 4.0 && r.trajectory[k].x >= 4.0)
+        through_opening = r.trajectory[k].y > 0.75;
+    EXPECT_TRUE(through_opening) << "it did not pass the partition through the opening";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, PlannerTruthTest,
+                         ::testing::Combine(::testing::Values("corridor_pane", "two_panes_gap",
+                                                              "glass_door", "bottles",
+                                                              "water_spill", "opaque_control"),
+                                            ::testing::Values(1, 2, 3)));
+
+class PlannerNoneTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PlannerNoneTest, HitsTheGlass) {
+  REQUIRE_SCENE(GetParam());
+  ExpectHitsTheGlass(GetParam(), Agent{"none", "planner"});
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, PlannerNoneTest,
+                         ::testing::Values("corridor_pane", "two_panes_gap", "glass_door",
+                                           "bottles"));
 
 // The corridor's laser scanner: with an opaque crate in place of the pane, detector none (no
 // camera) hits the crate without the scanner and goes round it to the goal with it.
