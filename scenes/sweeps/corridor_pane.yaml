@@ -1,7 +1,7 @@
 # How robust is the avoidance of one glass pane in a corridor? The pane is moved over the width
 # of the corridor and 1-3 m ahead of the robot, turned by up to 30 degrees either way, and made of
 # three glass types; the detectors crba (the paper), truth (ground truth) and none (no camera)
-# drive every placement with the turn maneuver.
+# drive every placement with each controller: the turn maneuver and the local planner.
 # Run: glassbot sweep scenes/sweeps/corridor_pane.yaml --out out/sweeps/corridor --jobs 2
 # Format: scenes/sweeps/README.md.
 description: >-
@@ -10,7 +10,7 @@ description: >-
   or tinted glass; 20 s episodes towards a goal 6 m ahead.
 scene: ../corridor_pane.yaml
 detectors: [crba, truth, none]
-controllers: [turn]
+controllers: [turn, planner]
 sampling: {method: latin_hypercube, samples: 150, seed: 1}
 episode: {max_time: 20, goal: [6.0, 0.0]}
 parameters:

@@ -1,7 +1,7 @@
 # Two staggered panels with a gap between them (the paper's Fig. 1(a)): the pair is moved across
 # the hall and 1-3 m ahead, each panel turned by up to 30 degrees, in three glass types;
-# the detectors crba, truth (ground truth) and none (no camera) drive every placement with the
-# turn maneuver.
+# the detectors crba, truth (ground truth) and none (no camera) drive every placement with each
+# controller: the turn maneuver and the local planner.
 # Run: glassbot sweep scenes/sweeps/two_panes_gap.yaml --out out/sweeps/two_panes --jobs 2
 # Format: scenes/sweeps/README.md.
 description: >-
@@ -10,7 +10,7 @@ description: >-
   frosted or tinted acrylic; 20 s episodes towards a goal 6.5 m ahead.
 scene: ../two_panes_gap.yaml
 detectors: [crba, truth, none]
-controllers: [turn]
+controllers: [turn, planner]
 sampling: {method: latin_hypercube, samples: 150, seed: 2}
 episode: {max_time: 20, goal: [6.5, 0.5]}
 parameters:

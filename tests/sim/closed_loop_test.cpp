@@ -169,8 +169,9 @@ TEST(ClosedLoopTest, CorridorPaneTruthReachesTheGoal) {
   ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Agent{"truth"}, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-15): crba hits the pane after 14.6 s without turning once:
-// near the pane the bottom row stays clear. Once the pane's foot enters the bottom row (< 0.9 m)
+// DISABLED (not yet managed, 2026-12-16): crba hits the pane after 14.8 s without turning once
+// (slow all the way: the top row is highlighted from the start): near the pane the bottom row
+// stays clear. Once the pane's foot enters the bottom row (< 0.9 m)
 // the pane fills the view and the collective reward has no exterior reference (paper Fig. 4c;
 // frames in results/sweeps.md).
 // truth (same controller, ground-truth ratios) passes.
@@ -180,7 +181,7 @@ TEST(ClosedLoopTest, DISABLED_CorridorPaneCrbaReachesTheGoal) {
   ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Agent{"crba"}, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-15): crba slows down for the glass, never turns and hits
+// DISABLED (not yet managed, 2026-12-16): crba slows down for the glass, never turns and hits
 // obstacle_right after 12.3 s: close up, the panel fills the view, as the pane does in
 // corridor_pane, and is not seen. A logistic model fitted
 // with signed ensemble weights (train --ensemble logistic --signed-weights) passed this one
@@ -198,32 +199,32 @@ TEST(ClosedLoopTest, TwoPanesGapTruthPassesBetweenThePanes) {
   ExpectThroughTheGap(Agent{"truth"});
 }
 
-// DISABLED (not yet managed, 2026-12-15): crba turns right once, for 0.3 s, 0.8 m before the
-// door (away from the opening on the left), drives on and hits the door after 8.3 s. Even the
-// oracle fails
-// here: after turning away from the door it clips the end of the opaque partition_left with its
-// side while steering back to the goal (the scene's robot has no laser scanner, and one with an
-// 80-degree fan does not see an edge that close beside it either).
+// DISABLED (not yet managed, 2026-12-16): crba slows down from the start (the top row is
+// highlighted), turns right once, for 0.3 s, 2.9 m before the door (away from the opening on the
+// left), drives on and hits the door after 16.0 s. The turn maneuver fails here even fed the
+// ground truth: after turning away from the door it clips the end of the opaque partition_left
+// with its side while steering back to the goal (after 17.1 s; its laser's 80-degree fan does
+// not see an edge that close beside it). The planner with the ground truth goes through the
+// opening (PlannerTruthTest).
 TEST(ClosedLoopTest, DISABLED_GlassDoorCrbaAvoidsTheDoor) {
   REQUIRE_SCENE("glass_door");
   REQUIRE_MODEL();
   ExpectCleanGoal(RunEpisode(Load("glass_door"), Agent{"crba"}, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-15): with the shipped model crba enters the spill for each
-// of the seeds 1-5 (after 6.9-7.0 s). The spill's sun glare is one long streak, which the
-// highlight map does not take for a highlight (a long stripe), and no other cue singles out the
-// spill's bottom-row regions from the floor; the model before this one, whose top-hat highlights
-// did fire on the glare, reached the goal for seeds 1, 4 and 5.
-TEST(ClosedLoopTest, DISABLED_WaterSpillCrbaAvoidsTheSpill) {
+// Managed since the renderer mirrors the scene in the water (2026-12-16): the sun's and the lamps'
+// images in the spill are highlights, crba turns right at 2.1 m and reaches the goal for each
+// of the seeds 1-5 (after 22.1-23.3 s); before, with the glare one long streak, it entered the
+// spill for every seed.
+TEST(ClosedLoopTest, WaterSpillCrbaAvoidsTheSpill) {
   REQUIRE_SCENE("water_spill");
   REQUIRE_MODEL();
   ExpectCleanGoal(RunEpisode(Load("water_spill"), Agent{"crba"}, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-15): the shipped model highlights regions on the opaque
-// objects of opaque_control (158 region-frames: false positives on their textured surfaces);
-// it turns on them and still reaches the goal, after 20.8 s.
+// DISABLED (not yet managed, 2026-12-16): the shipped model highlights regions on the opaque
+// objects of opaque_control (146 region-frames: false positives on their textured surfaces);
+// it turns on them and still reaches the goal, after 21.8 s.
 TEST(ClosedLoopTest, DISABLED_OpaqueControlCrbaHighlightsNoRegionOnTheOpaqueObjects) {
   REQUIRE_SCENE("opaque_control");
   REQUIRE_MODEL();
