@@ -1,6 +1,7 @@
 // Simulator speed: one physics step of the robot among obstacles, and whole episodes.
-// The closed-loop episode (two_panes_gap, crba, 320x240 at 10 Hz) reports its real-time factor
-// and the per-frame split; run it with LP_NUM_THREADS=1 and --threads=1 for the one-core figure.
+// The closed-loop episodes (two_panes_gap, 320x240 at 10 Hz; crba with the turn maneuver, the
+// planner with the ground truth or crba) report their real-time factor and the per-frame split;
+// run them with LP_NUM_THREADS=1 and --threads=1 for the one-core figure.
 #include <benchmark/benchmark.h>
 
 #include "../sim/test_scenes.hpp"
@@ -33,13 +34,9 @@ void BM_BlindEpisode(benchmark::State& bench) {
 }
 BENCHMARK(BM_BlindEpisode)->Unit(benchmark::kMillisecond);
 
-// two_panes_gap with crba at 320x240, 10 Hz; args: detector threads, warm, latency. Cold
-// (warm = 0) is a fresh RunEpisode, whose real-time factor includes making the GL context,
-// compiling the shaders and generating the textures (the first renderer of a process also starts
-// llvmpipe); warm (1) is the second episode of one EpisodeRunner, as in a sweep or any
-// long-running process. latency_ms = 100 (one camera period) detects each frame while the next
-// renders (EpisodeOptions::overlap_frames); its episode is a different one (later commands).
-void BM_ClosedLoopEpisode(benchmark::State& bench) {
+// One closed-loop episode of `agent` on two_panes_gap at 320x240, 10 Hz, with the bench's args
+// (detector threads, warm, latency), and its real-time factor and per-frame split as counters.
+void RunClosedLoop(benchmark::State& bench, const Agent& agent) {
   const scenes::Scene scene = scenes::LoadScene(GLASSBOT_SOURCE_DIR "/scenes/two_panes_gap.yaml");
   EpisodeOptions options;
   options.width = 320;
@@ -49,11 +46,11 @@ void BM_ClosedLoopEpisode(benchmark::State& bench) {
   const bool warm = bench.range(1) == 1;
   options.latency_s = static_cast<double>(bench.range(2)) / 1000.0;
   EpisodeRunner runner;
-  if (warm) runner.Run(scene, Agent{"crba"}, 1, options);
+  if (warm) runner.Run(scene, agent, 1, options);
   EpisodeSummary s;
   for (auto _ : bench) {
-    s = warm ? runner.Run(scene, Agent{"crba"}, 1, options).summary
-             : RunEpisode(scene, Agent{"crba"}, 1, options).summary;
+    s = warm ? runner.Run(scene, agent, 1, options).summary
+             : RunEpisode(scene, agent, 1, options).summary;
   }
   bench.counters["real_time_factor"] = s.real_time_factor;
   bench.counters["sim_s"] = s.time_s;
@@ -62,6 +59,14 @@ void BM_ClosedLoopEpisode(benchmark::State& bench) {
   bench.counters["detect_ms"] = s.timing_ms.detect;
   bench.counters["control_ms"] = s.timing_ms.control;
 }
+
+// two_panes_gap with crba and the turn maneuver; args: detector threads, warm, latency. Cold
+// (warm = 0) is a fresh RunEpisode, whose real-time factor includes making the GL context,
+// compiling the shaders and generating the textures (the first renderer of a process also starts
+// llvmpipe); warm (1) is the second episode of one EpisodeRunner, as in a sweep or any
+// long-running process. latency_ms = 100 (one camera period) detects each frame while the next
+// renders (EpisodeOptions::overlap_frames); its episode is a different one (later commands).
+void BM_ClosedLoopEpisode(benchmark::State& bench) { RunClosedLoop(bench, Agent{"crba", "turn"}); }
 BENCHMARK(BM_ClosedLoopEpisode)
     ->ArgNames({"threads", "warm", "latency_ms"})
     ->Args({1, 0, 0})
@@ -69,6 +74,29 @@ BENCHMARK(BM_ClosedLoopEpisode)
     ->Args({1, 1, 0})
     ->Args({2, 1, 0})
     ->Args({1, 0, 100})
+    ->Args({1, 1, 100})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+// The same with the local planner fed the ground truth (the planner's own cost is control_ms),
+// and with crba; args as above.
+void BM_PlannerEpisodeTruth(benchmark::State& bench) {
+  RunClosedLoop(bench, Agent{"truth", "planner"});
+}
+BENCHMARK(BM_PlannerEpisodeTruth)
+    ->ArgNames({"threads", "warm", "latency_ms"})
+    ->Args({1, 0, 0})
+    ->Args({1, 1, 0})
+    ->Args({1, 0, 100})
+    ->Args({1, 1, 100})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+void BM_PlannerEpisodeCrba(benchmark::State& bench) {
+  RunClosedLoop(bench, Agent{"crba", "planner"});
+}
+BENCHMARK(BM_PlannerEpisodeCrba)
+    ->ArgNames({"threads", "warm", "latency_ms"})
+    ->Args({1, 1, 0})
     ->Args({1, 1, 100})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);

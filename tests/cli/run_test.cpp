@@ -76,6 +76,29 @@ TEST_F(RunCommandTest, ControllerOptionsChangeTheManeuver) {
   EXPECT_LT(path("slow"), 0.45);    // 0.2 m/s
 }
 
+// The planner goes round the crate its laser sees (without a laser it hits it), and its options
+// change how: a lower top speed takes longer to the goal.
+TEST_F(RunCommandTest, ThePlannerGoesRoundWhatItSeesAndItsOptionsChangeHow) {
+  WriteFileAtomically(dir_ / "laser.yaml", std::string(kCrateScene) + "robot: {range_sensor: {}}\n");
+  auto r = RunGlassbot("run " + Path("crate.yaml") + " --detector none --controller planner --out " +
+                       Path("blind"));
+  EXPECT_EQ(r.output.rfind("collision: crate none/planner seed 1", 0), 0u) << r.output;
+  const std::string base = "run " + Path("laser.yaml") + " --detector none --controller planner ";
+  r = RunGlassbot(base + "--out " + Path("default"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("goal: laser none/planner seed 1", 0), 0u) << r.output;
+  r = RunGlassbot(base + "--planner-option max_speed=0.25 --out " + Path("slow"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto time = [&](const char* run) {
+    const std::string summary = ReadFile(dir_ / run / "summary.json");
+    EXPECT_NE(summary.find("\"controller\": \"planner\""), std::string::npos) << summary;
+    return std::stod(summary.substr(summary.find("\"time_s\": ") + 10));
+  };
+  EXPECT_GT(time("slow"), 1.5 * time("default"));
+  // the planner's modes are trajectory.csv's states
+  EXPECT_NE(ReadFile(dir_ / "default" / "trajectory.csv").find(",plan,"), std::string::npos);
+}
+
 TEST_F(RunCommandTest, BadInputExitsWithTwoAndWritesNothing) {
   for (const std::string& args :
        {"run " + Path("missing.yaml"), "run " + Path("crate.yaml") + " --controller lidar",
@@ -85,6 +108,8 @@ TEST_F(RunCommandTest, BadInputExitsWithTwoAndWritesNothing) {
         "run " + Path("crate.yaml") + " --detector none --model " + Path("crate.yaml"),
         "run " + Path("crate.yaml") + " --controller-option drive_on=1",
         "run " + Path("crate.yaml") + " --controller-option cruise_speed=0.1",  // < slow_speed
+        "run " + Path("crate.yaml") + " --controller planner --planner-option max_speed=0",
+        "run " + Path("crate.yaml") + " --controller planner --planner-option speed_samples=1.5",
         "run " + Path("crate.yaml") + " --option k=0",
         "run " + Path("crate.yaml") + " --max-time -1",
         "run " + Path("crate.yaml") + " --threads 0", "run " + Path("crate.yaml") + " --seed x"}) {
@@ -111,6 +136,12 @@ TEST_F(RunCommandTest, BadInputExitsWithTwoAndWritesNothing) {
       << r.output;
   r = RunGlassbot("run " + Path("crate.yaml") + " --controller-option drive_on=1 --out " + Path("bad"));
   EXPECT_NE(r.output.find("controller option 'drive_on' is unknown"), std::string::npos) << r.output;
+  r = RunGlassbot("run " + Path("crate.yaml") + " --planner-option max_sped=1 --out " + Path("bad"));
+  EXPECT_NE(r.output.find("planner option 'max_sped' is unknown"), std::string::npos) << r.output;
+  r = RunGlassbot("run " + Path("crate.yaml") + " --planner-option safety_margin_m=-1 --out " +
+                  Path("bad"));
+  EXPECT_NE(r.output.find("planner option safety_margin_m = -1 must be >= 0"), std::string::npos)
+      << r.output;
 }
 
 }  // namespace
