@@ -128,6 +128,10 @@ void AddCameraEvidence(const GlassColumns& columns, const CameraGeometry& camera
     // what lies below the lowest glass pixel (its lower edge) is floor seen free
     double v_limit = v_top;
     const int row = columns.lowest_row[u];
+    // glass down to the image's bottom edge stands nearer than the floor the camera sees: its
+    // foot is somewhere in the blind zone, not at the bottom edge's floor point (which lies
+    // behind the glass); nothing is known of this column then
+    if (row == columns.height - 1) continue;
     if (row >= 0) {
       v_limit = (row + 1) * sy - 0.5;
       if (const auto foot3 = FloorPoint(camera, uc, v_limit); foot3 && within(foot3->head<2>())) {

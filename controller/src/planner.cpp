@@ -368,7 +368,7 @@ Command Planner::Step(const Observation& obs) {
   // replan_period_s, or sooner when it no longer fits the window or the goal, or when the path
   // it gives now crosses cells the footprint no longer fits in that it did fit in
   s.distance.Compute(s.grid);
-  const double reach = s.radius + o.safety_margin_m;
+  const double reach = s.radius + o.safety_margin_m + o.navfn_margin_m;
   bool replan = !s.navfn.ComputedFor(s.grid, obs.goal) || obs.t - s.navfn_t >= o.replan_period_s;
   if (!replan) {
     s.path = s.navfn.PathFrom(p);

@@ -29,7 +29,8 @@ constexpr std::array kFields{
     GLASSBOT_FIELD(rollout_dt_s),       GLASSBOT_FIELD(progress_weight),
     GLASSBOT_FIELD(heading_weight),     GLASSBOT_FIELD(clearance_weight),
     GLASSBOT_FIELD(clearance_soft_m),   GLASSBOT_FIELD(lookahead_m),
-    GLASSBOT_FIELD(navfn_resolution_m), GLASSBOT_FIELD(inflation_m),
+    GLASSBOT_FIELD(navfn_resolution_m), GLASSBOT_FIELD(navfn_margin_m),
+    GLASSBOT_FIELD(inflation_m),
     GLASSBOT_FIELD(obstacle_cost),      GLASSBOT_FIELD(lethal_cost),
     GLASSBOT_FIELD(replan_period_s),    GLASSBOT_FIELD(goal_tolerance_m),
     GLASSBOT_FIELD(stuck_time_s),       GLASSBOT_FIELD(stuck_distance_m),
@@ -108,6 +109,7 @@ void PlannerOptions::Validate() const {
   Require(std::isfinite(navfn_resolution_m) && navfn_resolution_m >= grid_resolution_m &&
               navfn_resolution_m <= grid_size_m / 4,
           "navfn_resolution_m", "in [grid_resolution_m, grid_size_m / 4]", navfn_resolution_m);
+  Require(NonNegative(navfn_margin_m), "navfn_margin_m", ">= 0", navfn_margin_m);
   Require(NonNegative(inflation_m), "inflation_m", ">= 0", inflation_m);
   Require(NonNegative(obstacle_cost), "obstacle_cost", ">= 0", obstacle_cost);
   Require(std::isfinite(lethal_cost) && lethal_cost >= 1, "lethal_cost", ">= 1", lethal_cost);

@@ -114,6 +114,20 @@ TEST(FloorEvidenceTest, ColumnsMarkTheGlassFootAndFreeTheFloorBelowIt) {
   }
 }
 
+TEST(FloorEvidenceTest, GlassDownToTheBottomRowTellsNothing) {
+  // its foot is nearer than the floor the camera sees; the bottom edge's floor point lies
+  // behind the glass, and marking it would put an obstacle where there is none
+  const CameraGeometry camera = testing::Camera();
+  GlassColumns columns;
+  columns.width = camera.width;
+  columns.height = camera.height;
+  columns.lowest_row.assign(camera.width, camera.height - 1);
+  FloorEvidence evidence;
+  AddCameraEvidence(columns, camera, PlannerOptions{}, evidence);
+  EXPECT_TRUE(evidence.hits.empty());
+  EXPECT_TRUE(evidence.free.empty());
+}
+
 TEST(FloorEvidenceTest, GlassBeyondTheRangeIsNoHitButLimitsTheFreeFloor) {
   const CameraGeometry camera = testing::Camera();
   PlannerOptions options;

@@ -295,7 +295,7 @@ TEST(PlannerTest, BadOptionsNameTheField) {
     EXPECT_NE(std::string(e.what()).find("max_speed"), std::string::npos) << e.what();
   }
   EXPECT_THROW(options.Set("speed_samples", "2.5"), Error);
-  EXPECT_EQ(PlannerOptions::FieldNames().size(), 44u);
+  EXPECT_EQ(PlannerOptions::FieldNames().size(), 45u);
   EXPECT_NO_THROW(PlannerOptions{}.Validate());
 }
 

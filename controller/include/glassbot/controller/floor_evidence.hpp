@@ -50,7 +50,8 @@ std::optional<Eigen::Vector3d> FloorPoint(const CameraGeometry& camera, double u
 // pixels when its size differs) is a line on the floor, seen from the image's bottom edge up:
 // with glass whose foot lies within camera_max_range_m, a hit at the foot and free floor up to
 // free_margin_m short of it; without (or farther), free floor up to camera_max_range_m or as far
-// as the image's top edge reaches. Appends to `out`.
+// as the image's top edge reaches; with glass down to the bottom row, nothing (its foot is
+// nearer than the camera sees the floor: the grid remembers it from farther away). Appends to `out`.
 void AddCameraEvidence(const GlassColumns& columns, const CameraGeometry& camera,
                        const PlannerOptions& options, FloorEvidence& out);
 

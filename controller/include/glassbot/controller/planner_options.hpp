@@ -70,6 +70,9 @@ struct PlannerOptions {
   // from the window's border, at the straight-line distance to a goal outside it)
   double navfn_resolution_m = 0.1;  // m, >= grid_resolution_m: its cell (rounded to a whole
                                     // number of grid cells; coarser = faster, gaps less exact)
+  double navfn_margin_m = 0.05;     // m, >= 0: clearance it asks beyond the arcs' (footprint and
+                                    // safety margin): a gap the arcs would barely pass costs as
+                                    // lethal, so the path takes a wider way where there is one
   double inflation_m = 0.4;         // m, >= 0: distance beyond the footprint over which cells near
                                     // obstacles cost extra (keeps paths in the middle of gaps)
   double obstacle_cost = 3.0;       // >= 0: extra cost per metre at the footprint's edge, falling
