@@ -6,10 +6,12 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "glassbot/error.hpp"
@@ -61,15 +63,23 @@ void AppendMesh(const aiMesh& in, const Eigen::Vector3f& scale, Mesh& out) {
   }
 }
 
-// assimp 5.2's PLY reader loops forever on a header without `end_header` (a truncated
-// file), so such headers are refused before assimp sees them
+// assimp 5.2's PLY reader loops forever on a header without an `end_header` line: one cut off
+// (a truncated file), run on into other text ("end_headervn ...") or joined to the line before
+// ("propend_header"; both found by fuzzing), so such headers are refused before assimp sees them
 void RejectTruncatedPlyHeader(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string head(64 * 1024, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
-  if (head.rfind("ply", 0) == 0 && head.find("end_header") == std::string::npos)
-    throw Error(path + ": cannot read mesh: PLY header has no end_header line (truncated file?)");
+  if (head.rfind("ply", 0) != 0) return;
+  const std::string token = "end_header";
+  for (std::size_t at = head.find(token); at != std::string::npos; at = head.find(token, at + 1)) {
+    const std::size_t after = at + token.size();
+    const bool line_start = head[at - 1] == '\n' || head[at - 1] == '\r';  // at > 0: "ply" first
+    if (line_start && after < head.size() && std::isspace(static_cast<unsigned char>(head[after])))
+      return;
+  }
+  throw Error(path + ": cannot read mesh: PLY header has no end_header line (truncated file?)");
 }
 
 }  // namespace
@@ -92,10 +102,15 @@ Mesh LoadMesh(const std::string& path, const Eigen::Vector3d& scale) {
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 80.0f);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
-                aiProcess_PreTransformVertices | aiProcess_SortByPType |
-                aiProcess_ValidateDataStructure | aiProcess_FindInvalidData);
+  // read, then post-process apart: ApplyPostProcessing validates the imported data before its
+  // first step, where ReadFile with the steps ran them on it unchecked, and a PLY face without
+  // indices then hit an assertion (abort) in assimp 5.2's triangulation (found by fuzzing)
+  const aiScene* scene = importer.ReadFile(path, 0);
+  if (scene != nullptr)
+    scene = importer.ApplyPostProcessing(
+        aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+        aiProcess_GenSmoothNormals | aiProcess_PreTransformVertices | aiProcess_SortByPType |
+        aiProcess_FindInvalidData);
   if (scene == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
     const std::string why = importer.GetErrorString();
     throw Error(path + ": cannot read mesh: " + (why.empty() ? "incomplete scene" : why));
@@ -104,6 +119,16 @@ Mesh LoadMesh(const std::string& path, const Eigen::Vector3d& scale) {
   const Eigen::Vector3f s = scale.cast<float>();
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) internal::AppendMesh(*scene->mMeshes[m], s, mesh);
   if (mesh.indices.empty()) throw Error(path + ": mesh file holds no triangles");
+  // assimp passes on what the file says: a NaN or infinite coordinate (or one the scale makes
+  // so) would poison the physics and the renderer, and a mesh without area has no surface
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max()), hi = -lo;
+  for (const Eigen::Vector3f& p : mesh.positions) {
+    if (!p.allFinite()) throw Error(path + ": mesh has a non-finite vertex coordinate (after scale)");
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  if (((hi - lo).array() > 0.0f).count() < 2)
+    throw Error(path + ": mesh has no area (its vertices lie on one line or at one point)");
   return mesh;
 }
 

@@ -138,6 +138,29 @@ TEST(LoadMeshTest, TruncatedPlyHeaderIsAnErrorNotAHang) {
   const std::string path = dir.File("truncated.ply");
   WriteText(path, "ply\nformat ascii 1.0\nelement vertex 8\n");
   EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
+  // found by fuzzing (tests/data/fuzz/mesh/ply_end_header_run_on.bin): text run on after
+  // end_header on its line hung assimp as a missing one does
+  WriteText(path, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                  "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                  "end_headervn \n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
+  // and joined to the line before it (tests/data/fuzz/mesh/ply_end_header_joined.bin)
+  WriteText(path, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                  "propend_header\n0 0 0\n1 0 0\n0 1 0\n");
+  EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
+}
+
+// found by fuzzing (tests/data/fuzz/mesh/ply_face_without_indices.bin): a face of no indices
+// aborted the process in an assertion of assimp's triangulation; it is now assimp's validation
+// error, named with the file
+TEST(LoadMeshTest, AFaceWithoutIndicesIsAnErrorNotAnAbort) {
+  TempDir dir;
+  const std::string path = dir.File("empty_face.ply");
+  WriteText(path, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                  "property float z\nelement face 2\nproperty list uchar int vertex_indices\n"
+                  "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0\n");
+  EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": cannot read mesh: Validation failed: "
+                                              "aiMesh::mFaces[1].mNumIndices is 0"));
 }
 
 TEST(LoadMeshTest, UnknownFormatIsAnError) {
@@ -152,6 +175,22 @@ TEST(LoadMeshTest, FileWithoutTrianglesIsAnError) {
   const std::string path = dir.File("points.obj");
   WriteText(path, "v 0 0 0\nv 1 0 0\nl 1 2\n");
   EXPECT_THAT(ErrorOf(path), HasSubstr(path));
+}
+
+// what assimp passes on from the file unchecked: a zero-size mesh (every triangle on a line)
+// and coordinates that are NaN or infinite, or become so with the scale
+TEST(LoadMeshTest, AMeshWithoutAreaOrWithNonFiniteCoordinatesIsAnError) {
+  TempDir dir;
+  const std::string line = dir.File("line.obj");
+  WriteText(line, "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
+  EXPECT_THAT(ErrorOf(line), HasSubstr(line + ": mesh has no area"));
+  const std::string nan = dir.File("nan.obj");
+  WriteText(nan, "v 0 0 0\nv 1 0 0\nv 0 nan 1\nf 1 2 3\n");
+  EXPECT_THAT(ErrorOf(nan), HasSubstr(nan + ": "));  // assimp's FindInvalidData or ours
+  const std::string big = dir.File("big.obj");
+  WriteText(big, "v 0 0 0\nv 3e38 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_NO_THROW(LoadMesh(big));
+  EXPECT_THROW(LoadMesh(big, {10.0, 1.0, 1.0}), Error);
 }
 
 TEST(LoadMeshTest, NonPositiveScaleIsAnError) {

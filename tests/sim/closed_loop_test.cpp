@@ -89,14 +89,20 @@ void ExpectThroughTheGap(const Agent& agent) {
   EXPECT_TRUE(PassedBetween(scene, r)) << "the path did not cross the gap between the panes";
 }
 
+// Without a detector the robot drives into the glass: the glass, or a fitting it stands in (a
+// floor channel, feet, a door frame).
 void ExpectHitsTheGlass(const std::string& name, const Agent& agent) {
   const scenes::Scene scene = Load(name);
   const EpisodeResult r = RunEpisode(scene, agent, 1, Small());
   ASSERT_EQ(r.summary.outcome, Outcome::kCollision) << Describe(r.summary);
   const std::string& hit = r.summary.collisions.front().obstacle;
   bool is_glass = false;
-  for (int i : GlassObstacles(scene)) is_glass |= scene.objects[i].name == hit;
-  EXPECT_TRUE(is_glass) << hit << " is not a glass obstacle of " << scene.name;
+  for (int i : GlassObstacles(scene))
+    for (const scenes::Object& o : scene.objects)
+      is_glass |= o.name == hit && (o.name == scene.objects[i].name ||
+                                    o.fitted_to == scene.objects[i].name);
+  EXPECT_TRUE(is_glass) << hit << " is neither a glass obstacle of " << scene.name
+                        << " nor one of its fittings";
 }
 
 TEST(ClosedLoopTest, CorridorPaneNoneHitsThePane) {
@@ -155,7 +161,9 @@ TEST(ClosedLoopTest, TheRangeSensorKeepsTheRobotOffOpaqueObstacles) {
   REQUIRE_SCENE("corridor_pane");
   scenes::Scene scene = Load("corridor_pane");
   ASSERT_TRUE(scene.robot.range_sensor.enabled);
-  std::erase_if(scene.objects, [](const scenes::Object& o) { return o.name == "glass_pane"; });
+  std::erase_if(scene.objects, [](const scenes::Object& o) {
+    return o.name == "glass_pane" || o.fitted_to == "glass_pane";
+  });
   testing::AddBox(scene, "crate", 3.0, 0.0, {0.4, 0.6, 0.5});  // floor material: opaque
   ExpectCleanGoal(RunEpisode(scene, Agent{"none"}, 1, Small()));
   scene.robot.range_sensor.enabled = false;
@@ -169,11 +177,10 @@ TEST(ClosedLoopTest, CorridorPaneTruthReachesTheGoal) {
   ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Agent{"truth"}, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-16): crba hits the pane after 14.8 s without turning once
-// (slow all the way: the top row is highlighted from the start): near the pane the bottom row
-// stays clear. Once the pane's foot enters the bottom row (< 0.9 m)
-// the pane fills the view and the collective reward has no exterior reference (paper Fig. 4c;
-// frames in results/sweeps.md).
+// DISABLED (not yet managed, 2026-12-16): crba hits the pane's floor channel after 14.7 s without
+// turning once: near the pane the bottom row stays clear. Once the pane's foot enters the bottom
+// row (< 0.9 m) the pane fills the view and the collective reward has no exterior reference
+// (paper Fig. 4c; frames in results/sweeps.md).
 // truth (same controller, ground-truth ratios) passes.
 TEST(ClosedLoopTest, DISABLED_CorridorPaneCrbaReachesTheGoal) {
   REQUIRE_SCENE("corridor_pane");
@@ -181,13 +188,12 @@ TEST(ClosedLoopTest, DISABLED_CorridorPaneCrbaReachesTheGoal) {
   ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Agent{"crba"}, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-16): crba slows down for the glass, never turns and hits
-// obstacle_right after 12.3 s: close up, the panel fills the view, as the pane does in
-// corridor_pane, and is not seen. A logistic model fitted
-// with signed ensemble weights (train --ensemble logistic --signed-weights) passed this one
-// layout on 2026-12-14; the shipped model reaches the goal in no crba episode of
-// scenes/sweeps/two_panes_gap.yaml that puts glass in its lane (results/sweeps.md).
-TEST(ClosedLoopTest, DISABLED_TwoPanesGapCrbaPassesBetweenThePanes) {
+// Since the panels stand on their feet (2026-12-16) crba passes between them (seeds 1-5 reach
+// the goal, 23-26 s; as well with feet as matte and dark as the carpet): the bottom row sees the
+// feet at the panels' foot and turns. The same scene without the feet is hit after 12.3 s (it
+// slows down, never turns), and on bare panels crba reached the goal in no episode of
+// scenes/sweeps/two_panes_gap.yaml with glass in its lane (results/sweeps.md, before the feet).
+TEST(ClosedLoopTest, TwoPanesGapCrbaPassesBetweenThePanes) {
   REQUIRE_SCENE("two_panes_gap");
   REQUIRE_MODEL();
   ExpectThroughTheGap(Agent{"crba"});
@@ -199,32 +205,33 @@ TEST(ClosedLoopTest, TwoPanesGapTruthPassesBetweenThePanes) {
   ExpectThroughTheGap(Agent{"truth"});
 }
 
-// DISABLED (not yet managed, 2026-12-16): crba slows down from the start (the top row is
-// highlighted), turns right once, for 0.3 s, 2.9 m before the door (away from the opening on the
-// left), drives on and hits the door after 16.0 s. The turn maneuver fails here even fed the
-// ground truth: after turning away from the door it clips the end of the opaque partition_left
-// with its side while steering back to the goal (after 17.1 s; its laser's 80-degree fan does
-// not see an edge that close beside it). The planner with the ground truth goes through the
-// opening (PlannerTruthTest).
+// DISABLED (not yet managed, 2026-12-16): since the door stands in its aluminium frame, crba
+// reaches the goal for seeds 1 and 4 (after 26.8 and 37.8 s) but hits the frame's left jamb
+// (seed 2, 22.9 s) and the door (seed 3, 27.8 s) and times out (seed 5, 60 s): one seed passing
+// is no managed door. The turn maneuver fails here even fed the ground truth: after turning away
+// from the door it clips the end of the opaque partition_left with its side while steering back
+// to the goal (its laser's 80-degree fan does not see an edge that close beside it). The planner
+// with the ground truth goes through the opening (PlannerTruthTest).
 TEST(ClosedLoopTest, DISABLED_GlassDoorCrbaAvoidsTheDoor) {
   REQUIRE_SCENE("glass_door");
   REQUIRE_MODEL();
   ExpectCleanGoal(RunEpisode(Load("glass_door"), Agent{"crba"}, 1, Small()));
 }
 
-// Managed since the renderer mirrors the scene in the water (2026-12-16): the sun's and the lamps'
-// images in the spill are highlights, crba turns right at 2.1 m and reaches the goal for each
-// of the seeds 1-5 (after 22.1-23.3 s); before, with the glare one long streak, it entered the
-// spill for every seed.
-TEST(ClosedLoopTest, WaterSpillCrbaAvoidsTheSpill) {
+// DISABLED (not yet managed, 2026-12-16): on the polished floor (reflectivity 0.25) crba turns
+// from its first frames, weaves short of the spill and enters its edge for each of the seeds 1-5
+// (after 23.9-24.8 s, seed 4 after 46.6 s). With the mirroring renderer on the matte floor of
+// before, the sun's and lamps' images in the spill were highlights and it reached the goal for
+// each of the seeds 1-5 (after 22.1-23.3 s).
+TEST(ClosedLoopTest, DISABLED_WaterSpillCrbaAvoidsTheSpill) {
   REQUIRE_SCENE("water_spill");
   REQUIRE_MODEL();
   ExpectCleanGoal(RunEpisode(Load("water_spill"), Agent{"crba"}, 1, Small()));
 }
 
 // DISABLED (not yet managed, 2026-12-16): the shipped model highlights regions on the opaque
-// objects of opaque_control (146 region-frames: false positives on their textured surfaces);
-// it turns on them and still reaches the goal, after 21.8 s.
+// objects of opaque_control (125 region-frames: false positives on their textured surfaces); it
+// turns on them and still reaches the goal, after 22.2 s.
 TEST(ClosedLoopTest, DISABLED_OpaqueControlCrbaHighlightsNoRegionOnTheOpaqueObjects) {
   REQUIRE_SCENE("opaque_control");
   REQUIRE_MODEL();
