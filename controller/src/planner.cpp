@@ -162,7 +162,13 @@ struct Planner::Impl {
     Command best_command;
     double best_cost = std::numeric_limits<double>::infinity();
     auto consider = [&](double v, double w) {
-      if (v == 0 && w == 0) return;  // standing still is no plan
+      // standing still is no plan, nor is an arc that within the horizon neither moves the robot
+      // by half a grid cell nor turns it by heading_tolerance (the sampled yaw rates straddle 0
+      // by a rounding error): chosen as the best, it would hold the robot until stuck_time_s
+      // where no arc is safe and useful, instead of starting the recovery now
+      if (v * o.horizon_s < grid.resolution() / 2 &&
+          std::abs(w) * o.horizon_s < o.heading_tolerance)
+        return;
       const double clearance = Rollout(now, v, w, o.horizon_s, candidate);
       if (clearance < floor) return;
       const double cost = Cost(candidate.back(), clearance, /*reverse=*/false);
