@@ -32,7 +32,7 @@ py::dict EpisodeToDict(const sim::EpisodeResult& result) {
     t.mutable_at(i) = r.t, x.mutable_at(i) = r.x, y.mutable_at(i) = r.y;
     yaw.mutable_at(i) = r.yaw, v.mutable_at(i) = r.v, omega.mutable_at(i) = r.omega;
     highlighted.mutable_at(i) = r.highlighted;
-    state.append(controller::ToString(r.state));
+    state.append(r.state);
   }
   py::dict trajectory(py::arg("t") = t, py::arg("x") = x, py::arg("y") = y, py::arg("yaw") = yaw,
                       py::arg("v") = v, py::arg("omega") = omega,
@@ -47,6 +47,7 @@ sim::EpisodeOptions EpisodeOptionsFrom(double max_time, double latency, int thre
                                        bool continue_after_collision,
                                        const std::optional<std::string>& model,
                                        const py::dict& options, const py::dict& controller_options,
+                                       const py::dict& planner_options,
                                        const py::dict& render_options) {
   sim::EpisodeOptions o;
   o.max_time_s = max_time;
@@ -56,6 +57,7 @@ sim::EpisodeOptions EpisodeOptionsFrom(double max_time, double latency, int thre
   if (model) o.model_path = *model;
   SetOptions(options, o.detector);
   SetOptions(controller_options, o.controller);
+  SetOptions(planner_options, o.planner);
   SetOptions(render_options, o.render);
   o.Validate();
   return o;
@@ -65,13 +67,14 @@ py::dict RunEpisode(std::shared_ptr<const scenes::Scene> scene, const std::strin
                     const std::string& controller, std::uint64_t seed, double max_time,
                     double latency, int threads, bool continue_after_collision,
                     const std::optional<std::string>& model, const py::dict& options,
-                    const py::dict& controller_options, const py::dict& render_options) {
+                    const py::dict& controller_options, const py::dict& planner_options,
+                    const py::dict& render_options) {
   const sim::Agent agent{detector, controller};
   sim::CheckAgent(agent);
   if (model) detector::CheckRewardModelGiven(detector, "model=");
   const sim::EpisodeOptions o =
       EpisodeOptionsFrom(max_time, latency, threads, continue_after_collision, model, options,
-                         controller_options, render_options);
+                         controller_options, planner_options, render_options);
   sim::EpisodeResult result;
   {
     py::gil_scoped_release release;
@@ -163,13 +166,14 @@ void BindSim(py::module_& m) {
       "One closed-loop episode, as `glassbot run`: {'summary': summary.json as a dict, "
       "'trajectory': trajectory.csv's columns as arrays}. Detector and controller by name "
       "(controllers: " +
-      sim::ControllerChoices() + ").";
+      controller::ControllerChoices() + ").";
   m.def("run_episode", &RunEpisode, py::arg("scene"), py::arg("detector") = "crba",
         py::arg("controller") = "turn", py::arg("seed") = 1, py::arg("max_time") = 0.0,
         py::arg("latency") = 0.0, py::arg("threads") = 1,
         py::arg("continue_after_collision") = false, py::arg("model") = py::none(),
         py::arg("options") = py::dict(), py::arg("controller_options") = py::dict(),
-        py::arg("render_options") = py::dict(), run_doc.c_str());
+        py::arg("planner_options") = py::dict(), py::arg("render_options") = py::dict(),
+        run_doc.c_str());
   m.def("replay_sweep_episode", &ReplaySweepEpisode, py::arg("sweep"), py::arg("episode"),
         py::arg("detectors") = std::vector<std::string>{},
         py::arg("controllers") = std::vector<std::string>{},

@@ -16,11 +16,12 @@ def without_timings(summary: dict) -> dict:
     return {k: v for k, v in summary.items() if k not in TIMINGS}
 
 
-def test_episode_equals_what_the_cli_writes(cli, tmp_path):
-    cli("run", SCENE, "--detector", "truth", "--controller", "turn", "--seed", "4",
+@pytest.mark.parametrize("controller", ["turn", "planner"])
+def test_episode_equals_what_the_cli_writes(cli, tmp_path, controller):
+    cli("run", SCENE, "--detector", "truth", "--controller", controller, "--seed", "4",
         "--max-time", "4", "--out", str(tmp_path))
     result = glassbot.run_episode(glassbot.Scene.load(SCENE), detector="truth",
-                                  controller="turn", seed=4, max_time=4)
+                                  controller=controller, seed=4, max_time=4)
 
     written = json.loads((tmp_path / "summary.json").read_text())
     assert without_timings(result["summary"]) == without_timings(written)
@@ -50,6 +51,8 @@ def test_bad_agents_and_options_raise_with_their_messages():
         glassbot.run_episode(scene, detector="blind")
     with pytest.raises(glassbot.Error, match="no_such_field"):
         glassbot.run_episode(scene, controller_options={"no_such_field": 1})
+    with pytest.raises(glassbot.Error, match="max_speed"):
+        glassbot.run_episode(scene, controller="planner", planner_options={"max_speed": -1})
     with pytest.raises(glassbot.Error, match="model=: is the reward model of crba"):
         glassbot.run_episode(scene, detector="none", model="detector/models/default.json")
 
