@@ -1,5 +1,6 @@
 // `glassbot run` as a user meets it: one line with the outcome, the files, exit codes.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <string>
@@ -27,10 +28,12 @@ time_limit: 20
 class RunCommandTest : public ::testing::Test {
  protected:
   void SetUp() override {
+    // per process too: two suites running at once (CI beside a developer's run) would
+    // otherwise remove each other's files
     dir_ = std::filesystem::temp_directory_path() /
-           ("glassbot_run_test_" + std::string(::testing::UnitTest::GetInstance()
-                                                   ->current_test_info()
-                                                   ->name()));
+           ("glassbot_run_test_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(::getpid()));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
     WriteFileAtomically(dir_ / "crate.yaml", kCrateScene);
