@@ -1,8 +1,11 @@
-// The closed loop on the shipped scenes, headless at 320x240: the paper's maneuver avoids the
-// glass that the camera-less baseline (detector none) hits, and opaque objects raise no alarm.
+// The closed loop on the shipped scenes, headless at 320x240: the paper's maneuver and the local
+// planner avoid the glass that the camera-less baseline (detector none) hits, and opaque objects
+// raise no alarm.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+#include <tuple>
 #include <opencv2/core.hpp>
 
 #include "glassbot/detector/reward_model.hpp"
@@ -86,11 +89,11 @@ void ExpectThroughTheGap(const Agent& agent) {
   EXPECT_TRUE(PassedBetween(scene, r)) << "the path did not cross the gap between the panes";
 }
 
-// Without a detector the robot drives into the pane: the glass, or the floor channel it stands in.
-TEST(ClosedLoopTest, CorridorPaneNoneHitsThePane) {
-  REQUIRE_SCENE("corridor_pane");
-  const scenes::Scene scene = Load("corridor_pane");
-  const EpisodeResult r = RunEpisode(scene, Agent{"none"}, 1, Small());
+// Without a detector the robot drives into the glass: the glass, or a fitting it stands in (a
+// floor channel, feet, a door frame).
+void ExpectHitsTheGlass(const std::string& name, const Agent& agent) {
+  const scenes::Scene scene = Load(name);
+  const EpisodeResult r = RunEpisode(scene, agent, 1, Small());
   ASSERT_EQ(r.summary.outcome, Outcome::kCollision) << Describe(r.summary);
   const std::string& hit = r.summary.collisions.front().obstacle;
   bool is_glass = false;
@@ -101,6 +104,56 @@ TEST(ClosedLoopTest, CorridorPaneNoneHitsThePane) {
   EXPECT_TRUE(is_glass) << hit << " is neither a glass obstacle of " << scene.name
                         << " nor one of its fittings";
 }
+
+TEST(ClosedLoopTest, CorridorPaneNoneHitsThePane) {
+  REQUIRE_SCENE("corridor_pane");
+  ExpectHitsTheGlass("corridor_pane", Agent{"none"});
+}
+
+// The local planner drives each shipped scene for three seeds with the ground truth (a perfect
+// detector) and noisy odometry (the seed's; the grid drifts with it): the goal, with no
+// collision and no hazard entered; through the gap of two_panes_gap, through the opening beside
+// glass_door. The glass it stays clear of is what the camera saw: without the camera (detector
+// none) the same planner drives into it (below).
+class PlannerTruthTest : public ::testing::TestWithParam<std::tuple<const char*, int>> {};
+
+TEST_P(PlannerTruthTest, ReachesTheGoalClear) {
+  const auto [name, seed] = GetParam();
+  REQUIRE_SCENE(name);
+  const scenes::Scene scene = Load(name);
+  EpisodeOptions options = Small();
+  options.world.odometry_noise = 0.05;
+  const EpisodeResult r = RunEpisode(scene, Agent{"truth", "planner"}, seed, options);
+  ExpectCleanGoal(r);
+  const std::string scene_name = name;
+  if (scene_name == "two_panes_gap")
+    EXPECT_TRUE(PassedBetween(scene, r)) << "the path did not cross the gap between the panes";
+  if (scene_name == "glass_door") {
+    // the partition stands at x = 4 from the right wall to y = 0.75; the opening is beyond it
+    bool through_opening = false;
+    for (std::size_t k = 1; k < r.trajectory.size(); ++k)
+      if (r.trajectory[k - 1].x < 4.0 && r.trajectory[k].x >= 4.0)
+        through_opening = r.trajectory[k].y > 0.75;
+    EXPECT_TRUE(through_opening) << "it did not pass the partition through the opening";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, PlannerTruthTest,
+                         ::testing::Combine(::testing::Values("corridor_pane", "two_panes_gap",
+                                                              "glass_door", "bottles",
+                                                              "water_spill", "opaque_control"),
+                                            ::testing::Values(1, 2, 3)));
+
+class PlannerNoneTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PlannerNoneTest, HitsTheGlass) {
+  REQUIRE_SCENE(GetParam());
+  ExpectHitsTheGlass(GetParam(), Agent{"none", "planner"});
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, PlannerNoneTest,
+                         ::testing::Values("corridor_pane", "two_panes_gap", "glass_door",
+                                           "bottles"));
 
 // The corridor's laser scanner: with an opaque crate in place of the pane, detector none (no
 // camera) hits the crate without the scanner and goes round it to the goal with it.
@@ -172,23 +225,24 @@ TEST(ClosedLoopTest, DISABLED_BottlesNetReachesTheGoal) {
   ExpectCleanGoal(RunEpisode(Load("bottles"), Agent{"net"}, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-15): crba turns right once, for 0.3 s, 0.8 m before the
-// door (away from the opening on the left), drives on and hits the door after 8.3 s. Even the
-// oracle fails
-// here: after turning away from the door it clips the end of the opaque partition_left with its
-// side while steering back to the goal (the scene's robot has no laser scanner, and one with an
-// 80-degree fan does not see an edge that close beside it either).
+// DISABLED (not yet managed, 2026-12-16): since the door stands in its aluminium frame, crba
+// reaches the goal for seeds 1 and 4 (after 26.8 and 37.8 s) but hits the frame's left jamb
+// (seed 2, 22.9 s) and the door (seed 3, 27.8 s) and times out (seed 5, 60 s): one seed passing
+// is no managed door. The turn maneuver fails here even fed the ground truth: after turning away
+// from the door it clips the end of the opaque partition_left with its side while steering back
+// to the goal (its laser's 80-degree fan does not see an edge that close beside it). The planner
+// with the ground truth goes through the opening (PlannerTruthTest).
 TEST(ClosedLoopTest, DISABLED_GlassDoorCrbaAvoidsTheDoor) {
   REQUIRE_SCENE("glass_door");
   REQUIRE_MODEL();
   ExpectCleanGoal(RunEpisode(Load("glass_door"), Agent{"crba"}, 1, Small()));
 }
 
-// DISABLED (not yet managed, 2026-12-15): with the shipped model crba enters the spill for each
-// of the seeds 1-5 (after 6.9-7.0 s). The spill's sun glare is one long streak, which the
-// highlight map does not take for a highlight (a long stripe), and no other cue singles out the
-// spill's bottom-row regions from the floor; the model before this one, whose top-hat highlights
-// did fire on the glare, reached the goal for seeds 1, 4 and 5.
+// DISABLED (not yet managed, 2026-12-16): on the polished floor (reflectivity 0.25) crba turns
+// from its first frames, weaves short of the spill and enters its edge for each of the seeds 1-5
+// (after 23.9-24.8 s, seed 4 after 46.6 s). With the mirroring renderer on the matte floor of
+// before, the sun's and lamps' images in the spill were highlights and it reached the goal for
+// each of the seeds 1-5 (after 22.1-23.3 s).
 TEST(ClosedLoopTest, DISABLED_WaterSpillCrbaAvoidsTheSpill) {
   REQUIRE_SCENE("water_spill");
   REQUIRE_MODEL();
@@ -196,8 +250,8 @@ TEST(ClosedLoopTest, DISABLED_WaterSpillCrbaAvoidsTheSpill) {
 }
 
 // DISABLED (not yet managed, 2026-12-16): the shipped model highlights regions on the opaque
-// objects of opaque_control (120 region-frames: false positives on their textured surfaces); it
-// turns on them and still reaches the goal, after 22.3 s.
+// objects of opaque_control (125 region-frames: false positives on their textured surfaces); it
+// turns on them and still reaches the goal, after 22.2 s.
 TEST(ClosedLoopTest, DISABLED_OpaqueControlCrbaHighlightsNoRegionOnTheOpaqueObjects) {
   REQUIRE_SCENE("opaque_control");
   REQUIRE_MODEL();
