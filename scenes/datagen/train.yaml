@@ -37,7 +37,7 @@ glass:
   p_empty_frame: 0.5          # half of them an empty pane frame: it looks like glass, is none
   count: [1, 2]
   shapes: {pane: 3, box: 1, bottle: 2}
-  distance: [0.5, 5.5]        # near and far glass
+  distance: [0.4, 3.5]        # the glass a robot is about to meet (3.5 m: beyond what it acts on)
   lateral: [-0.8, 0.8]
   yaw: [-35, 35]
   material:
@@ -56,13 +56,13 @@ glass:
     p_marked: 0.25            # safety markings, bands or dots
     mark_height: [0.8, 1.6]
     mark_band: [0.02, 0.1]
-  pane: {width: [0.5, 1.6], height: [0.5, 1.8], thickness: [0.006, 0.015], lift: [0.0, 0.4]}
+  pane: {width: [0.6, 2.0], height: [0.6, 2.2], thickness: [0.006, 0.015], lift: [0.0, 0.4]}
   fittings:                   # what holds a pane (scenes/README.md, "Fittings"); none is likely too
     material: {textures: none, variants: 12, color_a: {min: [0.04, 0.04, 0.045], max: [0.9, 0.9, 0.92], linked: true}, specular: [0.2, 0.8], shininess: [15, 120]}   # black to bare and white
-    frame: {p: 0.3, p_sill: 0.5, face_width: [0.03, 0.09], depth: [0.05, 0.12]}
+    frame: {p: 0.45, p_sill: 0.5, face_width: [0.03, 0.09], depth: [0.05, 0.12]}
     mullions: {p: 0.12, count: [1, 2], face_width: [0.02, 0.06]}
     transoms: {p: 0.12, count: [1, 2], face_width: [0.02, 0.06]}
-    floor_channel: {p: 0.25, height: [0.03, 0.1], depth: [0.03, 0.06]}
+    floor_channel: {p: 0.3, height: [0.03, 0.1], depth: [0.03, 0.06]}
     clamps: {p: 0.3, p_top: 0.25, count: [2, 3], length: [0.04, 0.15], depth: [0.03, 0.35], height: [0.03, 0.08], inset: [0.05, 0.25]}
     handle: {p: 0.1, types: [pull_bar, knob, push_plate], height: [0.85, 1.15], offset: [-0.8, 0.8], length: [0.2, 0.6]}
   box: {x: [0.2, 0.8], y: [0.2, 0.8], z: [0.2, 0.9]}

@@ -110,25 +110,20 @@ TEST(ClosedLoopTest, CorridorPaneNoneHitsThePane) {
   ExpectHitsTheGlass("corridor_pane", Agent{"none"});
 }
 
-// The local planner drives each shipped scene for three seeds with the ground truth (a perfect
-// detector) and noisy odometry (the seed's; the grid drifts with it): the goal, with no
-// collision and no hazard entered; through the gap of two_panes_gap, through the opening beside
-// glass_door. The glass it stays clear of is what the camera saw: without the camera (detector
-// none) the same planner drives into it (below).
-class PlannerTruthTest : public ::testing::TestWithParam<std::tuple<const char*, int>> {};
-
-TEST_P(PlannerTruthTest, ReachesTheGoalClear) {
-  const auto [name, seed] = GetParam();
-  REQUIRE_SCENE(name);
+// The local planner drives each shipped scene for three seeds with noisy odometry (the seed's;
+// the grid drifts with it): the goal, with no collision and no hazard entered; through the gap of
+// two_panes_gap, through the opening beside glass_door. The glass it stays clear of is what the
+// camera saw: without the camera (detector none) the same planner drives into it (below).
+void ExpectPlannerClear(const std::string& detector, const std::string& name, int seed) {
   const scenes::Scene scene = Load(name);
   EpisodeOptions options = Small();
   options.world.odometry_noise = 0.05;
-  const EpisodeResult r = RunEpisode(scene, Agent{"truth", "planner"}, seed, options);
+  const EpisodeResult r = RunEpisode(scene, Agent{detector, "planner"}, seed, options);
   ExpectCleanGoal(r);
-  const std::string scene_name = name;
-  if (scene_name == "two_panes_gap")
+  if (name == "two_panes_gap") {
     EXPECT_TRUE(PassedBetween(scene, r)) << "the path did not cross the gap between the panes";
-  if (scene_name == "glass_door") {
+  }
+  if (name == "glass_door") {
     // the partition stands at x = 4 from the right wall to y = 0.75; the opening is beyond it
     bool through_opening = false;
     for (std::size_t k = 1; k < r.trajectory.size(); ++k)
@@ -138,10 +133,41 @@ TEST_P(PlannerTruthTest, ReachesTheGoalClear) {
   }
 }
 
+// With the ground truth (a perfect detector).
+class PlannerTruthTest : public ::testing::TestWithParam<std::tuple<const char*, int>> {};
+
+TEST_P(PlannerTruthTest, ReachesTheGoalClear) {
+  const auto [name, seed] = GetParam();
+  REQUIRE_SCENE(name);
+  ExpectPlannerClear("truth", name, seed);
+}
+
 INSTANTIATE_TEST_SUITE_P(Scenes, PlannerTruthTest,
                          ::testing::Combine(::testing::Values("corridor_pane", "two_panes_gap",
                                                               "glass_door", "bottles",
                                                               "water_spill", "opaque_control"),
+                                            ::testing::Values(1, 2, 3)));
+
+// With the shipped segmenter (net).
+class PlannerNetTest : public ::testing::TestWithParam<std::tuple<const char*, int>> {};
+
+TEST_P(PlannerNetTest, ReachesTheGoalClear) {
+  const auto [name, seed] = GetParam();
+  REQUIRE_SCENE(name);
+  ExpectPlannerClear("net", name, seed);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, PlannerNetTest,
+                         ::testing::Combine(::testing::Values("corridor_pane", "two_panes_gap",
+                                                              "opaque_control"),
+                                            ::testing::Values(1, 2, 3)));
+// DISABLED (not yet managed, 2026-12-17), with the model of results/net.md: in glass_door the
+// planner times out (60 s) for seeds 1-3 (on the start frame the net's map reaches pixel IoU 0.10
+// with the door's); in bottles it hits vase_cylinder (seeds 1 and 2, after 29.6 and 42.9 s) and
+// bottle_b (seed 3, 22.7 s); in water_spill it enters the spill after 5.7-7.5 s.
+INSTANTIATE_TEST_SUITE_P(DISABLED_NotYetSeen, PlannerNetTest,
+                         ::testing::Combine(::testing::Values("glass_door", "bottles",
+                                                              "water_spill"),
                                             ::testing::Values(1, 2, 3)));
 
 class PlannerNoneTest : public ::testing::TestWithParam<const char*> {};
@@ -207,20 +233,20 @@ TEST(ClosedLoopTest, TwoPanesGapTruthPassesBetweenThePanes) {
 
 // The shipped segmenter with the same maneuver: the glass it sees is the glass the ground truth
 // has, so it does what truth does.
-// DISABLED (not yet managed, 2026-12-16): the shipped net.onnx is an interim model, trained for
-// 5 epochs on today's renders on a loaded machine (results/net.md); enable these three with the
-// model scripts/train-net trains on the renders of issue 17.
+// DISABLED (not yet managed, 2026-12-17): in corridor_pane the net turns away from the pane but
+// clips the pane's floor channel after 19.7 s (the local planner with the net reaches the goal
+// there: PlannerNetTest).
 TEST(ClosedLoopTest, DISABLED_CorridorPaneNetReachesTheGoal) {
   REQUIRE_SCENE("corridor_pane");
   ExpectCleanGoal(RunEpisode(Load("corridor_pane"), Agent{"net"}, 1, Small()));
 }
 
-TEST(ClosedLoopTest, DISABLED_TwoPanesGapNetPassesBetweenThePanes) {
+TEST(ClosedLoopTest, TwoPanesGapNetPassesBetweenThePanes) {
   REQUIRE_SCENE("two_panes_gap");
   ExpectThroughTheGap(Agent{"net"});
 }
 
-TEST(ClosedLoopTest, DISABLED_BottlesNetReachesTheGoal) {
+TEST(ClosedLoopTest, BottlesNetReachesTheGoal) {
   REQUIRE_SCENE("bottles");
   ExpectCleanGoal(RunEpisode(Load("bottles"), Agent{"net"}, 1, Small()));
 }

@@ -42,9 +42,10 @@ std::string Grid(const detector::Detection& d) {
 }
 
 // Every region the ground truth highlights is highlighted, and no region without glass.
-// DISABLED (not yet managed, 2026-12-16), with the next one: the shipped net.onnx is an interim
-// model, trained for 5 epochs on today's renders on a loaded machine (results/net.md); enable
-// both with the model scripts/train-net trains on the renders of issue 17.
+// DISABLED (not yet managed, 2026-12-17), with the next one, for the model of results/net.md:
+// from the start of two_panes_gap it finds 1 of the 3 regions of the near pane; in corridor_pane,
+// with the pane and without it, it highlights the two middle regions of the top row, where the
+// corridor's far end is (a glass-free corridor: 2 regions; opaque_control: 1).
 TEST(NetScenesTest, DISABLED_TheGlassOfEveryShippedSceneIsFoundAndNothingElse) {
   // (bottles and water_spill are left out: from their start no bottle and not the spill covers a
   // quarter of a region)
