@@ -79,7 +79,7 @@ BENCHMARK(BM_ClosedLoopEpisode)
     ->Iterations(1);
 
 // The same with the local planner fed the ground truth (the planner's own cost is control_ms),
-// and with crba; args as above.
+// with crba and with the shipped segmenter (net); args as above.
 void BM_PlannerEpisodeTruth(benchmark::State& bench) {
   RunClosedLoop(bench, Agent{"truth", "planner"});
 }
@@ -95,6 +95,15 @@ void BM_PlannerEpisodeCrba(benchmark::State& bench) {
   RunClosedLoop(bench, Agent{"crba", "planner"});
 }
 BENCHMARK(BM_PlannerEpisodeCrba)
+    ->ArgNames({"threads", "warm", "latency_ms"})
+    ->Args({1, 1, 0})
+    ->Args({1, 1, 100})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+void BM_PlannerEpisodeNet(benchmark::State& bench) {
+  RunClosedLoop(bench, Agent{"net", "planner"});
+}
+BENCHMARK(BM_PlannerEpisodeNet)
     ->ArgNames({"threads", "warm", "latency_ms"})
     ->Args({1, 1, 0})
     ->Args({1, 1, 100})
