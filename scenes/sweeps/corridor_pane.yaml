@@ -9,7 +9,7 @@ description: >-
   within 0.65 m of the axis, so it stays inside the walls), yaw within 30 degrees, clear, frosted
   or tinted glass; 20 s episodes towards a goal 6 m ahead.
 scene: ../corridor_pane.yaml
-detectors: [crba, truth, none]
+detectors: [crba, truth, none, net]
 controllers: [turn, planner]
 sampling: {method: latin_hypercube, samples: 150, seed: 1}
 episode: {max_time: 20, goal: [6.0, 0.0]}

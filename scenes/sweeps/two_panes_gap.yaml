@@ -9,7 +9,7 @@ description: >-
   the 3.5 m hall (both stay inside the walls), each panel's yaw within 30 degrees, clear,
   frosted or tinted acrylic; 20 s episodes towards a goal 6.5 m ahead.
 scene: ../two_panes_gap.yaml
-detectors: [crba, truth, none]
+detectors: [crba, truth, none, net]
 controllers: [turn, planner]
 sampling: {method: latin_hypercube, samples: 150, seed: 2}
 episode: {max_time: 20, goal: [6.5, 0.5]}
