@@ -134,7 +134,14 @@ void ExpectPlannerClear(const std::string& detector, const std::string& name, in
 }
 
 // With the ground truth (a perfect detector).
-class PlannerTruthTest : public ::testing::TestWithParam<std::tuple<const char*, int>> {};
+using SceneSeed = std::tuple<const char*, int>;
+
+// "corridor_pane_seed1": the default name would print the address of the scene's name
+std::string SceneSeedName(const ::testing::TestParamInfo<SceneSeed>& info) {
+  return std::string(std::get<0>(info.param)) + "_seed" + std::to_string(std::get<1>(info.param));
+}
+
+class PlannerTruthTest : public ::testing::TestWithParam<SceneSeed> {};
 
 TEST_P(PlannerTruthTest, ReachesTheGoalClear) {
   const auto [name, seed] = GetParam();
@@ -146,10 +153,11 @@ INSTANTIATE_TEST_SUITE_P(Scenes, PlannerTruthTest,
                          ::testing::Combine(::testing::Values("corridor_pane", "two_panes_gap",
                                                               "glass_door", "bottles",
                                                               "water_spill", "opaque_control"),
-                                            ::testing::Values(1, 2, 3)));
+                                            ::testing::Values(1, 2, 3)),
+                         SceneSeedName);
 
 // With the shipped segmenter (net).
-class PlannerNetTest : public ::testing::TestWithParam<std::tuple<const char*, int>> {};
+class PlannerNetTest : public ::testing::TestWithParam<SceneSeed> {};
 
 TEST_P(PlannerNetTest, ReachesTheGoalClear) {
   const auto [name, seed] = GetParam();
@@ -160,7 +168,8 @@ TEST_P(PlannerNetTest, ReachesTheGoalClear) {
 INSTANTIATE_TEST_SUITE_P(Scenes, PlannerNetTest,
                          ::testing::Combine(::testing::Values("corridor_pane", "two_panes_gap",
                                                               "opaque_control"),
-                                            ::testing::Values(1, 2, 3)));
+                                            ::testing::Values(1, 2, 3)),
+                         SceneSeedName);
 // DISABLED (not yet managed, 2026-12-17), with the model of results/net.md: in glass_door the
 // planner times out (60 s) for seeds 1-3 (on the start frame the net's map reaches pixel IoU 0.10
 // with the door's); in bottles it hits vase_cylinder (seeds 1 and 2, after 29.6 and 42.9 s) and
@@ -168,7 +177,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, PlannerNetTest,
 INSTANTIATE_TEST_SUITE_P(DISABLED_NotYetSeen, PlannerNetTest,
                          ::testing::Combine(::testing::Values("glass_door", "bottles",
                                                               "water_spill"),
-                                            ::testing::Values(1, 2, 3)));
+                                            ::testing::Values(1, 2, 3)),
+                         SceneSeedName);
 
 class PlannerNoneTest : public ::testing::TestWithParam<const char*> {};
 

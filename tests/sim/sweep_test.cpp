@@ -141,8 +141,8 @@ TEST(SweepTest, EveryShippedSweepFileLoads) {
   // what results/sweeps.md was made with; a renamed object or material in a base scene shows here
   const std::map<std::string, int> expected_episodes = {
       {"camera_mount.yaml", 5 * 3 * 2 * 3 * 3 * 2},
-      {"corridor_pane.yaml", 150 * 3 * 2},
-      {"two_panes_gap.yaml", 150 * 3 * 2}};
+      {"corridor_pane.yaml", 150 * 4 * 2},
+      {"two_panes_gap.yaml", 150 * 4 * 2}};
   std::map<std::string, int> found;
   for (const auto& entry : std::filesystem::directory_iterator("scenes/sweeps"))
     if (entry.path().extension() == ".yaml")
