@@ -11,6 +11,7 @@
 #include "glassbot/controller/floor_evidence.hpp"
 #include "glassbot/enum_names.hpp"
 #include "glassbot/error.hpp"
+#include "angles.hpp"
 
 namespace glassbot::controller {
 namespace {
@@ -26,7 +27,7 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 // clearance reported beyond the window, where nothing is known (m): free
 constexpr double kOutsideClearance = 1e3;
 
-double WrapAngle(double a) { return std::remainder(a, kTwoPi); }
+using internal::WrapAngle;
 
 // The point `length` along the polyline (its last point if it is shorter).
 Eigen::Vector2d PointAlong(const std::vector<Eigen::Vector2d>& path, double length) {

@@ -10,6 +10,7 @@
 
 #include "glassbot/enum_names.hpp"
 #include "glassbot/error.hpp"
+#include "angles.hpp"
 #include "glassbot/named_fields.hpp"
 
 namespace glassbot::controller {
@@ -31,7 +32,7 @@ void Require(bool ok, const char* field, const std::string& bound, double value)
   throw Error(out.str());
 }
 
-double WrapAngle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+using internal::WrapAngle;
 
 #define GLASSBOT_FIELD(name) NamedField<TurnOptions>{#name, &TurnOptions::name}
 constexpr std::array kFields{
