@@ -1,6 +1,8 @@
 # Helpers that give every library, test and benchmark the same shape.
 
-set(GLASSBOT_WARNINGS -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+# -Wsubobject-linkage: a unity batch #includes each source, so GCC takes a source's own class
+# (Renderer::Impl) for a header's and warns of its fields whose types are private to the file
+set(GLASSBOT_WARNINGS -Wall -Wextra -Wpedantic -Wno-unused-parameter -Wno-subobject-linkage)
 
 # glassbot_add_library(NAME SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
 # Builds glassbot_NAME (alias glassbot::NAME) with NAME/include as its public include dir.

@@ -13,7 +13,7 @@ namespace {
 
 #define GLASSBOT_FIELD(name) \
   NamedField<PlannerOptions> { #name, &PlannerOptions::name }
-constexpr std::array kFields{
+constexpr std::array kPlannerFields{
     GLASSBOT_FIELD(glass_probability),  GLASSBOT_FIELD(camera_max_range_m),
     GLASSBOT_FIELD(free_margin_m),      GLASSBOT_FIELD(grid_resolution_m),
     GLASSBOT_FIELD(grid_size_m),        GLASSBOT_FIELD(grid_recenter_m),
@@ -40,13 +40,6 @@ constexpr std::array kFields{
 };
 #undef GLASSBOT_FIELD
 
-void Require(bool ok, const char* field, const std::string& bound, double value) {
-  if (ok) return;
-  std::ostringstream out;
-  out << "planner option " << field << " = " << value << " must be " << bound;
-  throw Error(out.str());
-}
-
 // a finite value within [lo, hi] (a bound of NaN is no bound)
 bool In(double value, double lo, double hi) {
   return std::isfinite(value) && value >= lo && value <= hi;
@@ -57,74 +50,75 @@ bool NonNegative(double value) { return std::isfinite(value) && value >= 0; }
 }  // namespace
 
 void PlannerOptions::Set(const std::string& name, const std::string& value) {
-  SetNamedField(kFields, "planner", *this, name, value);
+  SetNamedField(kPlannerFields, "planner", *this, name, value);
 }
 
-std::vector<std::string> PlannerOptions::FieldNames() { return NamedFieldNames(kFields); }
+std::vector<std::string> PlannerOptions::FieldNames() { return NamedFieldNames(kPlannerFields); }
 
 void PlannerOptions::Validate() const {
+  const OptionCheck require{"planner"};
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  Require(In(glass_probability, 0, 1), "glass_probability", "in [0, 1]", glass_probability);
-  Require(Positive(camera_max_range_m), "camera_max_range_m", "> 0", camera_max_range_m);
-  Require(NonNegative(free_margin_m), "free_margin_m", ">= 0", free_margin_m);
-  Require(In(grid_resolution_m, 0.01, 0.5), "grid_resolution_m", "in [0.01, 0.5]",
+  require(In(glass_probability, 0, 1), "glass_probability", "in [0, 1]", glass_probability);
+  require(Positive(camera_max_range_m), "camera_max_range_m", "> 0", camera_max_range_m);
+  require(NonNegative(free_margin_m), "free_margin_m", ">= 0", free_margin_m);
+  require(In(grid_resolution_m, 0.01, 0.5), "grid_resolution_m", "in [0.01, 0.5]",
           grid_resolution_m);
-  Require(In(grid_size_m, 1, 50) && grid_size_m >= 8 * grid_resolution_m, "grid_size_m",
+  require(In(grid_size_m, 1, 50) && grid_size_m >= 8 * grid_resolution_m, "grid_size_m",
           "in [1, 50] and >= 8 cells", grid_size_m);
-  Require(In(grid_recenter_m, 0, grid_size_m / 4), "grid_recenter_m", "in [0, grid_size_m / 4]",
+  require(In(grid_recenter_m, 0, grid_size_m / 4), "grid_recenter_m", "in [0, grid_size_m / 4]",
           grid_recenter_m);
-  Require(Positive(log_odds_hit), "log_odds_hit", "> 0", log_odds_hit);
-  Require(Positive(log_odds_miss), "log_odds_miss", "> 0", log_odds_miss);
-  Require(std::isfinite(log_odds_max) && log_odds_max >= log_odds_hit, "log_odds_max",
+  require(Positive(log_odds_hit), "log_odds_hit", "> 0", log_odds_hit);
+  require(Positive(log_odds_miss), "log_odds_miss", "> 0", log_odds_miss);
+  require(std::isfinite(log_odds_max) && log_odds_max >= log_odds_hit, "log_odds_max",
           ">= log_odds_hit", log_odds_max);
-  Require(std::isfinite(log_odds_min) && log_odds_min <= -log_odds_miss, "log_odds_min",
+  require(std::isfinite(log_odds_min) && log_odds_min <= -log_odds_miss, "log_odds_min",
           "<= -log_odds_miss", log_odds_min);
-  Require(std::isfinite(occupied_log_odds) && occupied_log_odds > 0 &&
+  require(std::isfinite(occupied_log_odds) && occupied_log_odds > 0 &&
               occupied_log_odds <= log_odds_max,
           "occupied_log_odds", "in (0, log_odds_max]", occupied_log_odds);
-  Require(NonNegative(footprint_front_m), "footprint_front_m", ">= 0", footprint_front_m);
-  Require(NonNegative(footprint_rear_m), "footprint_rear_m", ">= 0", footprint_rear_m);
-  Require(Positive(footprint_half_width_m), "footprint_half_width_m", "> 0",
+  require(NonNegative(footprint_front_m), "footprint_front_m", ">= 0", footprint_front_m);
+  require(NonNegative(footprint_rear_m), "footprint_rear_m", ">= 0", footprint_rear_m);
+  require(Positive(footprint_half_width_m), "footprint_half_width_m", "> 0",
           footprint_half_width_m);
-  Require(footprint_circles >= 1 && footprint_circles <= 16, "footprint_circles", "in [1, 16]",
+  require(footprint_circles >= 1 && footprint_circles <= 16, "footprint_circles", "in [1, 16]",
           footprint_circles);
-  Require(NonNegative(safety_margin_m), "safety_margin_m", ">= 0", safety_margin_m);
-  Require(Positive(max_speed), "max_speed", "> 0", max_speed);
-  Require(Positive(max_yaw_rate), "max_yaw_rate", "> 0", max_yaw_rate);
-  Require(Positive(max_accel), "max_accel", "> 0", max_accel);
-  Require(Positive(max_yaw_accel), "max_yaw_accel", "> 0", max_yaw_accel);
-  Require(Positive(control_period_s) && control_period_s <= 1, "control_period_s", "in (0, 1]",
+  require(NonNegative(safety_margin_m), "safety_margin_m", ">= 0", safety_margin_m);
+  require(Positive(max_speed), "max_speed", "> 0", max_speed);
+  require(Positive(max_yaw_rate), "max_yaw_rate", "> 0", max_yaw_rate);
+  require(Positive(max_accel), "max_accel", "> 0", max_accel);
+  require(Positive(max_yaw_accel), "max_yaw_accel", "> 0", max_yaw_accel);
+  require(Positive(control_period_s) && control_period_s <= 1, "control_period_s", "in (0, 1]",
           control_period_s);
-  Require(speed_samples >= 1 && speed_samples <= 50, "speed_samples", "in [1, 50]", speed_samples);
-  Require(yaw_rate_samples >= 1 && yaw_rate_samples <= 100, "yaw_rate_samples", "in [1, 100]",
+  require(speed_samples >= 1 && speed_samples <= 50, "speed_samples", "in [1, 50]", speed_samples);
+  require(yaw_rate_samples >= 1 && yaw_rate_samples <= 100, "yaw_rate_samples", "in [1, 100]",
           yaw_rate_samples);
-  Require(Positive(horizon_s) && horizon_s <= 10, "horizon_s", "in (0, 10]", horizon_s);
-  Require(Positive(rollout_dt_s) && rollout_dt_s <= horizon_s, "rollout_dt_s", "in (0, horizon_s]",
+  require(Positive(horizon_s) && horizon_s <= 10, "horizon_s", "in (0, 10]", horizon_s);
+  require(Positive(rollout_dt_s) && rollout_dt_s <= horizon_s, "rollout_dt_s", "in (0, horizon_s]",
           rollout_dt_s);
-  Require(NonNegative(progress_weight), "progress_weight", ">= 0", progress_weight);
-  Require(NonNegative(heading_weight), "heading_weight", ">= 0", heading_weight);
-  Require(NonNegative(clearance_weight), "clearance_weight", ">= 0", clearance_weight);
-  Require(Positive(clearance_soft_m), "clearance_soft_m", "> 0", clearance_soft_m);
-  Require(Positive(lookahead_m), "lookahead_m", "> 0", lookahead_m);
-  Require(std::isfinite(navfn_resolution_m) && navfn_resolution_m >= grid_resolution_m &&
+  require(NonNegative(progress_weight), "progress_weight", ">= 0", progress_weight);
+  require(NonNegative(heading_weight), "heading_weight", ">= 0", heading_weight);
+  require(NonNegative(clearance_weight), "clearance_weight", ">= 0", clearance_weight);
+  require(Positive(clearance_soft_m), "clearance_soft_m", "> 0", clearance_soft_m);
+  require(Positive(lookahead_m), "lookahead_m", "> 0", lookahead_m);
+  require(std::isfinite(navfn_resolution_m) && navfn_resolution_m >= grid_resolution_m &&
               navfn_resolution_m <= grid_size_m / 4,
           "navfn_resolution_m", "in [grid_resolution_m, grid_size_m / 4]", navfn_resolution_m);
-  Require(NonNegative(navfn_margin_m), "navfn_margin_m", ">= 0", navfn_margin_m);
-  Require(NonNegative(inflation_m), "inflation_m", ">= 0", inflation_m);
-  Require(NonNegative(obstacle_cost), "obstacle_cost", ">= 0", obstacle_cost);
-  Require(std::isfinite(lethal_cost) && lethal_cost >= 1, "lethal_cost", ">= 1", lethal_cost);
-  Require(In(replan_period_s, 0, 10), "replan_period_s", "in [0, 10]", replan_period_s);
-  Require(NonNegative(goal_tolerance_m), "goal_tolerance_m", ">= 0", goal_tolerance_m);
-  Require(Positive(stuck_time_s), "stuck_time_s", "> 0", stuck_time_s);
-  Require(NonNegative(stuck_distance_m), "stuck_distance_m", ">= 0", stuck_distance_m);
-  Require(blocked_frames >= 1, "blocked_frames", ">= 1", blocked_frames);
-  Require(Positive(backoff_speed), "backoff_speed", "> 0", backoff_speed);
-  Require(NonNegative(backoff_m), "backoff_m", ">= 0", backoff_m);
-  Require(Positive(recovery_yaw_rate) && recovery_yaw_rate <= max_yaw_rate, "recovery_yaw_rate",
+  require(NonNegative(navfn_margin_m), "navfn_margin_m", ">= 0", navfn_margin_m);
+  require(NonNegative(inflation_m), "inflation_m", ">= 0", inflation_m);
+  require(NonNegative(obstacle_cost), "obstacle_cost", ">= 0", obstacle_cost);
+  require(std::isfinite(lethal_cost) && lethal_cost >= 1, "lethal_cost", ">= 1", lethal_cost);
+  require(In(replan_period_s, 0, 10), "replan_period_s", "in [0, 10]", replan_period_s);
+  require(NonNegative(goal_tolerance_m), "goal_tolerance_m", ">= 0", goal_tolerance_m);
+  require(Positive(stuck_time_s), "stuck_time_s", "> 0", stuck_time_s);
+  require(NonNegative(stuck_distance_m), "stuck_distance_m", ">= 0", stuck_distance_m);
+  require(blocked_frames >= 1, "blocked_frames", ">= 1", blocked_frames);
+  require(Positive(backoff_speed), "backoff_speed", "> 0", backoff_speed);
+  require(NonNegative(backoff_m), "backoff_m", ">= 0", backoff_m);
+  require(Positive(recovery_yaw_rate) && recovery_yaw_rate <= max_yaw_rate, "recovery_yaw_rate",
           "in (0, max_yaw_rate]", recovery_yaw_rate);
-  Require(Positive(recovery_turn_rad) && recovery_turn_rad <= kTwoPi, "recovery_turn_rad",
+  require(Positive(recovery_turn_rad) && recovery_turn_rad <= kTwoPi, "recovery_turn_rad",
           "in (0, 2 pi]", recovery_turn_rad);
-  Require(Positive(heading_tolerance), "heading_tolerance", "> 0", heading_tolerance);
+  require(Positive(heading_tolerance), "heading_tolerance", "> 0", heading_tolerance);
 }
 
 }  // namespace glassbot::controller

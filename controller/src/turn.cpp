@@ -25,17 +25,10 @@ constexpr EnumNames<TurnState, 6> kStates{{
     {TurnState::kReturnToGoal, "return_to_goal"},
 }};
 
-void Require(bool ok, const char* field, const std::string& bound, double value) {
-  if (ok) return;
-  std::ostringstream out;
-  out << "controller option " << field << " = " << value << " must be " << bound;
-  throw Error(out.str());
-}
-
 using internal::WrapAngle;
 
 #define GLASSBOT_FIELD(name) NamedField<TurnOptions>{#name, &TurnOptions::name}
-constexpr std::array kFields{
+constexpr std::array kTurnFields{
     GLASSBOT_FIELD(cruise_speed),  GLASSBOT_FIELD(slow_speed),   GLASSBOT_FIELD(turn_speed),
     GLASSBOT_FIELD(turn_rate),     GLASSBOT_FIELD(clear_frames), GLASSBOT_FIELD(drive_on_m),
     GLASSBOT_FIELD(heading_gain),  GLASSBOT_FIELD(max_goal_rate), GLASSBOT_FIELD(heading_tolerance),
@@ -53,26 +46,27 @@ TurnState TurnStateFromString(const std::string& text) {
 }
 
 void TurnOptions::Set(const std::string& name, const std::string& value) {
-  SetNamedField(kFields, "controller", *this, name, value);
+  SetNamedField(kTurnFields, "controller", *this, name, value);
 }
 
-std::vector<std::string> TurnOptions::FieldNames() { return NamedFieldNames(kFields); }
+std::vector<std::string> TurnOptions::FieldNames() { return NamedFieldNames(kTurnFields); }
 
 void TurnOptions::Validate() const {
-  Require(std::isfinite(cruise_speed) && cruise_speed > 0, "cruise_speed", "> 0", cruise_speed);
-  Require(std::isfinite(slow_speed) && slow_speed > 0 && slow_speed <= cruise_speed, "slow_speed",
+  const OptionCheck require{"controller"};
+  require(std::isfinite(cruise_speed) && cruise_speed > 0, "cruise_speed", "> 0", cruise_speed);
+  require(std::isfinite(slow_speed) && slow_speed > 0 && slow_speed <= cruise_speed, "slow_speed",
           "in (0, cruise_speed]", slow_speed);
-  Require(std::isfinite(turn_speed) && turn_speed >= 0 && turn_speed <= slow_speed, "turn_speed",
+  require(std::isfinite(turn_speed) && turn_speed >= 0 && turn_speed <= slow_speed, "turn_speed",
           "in [0, slow_speed]", turn_speed);
-  Require(std::isfinite(turn_rate) && turn_rate > 0, "turn_rate", "> 0", turn_rate);
-  Require(clear_frames >= 1, "clear_frames", ">= 1", clear_frames);
-  Require(std::isfinite(drive_on_m) && drive_on_m >= 0, "drive_on_m", ">= 0", drive_on_m);
-  Require(std::isfinite(heading_gain) && heading_gain > 0, "heading_gain", "> 0", heading_gain);
-  Require(std::isfinite(max_goal_rate) && max_goal_rate > 0, "max_goal_rate", "> 0",
+  require(std::isfinite(turn_rate) && turn_rate > 0, "turn_rate", "> 0", turn_rate);
+  require(clear_frames >= 1, "clear_frames", ">= 1", clear_frames);
+  require(std::isfinite(drive_on_m) && drive_on_m >= 0, "drive_on_m", ">= 0", drive_on_m);
+  require(std::isfinite(heading_gain) && heading_gain > 0, "heading_gain", "> 0", heading_gain);
+  require(std::isfinite(max_goal_rate) && max_goal_rate > 0, "max_goal_rate", "> 0",
           max_goal_rate);
-  Require(std::isfinite(heading_tolerance) && heading_tolerance > 0, "heading_tolerance", "> 0",
+  require(std::isfinite(heading_tolerance) && heading_tolerance > 0, "heading_tolerance", "> 0",
           heading_tolerance);
-  Require(std::isfinite(range_turn_m) && range_turn_m >= 0, "range_turn_m", ">= 0", range_turn_m);
+  require(std::isfinite(range_turn_m) && range_turn_m >= 0, "range_turn_m", ">= 0", range_turn_m);
 }
 
 RegionCounts CountRanges(const RangeScan& scan, double turn_m) {

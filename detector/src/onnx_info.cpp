@@ -198,7 +198,8 @@ void CheckTensor(std::string_view bytes, const std::string& source) {
       throw Error(source + ": " + what + " has a dimension of " +
                   std::to_string(static_cast<std::int64_t>(d)) + " or more values than 2^31");
     count *= d;
-    shape += (shape.empty() ? "" : "x") + std::to_string(d);
+    if (!shape.empty()) shape += 'x';  // appended piece by piece: "x" + string trips GCC 12's
+    shape += std::to_string(d);       // -Wrestrict false positive (GCC bug 105329)
   }
   if (shape.empty()) shape = "(scalar)";
   if (has_raw) {

@@ -5,13 +5,10 @@
 #include <algorithm>
 
 #include "glassbot/scenes/fittings.hpp"
+#include "random_draws.hpp"
 
 namespace glassbot::scenes::internal {
 namespace {
-
-bool Chance(double p, std::mt19937_64& engine) {
-  return std::uniform_real_distribution<double>(0.0, 1.0)(engine) < p;
-}
 
 // a handle may take at most this share of the pane's height or width
 constexpr double kHandleShare = 0.8;

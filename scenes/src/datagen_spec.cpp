@@ -11,11 +11,13 @@
 #include <set>
 #include <sstream>
 
+#include "glassbot/angles.hpp"
 #include "glassbot/enum_names.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
 #include "glassbot/hash.hpp"
 #include "datagen_fittings.hpp"
+#include "random_draws.hpp"
 #include "glassbot/scenes/fittings.hpp"
 #include "glassbot/scenes/loader.hpp"
 #include "glassbot/scenes/mesh_io.hpp"
@@ -30,7 +32,6 @@ using yaml::Map;
 using yaml::ResolvePath;
 using yaml::Value;
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr int kMaxPlacementTries = 12;  // per object, before it is placed overlapping
 constexpr double kWallMargin_m = 0.05;  // objects keep this far inside the floor's edge
 
@@ -548,10 +549,6 @@ template <typename T>
 const T& Pick(const std::vector<T>& items, std::mt19937_64& engine) {
   GLASSBOT_CHECK(!items.empty());
   return items[std::uniform_int_distribution<std::size_t>(0, items.size() - 1)(engine)];
-}
-
-bool Chance(double p, std::mt19937_64& engine) {
-  return std::uniform_real_distribution<double>(0.0, 1.0)(engine) < p;
 }
 
 nlohmann::json Json(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }

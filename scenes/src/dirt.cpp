@@ -12,16 +12,14 @@
 
 #include "glassbot/error.hpp"
 #include "image_ops.hpp"
+#include "random_draws.hpp"
 
 namespace glassbot::scenes {
 namespace {
 
 using internal::BlurPeriodic;
 using internal::FractalNoise;
-
-double Uniform(std::mt19937_64& rng, double lo, double hi) {
-  return std::uniform_real_distribution<double>(lo, hi)(rng);
-}
+using internal::Uniform;
 
 // dust: a film whose density drifts over the surface (a smooth field between 0.4 and 1 of
 // `coverage`), heavier blotches where a finer field peaks, and grit (sparse specks)

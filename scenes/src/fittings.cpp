@@ -15,8 +15,8 @@ namespace internal {
 namespace {
 
 constexpr double kTolerance = 1e-9;      // m or rad: below this, lengths and angles are equal
-constexpr int kCylinderSegments = 16;    // a handle's grip
-constexpr int kSphereSegments = 16;      // a knob
+constexpr int kGripSegments = 16;        // a handle's grip
+constexpr int kKnobSegments = 16;        // a knob
 constexpr double kPostShare = 0.6;       // a pull bar's square posts: share of its diameter
 constexpr double kSpindleShare = 0.4;    // a knob's square neck: share of its diameter
 constexpr double kPlateTape_m = 0.001;   // a push plate sits on tape, not in the glass's plane
@@ -286,9 +286,9 @@ std::vector<Part> Parts(const Object& pane) {
 Mesh MeshOf(const Part& part) {
   switch (part.shape) {
     case Shape::kCylinder:
-      return MakeCylinder(part.size.x(), part.size.z(), kCylinderSegments);
+      return MakeCylinder(part.size.x(), part.size.z(), kGripSegments);
     case Shape::kSphere:
-      return MakeSphere(part.size.x(), kSphereSegments);
+      return MakeSphere(part.size.x(), kKnobSegments);
     default:
       return MakeBox(part.size);
   }

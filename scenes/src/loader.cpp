@@ -9,6 +9,7 @@
 #include <numbers>
 #include <set>
 
+#include "glassbot/angles.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
 #include "glassbot/scenes/fittings.hpp"
@@ -26,7 +27,6 @@ using yaml::PositiveNumbers;
 using yaml::ResolvePath;
 using yaml::Value;
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 // defaults of the shorthand sections (m)
 constexpr double kWallHeight = 2.5;

@@ -383,7 +383,7 @@ float StandY(const Background& bg, float x, int H, Random& r, double lo = 0.08, 
   return static_cast<float>(top + r.Uniform(lo, 1.0) * (hi * H - top));
 }
 
-Item MakePane(const Background& bg, cv::Size s, Random& r) {
+Item MakePaneItem(const Background& bg, cv::Size s, Random& r) {
   Item it;
   it.kind = "pane";
   const float W = static_cast<float>(s.width), H = static_cast<float>(s.height);
@@ -454,7 +454,7 @@ std::vector<cv::Point2f> LatheOutline(cv::Point2f base, float radius, float heig
   return out;
 }
 
-Item MakeBottle(const Background& bg, cv::Size s, Random& r, const std::string& kind) {
+Item MakeBottleItem(const Background& bg, cv::Size s, Random& r, const std::string& kind) {
   Item it;
   it.kind = kind;
   const float x = static_cast<float>(r.Uniform(0.05, 0.95) * s.width);
@@ -488,7 +488,7 @@ std::vector<cv::Point2f> BlobOutline(cv::Point2f c, float radius, float squash, 
   return out;
 }
 
-Item MakeEllipse(const Background& bg, cv::Size s, Random& r) {
+Item MakeEllipseItem(const Background& bg, cv::Size s, Random& r) {
   Item it;
   it.kind = "ellipse";
   const float x = static_cast<float>(r.Uniform(0.05, 0.95) * s.width);
@@ -505,7 +505,7 @@ Item MakeEllipse(const Background& bg, cv::Size s, Random& r) {
   return it;
 }
 
-Item MakeSpill(const Background& bg, cv::Size s, Random& r, const std::string& kind) {
+Item MakeSpillItem(const Background& bg, cv::Size s, Random& r, const std::string& kind) {
   Item it;
   it.kind = kind;
   const float x = static_cast<float>(r.Uniform(0.05, 0.95) * s.width);
@@ -519,7 +519,7 @@ Item MakeSpill(const Background& bg, cv::Size s, Random& r, const std::string& k
   return it;
 }
 
-Item MakeBox(const Background& bg, cv::Size s, Random& r) {
+Item MakeBoxItem(const Background& bg, cv::Size s, Random& r) {
   Item it;
   it.kind = "box";
   const float x = static_cast<float>(r.Uniform(0.0, 1.0) * s.width);
@@ -545,7 +545,7 @@ Item MakeBox(const Background& bg, cv::Size s, Random& r) {
   return it;
 }
 
-Item MakeFlat(const Background& bg, cv::Size s, Random& r) {
+Item MakeFlatItem(const Background& bg, cv::Size s, Random& r) {
   Item it;
   it.kind = "textured";
   const float x = static_cast<float>(r.Uniform(0.0, 1.0) * s.width);
@@ -1042,30 +1042,30 @@ Synth2dSample GenerateSynth2d(const Synth2dOptions& options, std::uint64_t seed,
     double u = r.Uniform(0, wsum);
     Item it;
     if ((u -= options.weight_pane) < 0)
-      it = MakePane(bg, size, r);
+      it = MakePaneItem(bg, size, r);
     else if ((u -= options.weight_bottle) < 0)
-      it = MakeBottle(bg, size, r, "bottle");
+      it = MakeBottleItem(bg, size, r, "bottle");
     else if ((u -= options.weight_ellipse) < 0 || !has_floor)
-      it = MakeEllipse(bg, size, r);
+      it = MakeEllipseItem(bg, size, r);
     else
-      it = MakeSpill(bg, size, r, "spill");
+      it = MakeSpillItem(bg, size, r, "spill");
     it.glass = true;
     items.push_back(std::move(it));
   }
   const int n_opaque = r.Int(0, options.max_opaque);
   for (int i = 0; i < n_opaque; ++i) {
     const int k = r.Int(0, 3);
-    Item it = k == 0   ? MakeBox(bg, size, r)
-              : k == 1 ? MakeBottle(bg, size, r, "cylinder")
-              : k == 2 ? MakeFlat(bg, size, r)
-                       : MakeSpill(bg, size, r, "blob");
+    Item it = k == 0   ? MakeBoxItem(bg, size, r)
+              : k == 1 ? MakeBottleItem(bg, size, r, "cylinder")
+              : k == 2 ? MakeFlatItem(bg, size, r)
+                       : MakeSpillItem(bg, size, r, "blob");
     items.push_back(std::move(it));
   }
   std::vector<Item> shadows;
   if (r.Chance(options.p_shadow)) {
     const int n = r.Int(1, 2);
     for (int i = 0; i < n; ++i) {
-      Item it = MakeSpill(bg, size, r, "shadow");
+      Item it = MakeSpillItem(bg, size, r, "shadow");
       it.shadow = true;
       it.outline = BlobOutline(it.centre, it.half_width * static_cast<float>(r.Uniform(1.0, 2.5)),
                                static_cast<float>(r.Uniform(0.2, 0.7)), 0.4, r);

@@ -14,6 +14,7 @@
 #include "glassbot/file_io.hpp"
 #include "glassbot/image_header.hpp"
 #include "image_ops.hpp"
+#include "random_draws.hpp"
 
 namespace glassbot::scenes {
 namespace {
@@ -21,15 +22,11 @@ namespace {
 using internal::BlurPeriodic;
 using internal::FractalNoise;
 using internal::PeriodicNoise;
+using internal::Uniform;
+using internal::UniformInt;
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-double Uniform(std::mt19937_64& rng, double lo, double hi) {
-  return std::uniform_real_distribution<double>(lo, hi)(rng);
-}
-int UniformInt(std::mt19937_64& rng, int lo, int hi) {
-  return std::uniform_int_distribution<int>(lo, hi)(rng);
-}
 double Normal(std::mt19937_64& rng, double sigma) {
   return std::normal_distribution<double>(0.0, sigma)(rng);
 }

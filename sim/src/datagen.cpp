@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kSubdirs[] = {"images", "masks", "labels", "depth"};
-constexpr const char* kMetaFile = "meta.jsonl";
+constexpr const char* kDatagenMetaFile = "meta.jsonl";
 constexpr const char* kManifestFile = "datagen.json";
 
 std::string ImageName(int index) {
@@ -47,8 +47,8 @@ std::string_view Bytes(const std::vector<std::uint8_t>& v) {
 std::map<int, std::string> FinishedImages(const fs::path& dir) {
   std::map<int, std::string> done;
   std::error_code ec;
-  if (!fs::exists(dir / kMetaFile, ec)) return done;
-  const std::string text = ReadFile(dir / kMetaFile);
+  if (!fs::exists(dir / kDatagenMetaFile, ec)) return done;
+  const std::string text = ReadFile(dir / kDatagenMetaFile);
   std::size_t start = 0;
   while (start < text.size()) {
     const std::size_t end = text.find('\n', start);
@@ -71,7 +71,7 @@ std::map<int, std::string> FinishedImages(const fs::path& dir) {
 void WriteMeta(const fs::path& dir, const std::map<int, std::string>& lines) {
   std::string text;
   for (const auto& [index, line] : lines) text += line + "\n";
-  WriteFileAtomically(dir / kMetaFile, text);
+  WriteFileAtomically(dir / kDatagenMetaFile, text);
 }
 
 std::string FormatSeconds(double s) {
@@ -108,12 +108,12 @@ DatagenReport WriteDatagenDataset(const std::string& dir_name, const DatagenOpti
   // the manifest says which spec and seed made the folder; a resumed run must match it
   nlohmann::json manifest = nlohmann::json::parse(manifest_json);
   manifest["seed"] = options.seed;
-  const bool existing = fs::exists(dir / kMetaFile, ec) || fs::exists(dir / kManifestFile, ec);
+  const bool existing = fs::exists(dir / kDatagenMetaFile, ec) || fs::exists(dir / kManifestFile, ec);
   if (existing && !options.resume)
-    throw Error(dir_name + ": already holds a data set (" + kMetaFile + " or " + kManifestFile +
+    throw Error(dir_name + ": already holds a data set (" + kDatagenMetaFile + " or " + kManifestFile +
                 "); pass --resume to continue it, or choose another --out");
-  if (options.resume && fs::exists(dir / kMetaFile, ec) && !fs::exists(dir / kManifestFile, ec))
-    throw Error(dir_name + ": has a " + kMetaFile + " but no " + kManifestFile +
+  if (options.resume && fs::exists(dir / kDatagenMetaFile, ec) && !fs::exists(dir / kManifestFile, ec))
+    throw Error(dir_name + ": has a " + kDatagenMetaFile + " but no " + kManifestFile +
                 ": not a glassbot datagen folder, so there is nothing to resume");
   if (options.resume && fs::exists(dir / kManifestFile, ec)) {
     nlohmann::json before =
@@ -150,8 +150,8 @@ DatagenReport WriteDatagenDataset(const std::string& dir_name, const DatagenOpti
     log << "datagen: resuming, " << report.already_done << " of " << options.count
         << " images already finished\n";
 
-  std::FILE* meta = std::fopen((dir / kMetaFile).c_str(), "ab");
-  if (meta == nullptr) throw Error((dir / kMetaFile).string() + ": cannot open for appending");
+  std::FILE* meta = std::fopen((dir / kDatagenMetaFile).c_str(), "ab");
+  if (meta == nullptr) throw Error((dir / kDatagenMetaFile).string() + ": cannot open for appending");
   std::mutex mutex;  // guards meta, log, report
   std::atomic<std::size_t> next{0};
   std::exception_ptr setup_error;
@@ -196,7 +196,7 @@ DatagenReport WriteDatagenDataset(const std::string& dir_name, const DatagenOpti
         std::lock_guard lock(mutex);
         const std::string line = files.meta_line + "\n";
         if (std::fwrite(line.data(), 1, line.size(), meta) != line.size() || std::fflush(meta) != 0)
-          throw Error((dir / kMetaFile).string() + ": write failed");
+          throw Error((dir / kDatagenMetaFile).string() + ": write failed");
         ++report.written;
         progress(false);
       } catch (const std::exception& e) {

@@ -21,6 +21,7 @@
 #include "glassbot/detector/glass_detector.hpp"
 #include "glassbot/enum_names.hpp"
 #include "glassbot/error.hpp"
+#include "glassbot/named_fields.hpp"
 #include "glassbot/file_io.hpp"
 #include "glassbot/render/camera.hpp"
 #include "summary_json.hpp"
@@ -40,13 +41,6 @@ std::uint64_t Mix(std::uint64_t seed, std::uint64_t stream) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return z ^ (z >> 31);
-}
-
-void Require(bool ok, const char* field, const std::string& bound, double value) {
-  if (ok) return;
-  std::ostringstream out;
-  out << "episode option " << field << " = " << value << " must be " << bound;
-  throw Error(out.str());
 }
 
 // What a runner keeps from one episode to the next.
@@ -215,14 +209,15 @@ Outcome OutcomeFromString(const std::string& text) {
 }
 
 void EpisodeOptions::Validate() const {
-  Require(std::isfinite(max_time_s) && max_time_s >= 0, "max_time_s", ">= 0", max_time_s);
-  Require(std::isfinite(camera_rate_hz) && camera_rate_hz >= 0, "camera_rate_hz", ">= 0",
+  const OptionCheck require{"episode"};
+  require(std::isfinite(max_time_s) && max_time_s >= 0, "max_time_s", ">= 0", max_time_s);
+  require(std::isfinite(camera_rate_hz) && camera_rate_hz >= 0, "camera_rate_hz", ">= 0",
           camera_rate_hz);
-  Require(std::isfinite(latency_s) && latency_s >= 0 && latency_s <= 1, "latency_s", "in [0, 1]",
+  require(std::isfinite(latency_s) && latency_s >= 0 && latency_s <= 1, "latency_s", "in [0, 1]",
           latency_s);
-  Require(width >= 0 && width <= 8192, "width", "in [0, 8192]", width);
-  Require(height >= 0 && height <= 8192, "height", "in [0, 8192]", height);
-  Require(threads >= 1 && threads <= 64, "threads", "in [1, 64]", threads);
+  require(width >= 0 && width <= 8192, "width", "in [0, 8192]", width);
+  require(height >= 0 && height <= 8192, "height", "in [0, 8192]", height);
+  require(threads >= 1 && threads <= 64, "threads", "in [1, 64]", threads);
   world.Validate();
   controller.Validate();
   planner.Validate();

@@ -9,6 +9,10 @@ namespace glassbot::sim::internal {
 
 using Polygon = std::vector<Eigen::Vector2d>;  // counter-clockwise, no repeated last vertex
 
+// m: a structure lying wholly below this height is the floor (our own plane): it has no
+// footprint to collide with and the top-down map does not draw it
+inline constexpr double kFloorLevel = 0.01;
+
 // Convex hull of the points projected onto z = 0 (Andrew's monotone chain). Fewer than three
 // distinct points give a degenerate polygon (a point or a segment), still usable for distances.
 Polygon ConvexHull(const std::vector<Eigen::Vector3d>& points);

@@ -12,6 +12,7 @@
 #include <random>
 #include <set>
 
+#include "glassbot/angles.hpp"
 #include "footprint.hpp"
 #include "glassbot/detector/glass_detector.hpp"
 #include "glassbot/enum_names.hpp"
@@ -29,7 +30,6 @@ namespace {
 using scenes::yaml::Map;
 using scenes::yaml::Value;
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 constexpr EnumNames<SweepSampling, 2> kSamplings{{
     {SweepSampling::kGrid, "grid"},

@@ -22,6 +22,7 @@
 
 #include "glassbot/detector/glass_detector.hpp"
 #include "glassbot/error.hpp"
+#include "glassbot/named_fields.hpp"
 #include "glassbot/file_io.hpp"
 #include "glassbot/hash.hpp"
 #include "summary_json.hpp"
@@ -35,13 +36,7 @@ using json = nlohmann::ordered_json;
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kEpisodesFile = "episodes.jsonl";
-constexpr const char* kMetaFile = "sweep.json";
-
-void Require(bool ok, const char* field, const std::string& bound, int value) {
-  if (ok) return;
-  throw Error("sweep option " + std::string(field) + " = " + std::to_string(value) + " must be " +
-              bound);
-}
+constexpr const char* kSweepMetaFile = "sweep.json";
 
 // The head of every line: who the episode is and what was sampled.
 json EpisodeHead(const SweepEpisode& episode, const Sweep& sweep) {
@@ -244,7 +239,7 @@ json SweepMeta(const Sweep& sweep, int shard_index, int shard_count) {
 }
 
 json ReadSweepMeta(const std::string& dir) {
-  const std::string path = (fs::path(dir) / kMetaFile).string();
+  const std::string path = (fs::path(dir) / kSweepMetaFile).string();
   if (!fs::exists(path)) throw Error(path + ": missing; " + dir + " is not a sweep directory");
   json meta;
   try {
@@ -289,10 +284,11 @@ std::vector<EpisodeLine> ReadEpisodeLines(const std::string& dir, bool repair) {
 }  // namespace internal
 
 void SweepRunOptions::Validate() const {
-  Require(jobs >= 1 && jobs <= 64, "jobs", "in [1, 64]", jobs);
-  Require(threads >= 1 && threads <= 64, "threads", "in [1, 64]", threads);
-  Require(shard_count >= 1, "shard_count", ">= 1", shard_count);
-  Require(shard_index >= 0 && shard_index < shard_count, "shard_index",
+  const OptionCheck require{"sweep"};
+  require(jobs >= 1 && jobs <= 64, "jobs", "in [1, 64]", jobs);
+  require(threads >= 1 && threads <= 64, "threads", "in [1, 64]", threads);
+  require(shard_count >= 1, "shard_count", ">= 1", shard_count);
+  require(shard_index >= 0 && shard_index < shard_count, "shard_index",
           "in [0, " + std::to_string(shard_count) + ")", shard_index);
 }
 
@@ -312,7 +308,7 @@ SweepRunSummary RunSweep(const Sweep& sweep, const std::string& out_dir,
   // the directory: new, or (resume) one of this very sweep and shard
   CreateDirectory(out_dir);
   const json meta = internal::SweepMeta(sweep, options.shard_index, options.shard_count);
-  const fs::path meta_path = fs::path(out_dir) / kMetaFile;
+  const fs::path meta_path = fs::path(out_dir) / kSweepMetaFile;
   std::set<int> done;
   if (fs::exists(meta_path)) {
     const json existing = internal::ReadSweepMeta(out_dir);
@@ -443,7 +439,7 @@ int MergeSweeps(const std::vector<std::string>& dirs, const std::string& out_dir
   meta["shard"] = {{"index", 0}, {"count", 1}};
   meta["merged_from"] = dirs;
   WriteFileAtomically(fs::path(out_dir) / kEpisodesFile, text);
-  WriteFileAtomically(fs::path(out_dir) / kMetaFile, meta.dump(2) + "\n");
+  WriteFileAtomically(fs::path(out_dir) / kSweepMetaFile, meta.dump(2) + "\n");
   return total;
 }
 

@@ -20,7 +20,6 @@
 namespace glassbot::sim {
 namespace {
 
-constexpr double kFloorLevel = 0.01;  // m: structure below this is the floor, not drawn
 constexpr double kMapMargin = 0.5;    // m around what the map shows
 
 std::vector<Eigen::Vector3d> WorldVertices(const scenes::Object& object,
@@ -36,7 +35,7 @@ bool IsFloor(const scenes::Object& object, const std::vector<Eigen::Vector3d>& p
   if (object.role != scenes::Role::kStructure) return false;
   double z_max = -std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& p : p_W) z_max = std::max(z_max, p.z());
-  return z_max <= kFloorLevel;
+  return z_max <= internal::kFloorLevel;
 }
 
 }  // namespace

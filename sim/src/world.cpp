@@ -14,6 +14,7 @@
 
 #include "footprint.hpp"
 #include "glassbot/error.hpp"
+#include "glassbot/named_fields.hpp"
 
 namespace glassbot::sim {
 namespace {
@@ -30,14 +31,6 @@ constexpr double kCasterRadiusPerRadius = 0.5;
 constexpr double kChassisBackOffset = 0.15;  // of its length: centre of mass behind the axle
 constexpr double kFrontCasterGap = 0.004;   // m: front ball only touches when pitching forward
 constexpr double kCasterMass = 0.1;         // kg
-constexpr double kFloorLevel = 0.01;        // m: structure lying below this is the floor
-
-void Require(bool ok, const char* field, const std::string& bound, double value) {
-  if (ok) return;
-  std::ostringstream out;
-  out << "world option " << field << " = " << value << " must be " << bound;
-  throw Error(out.str());
-}
 
 btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
 Eigen::Vector3d FromBt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
@@ -62,22 +55,23 @@ bool IsFinite(const Eigen::Isometry3d& X) { return X.matrix().allFinite(); }
 }  // namespace
 
 void WorldOptions::Validate() const {
-  Require(std::isfinite(step_hz) && step_hz >= 60 && step_hz <= 2000, "step_hz", "in [60, 2000]",
+  const OptionCheck require{"world"};
+  require(std::isfinite(step_hz) && step_hz >= 60 && step_hz <= 2000, "step_hz", "in [60, 2000]",
           step_hz);
-  Require(solver_iterations >= 1 && solver_iterations <= 200, "solver_iterations", "in [1, 200]",
+  require(solver_iterations >= 1 && solver_iterations <= 200, "solver_iterations", "in [1, 200]",
           solver_iterations);
   for (auto [value, name] : {std::pair{floor_friction, "floor_friction"},
                              std::pair{wheel_friction, "wheel_friction"},
                              std::pair{caster_friction, "caster_friction"},
                              std::pair{obstacle_friction, "obstacle_friction"}})
-    Require(std::isfinite(value) && value >= 0 && value <= 2, name, "in [0, 2]", value);
-  Require(std::isfinite(max_wheel_accel) && max_wheel_accel > 0, "max_wheel_accel", "> 0",
+    require(std::isfinite(value) && value >= 0 && value <= 2, name, "in [0, 2]", value);
+  require(std::isfinite(max_wheel_accel) && max_wheel_accel > 0, "max_wheel_accel", "> 0",
           max_wheel_accel);
-  Require(std::isfinite(odometry_noise) && odometry_noise >= 0 && odometry_noise <= 0.5,
+  require(std::isfinite(odometry_noise) && odometry_noise >= 0 && odometry_noise <= 0.5,
           "odometry_noise", "in [0, 0.5]", odometry_noise);
-  Require(std::isfinite(world_radius_m) && world_radius_m > 0, "world_radius_m", "> 0",
+  require(std::isfinite(world_radius_m) && world_radius_m > 0, "world_radius_m", "> 0",
           world_radius_m);
-  Require(std::isfinite(min_impulse) && min_impulse >= 0, "min_impulse", ">= 0", min_impulse);
+  require(std::isfinite(min_impulse) && min_impulse >= 0, "min_impulse", ">= 0", min_impulse);
 }
 
 struct World::Impl {
@@ -325,7 +319,7 @@ struct World::Impl {
       z_max = std::max(z_max, p_W.back().z());
     }
     // the floor is our own plane; a structure lying at floor level is that floor
-    if (object.role == scenes::Role::kStructure && z_max <= kFloorLevel) {
+    if (object.role == scenes::Role::kStructure && z_max <= internal::kFloorLevel) {
       floor_footprints.push_back(internal::ConvexHull(p_W));
       bodies.push_back(std::move(body));
       return;

@@ -13,6 +13,9 @@
 
 namespace glassbot::testing {
 
+// the smallest sweep the tests run: 6 short episodes of the corridor pane, 2 detectors
+inline const std::string kTinySweep = "tests/data/sweeps/tiny_grid.yaml";
+
 inline std::map<int, nlohmann::json> SweepEpisodes(const std::string& dir) {
   std::map<int, nlohmann::json> episodes;
   std::istringstream lines(ReadFile(dir + "/episodes.jsonl"));

@@ -19,7 +19,7 @@ namespace {
 using testing::Background;
 using testing::MakeScene;
 
-Detector MakeDetector(Mode mode = Mode::kFast, int threads = 1) {
+Detector MakeCrba(Mode mode = Mode::kFast, int threads = 1) {
   Options options;
   options.mode = mode;
   options.threads = threads;
@@ -40,19 +40,19 @@ bool SameResult(const Detection& a, const Detection& b) {
 TEST(DetectorTest, SameImageAndSeedGiveTheSameResultForAnyThreadCount) {
   const cv::Rect glass(200, 150, 200, 180);
   const auto scene = MakeScene(640, 480, Background::kBricks, 21, &glass, nullptr);
-  const Detection one = MakeDetector(Mode::kFast, 1).Detect(scene.bgr, 5);
-  EXPECT_TRUE(SameResult(one, MakeDetector(Mode::kFast, 1).Detect(scene.bgr, 5)));
-  EXPECT_TRUE(SameResult(one, MakeDetector(Mode::kFast, 2).Detect(scene.bgr, 5)));
-  EXPECT_TRUE(SameResult(one, MakeDetector(Mode::kFast, 5).Detect(scene.bgr, 5)));
-  const Detection native = MakeDetector(Mode::kNative, 1).Detect(scene.bgr, 5);
-  EXPECT_TRUE(SameResult(native, MakeDetector(Mode::kNative, 2).Detect(scene.bgr, 99)));  // no draws
+  const Detection one = MakeCrba(Mode::kFast, 1).Detect(scene.bgr, 5);
+  EXPECT_TRUE(SameResult(one, MakeCrba(Mode::kFast, 1).Detect(scene.bgr, 5)));
+  EXPECT_TRUE(SameResult(one, MakeCrba(Mode::kFast, 2).Detect(scene.bgr, 5)));
+  EXPECT_TRUE(SameResult(one, MakeCrba(Mode::kFast, 5).Detect(scene.bgr, 5)));
+  const Detection native = MakeCrba(Mode::kNative, 1).Detect(scene.bgr, 5);
+  EXPECT_TRUE(SameResult(native, MakeCrba(Mode::kNative, 2).Detect(scene.bgr, 99)));  // no draws
 }
 
 TEST(DetectorTest, AFrameAfterOthersOfOtherSizesGivesWhatAFreshThreadGives) {
   // Detect reuses one analysis per thread; nothing of an earlier frame may leak into a later one
   const cv::Rect glass(200, 150, 200, 180);
   const auto scene = MakeScene(640, 480, Background::kBricks, 21, &glass, nullptr);
-  const Detector detector = MakeDetector();
+  const Detector detector = MakeCrba();
   Detection fresh;
   std::thread([&] { fresh = detector.Detect(scene.bgr, 5); }).join();  // a new thread: a new analysis
   const cv::Rect small_glass(60, 40, 80, 60);
@@ -63,7 +63,7 @@ TEST(DetectorTest, AFrameAfterOthersOfOtherSizesGivesWhatAFreshThreadGives) {
 
 TEST(DetectorTest, ReportsTheGridNodesAndTiming) {
   const auto scene = MakeScene(320, 240, Background::kTiles, 2, nullptr, nullptr);
-  const Detection detection = MakeDetector().Detect(scene.bgr, 1);
+  const Detection detection = MakeCrba().Detect(scene.bgr, 1);
   EXPECT_EQ(detection.width, 320);
   EXPECT_EQ(detection.height, 240);
   ASSERT_EQ(detection.regions.size(), 12u);
@@ -82,7 +82,7 @@ TEST(DetectorTest, WorksOnOddAndTinySizes) {
                               cv::Size(1, 480), cv::Size(640, 1), cv::Size(640, 3), cv::Size(3, 640),
                               cv::Size(4001, 3)}) {
     const cv::Mat image(size, CV_8UC3, cv::Scalar(30, 120, 200));
-    const Detection detection = MakeDetector().Detect(image, 1);
+    const Detection detection = MakeCrba().Detect(image, 1);
     ASSERT_EQ(detection.regions.size(), 12u) << size;
     for (const Region& r : detection.regions) {
       if (r.w > 0 && r.h > 0) continue;
@@ -93,10 +93,10 @@ TEST(DetectorTest, WorksOnOddAndTinySizes) {
 }
 
 TEST(DetectorTest, RejectsEmptyOrNonBgrImages) {
-  EXPECT_THROW(MakeDetector().Detect(cv::Mat(), 1), Error);
-  EXPECT_THROW(MakeDetector().Detect(cv::Mat(20, 20, CV_8UC1, cv::Scalar(0)), 1), Error);
-  EXPECT_THROW(MakeDetector().Detect(cv::Mat(20, 20, CV_32FC3, cv::Scalar(0)), 1), Error);
-  EXPECT_THROW(MakeDetector().Detect(cv::Mat(900, 1200, CV_8UC1, cv::Scalar(0)), 1), Error);  // wide
+  EXPECT_THROW(MakeCrba().Detect(cv::Mat(), 1), Error);
+  EXPECT_THROW(MakeCrba().Detect(cv::Mat(20, 20, CV_8UC1, cv::Scalar(0)), 1), Error);
+  EXPECT_THROW(MakeCrba().Detect(cv::Mat(20, 20, CV_32FC3, cv::Scalar(0)), 1), Error);
+  EXPECT_THROW(MakeCrba().Detect(cv::Mat(900, 1200, CV_8UC1, cv::Scalar(0)), 1), Error);  // wide
 }
 
 // A photograph far wider than the reference is analysed at the reference width: its regions
@@ -107,8 +107,8 @@ TEST(DetectorTest, ALargeImageIsAnalysedAtTheReferenceWidthAndReportedInItsOwnPi
   const auto scene = MakeScene(640, 480, Background::kTiles, 7, &glass, nullptr);
   cv::Mat large;
   cv::resize(scene.bgr, large, cv::Size(2560, 1920), 0, 0, cv::INTER_CUBIC);
-  const Detection small = MakeDetector().Detect(scene.bgr, 7);
-  const Detection big = MakeDetector().Detect(large, 7);
+  const Detection small = MakeCrba().Detect(scene.bgr, 7);
+  const Detection big = MakeCrba().Detect(large, 7);
   EXPECT_EQ(big.width, 2560);
   EXPECT_EQ(big.height, 1920);
   for (const Region& r : big.regions) {
@@ -188,7 +188,7 @@ TEST_P(UnseenImagesTest, GlassPatchIsHighlightedAndOutscoresAnOpaquePatch) {
     const cv::Rect glass(160, 160, 160, 160);
     const cv::Rect opaque(480, 160, 160, 160);
     const auto scene = MakeScene(640, 480, family, seed, &glass, &opaque);
-    const Detection detection = MakeDetector().Detect(scene.bgr, seed);
+    const Detection detection = MakeCrba().Detect(scene.bgr, seed);
     glass_hits += detection.At(1, 1).highlighted;
     opaque_hits += detection.At(1, 3).highlighted;
     glass_ratio += detection.At(1, 1).ratio;
@@ -208,7 +208,7 @@ TEST_P(UnseenImagesTest, GlassFreeImageHighlightsAlmostNothing) {
   int highlighted = 0;
   for (std::uint64_t seed = 200; seed < 204; ++seed) {
     const auto scene = MakeScene(320, 240, GetParam(), seed, nullptr, nullptr);
-    highlighted += MakeDetector().Detect(scene.bgr, seed).HighlightedCount();
+    highlighted += MakeCrba().Detect(scene.bgr, seed).HighlightedCount();
   }
   EXPECT_LE(highlighted, 8);  // of 48 regions
 }
@@ -230,8 +230,8 @@ bool HoldsSpectacles(const Region& r) { return r.row <= 1 && (r.col == 1 || r.co
 TEST(DetectorTest, RunsOnAPhotographAndRepeatsItself) {
   const cv::Mat photo = GraceHopper();
   ASSERT_FALSE(photo.empty());
-  const Detection a = MakeDetector().Detect(photo, 7);
-  const Detection b = MakeDetector().Detect(photo, 7);
+  const Detection a = MakeCrba().Detect(photo, 7);
+  const Detection b = MakeCrba().Detect(photo, 7);
   ASSERT_EQ(a.regions.size(), 12u);
   EXPECT_EQ(a.regions.back().x + a.regions.back().w, photo.cols);  // in the photo's own pixels
   EXPECT_EQ(a.regions.back().y + a.regions.back().h, photo.rows);
@@ -249,7 +249,7 @@ TEST(DetectorTest, DISABLED_RegionsOfAPhotographWithoutGlassStayClear) {
   const cv::Mat photo = GraceHopper();
   ASSERT_FALSE(photo.empty());
   int false_regions = 0;
-  for (const Region& r : MakeDetector().Detect(photo, 1).regions)
+  for (const Region& r : MakeCrba().Detect(photo, 1).regions)
     false_regions += r.highlighted && !HoldsSpectacles(r);
   EXPECT_LE(false_regions, 1);  // of 8
 }
@@ -259,8 +259,8 @@ TEST(DetectorTest, FastAndNativeAgreeOnMostRegions) {
   for (std::uint64_t seed = 300; seed < 304; ++seed) {
     const cv::Rect glass(100 + 40 * static_cast<int>(seed % 3), 140, 220, 200);
     const auto scene = MakeScene(640, 480, static_cast<Background>(seed % 4), seed, &glass, nullptr);
-    const Detection fast = MakeDetector(Mode::kFast).Detect(scene.bgr, seed);
-    const Detection native = MakeDetector(Mode::kNative).Detect(scene.bgr, seed);
+    const Detection fast = MakeCrba(Mode::kFast).Detect(scene.bgr, seed);
+    const Detection native = MakeCrba(Mode::kNative).Detect(scene.bgr, seed);
     for (size_t r = 0; r < fast.regions.size(); ++r) {
       agree += fast.regions[r].highlighted == native.regions[r].highlighted;
       ++total;
@@ -280,7 +280,7 @@ TEST(DetectFromMaskTest, UsesTheDetectorsNodesAndThreshold) {
   EXPECT_DOUBLE_EQ(truth.At(0, 1).ratio, 0.25);
   EXPECT_FALSE(truth.At(0, 1).highlighted);  // must exceed 0.25
   EXPECT_EQ(truth.HighlightedCount(), 1);
-  const Detection detected = MakeDetector().Detect(cv::Mat(480, 640, CV_8UC3, cv::Scalar(9, 9, 9)), 1);
+  const Detection detected = MakeCrba().Detect(cv::Mat(480, 640, CV_8UC3, cv::Scalar(9, 9, 9)), 1);
   ASSERT_EQ(truth.nodes.size(), detected.nodes.size());
   for (size_t n = 0; n < truth.nodes.size(); ++n) {
     EXPECT_EQ(truth.nodes[n].x, detected.nodes[n].x);

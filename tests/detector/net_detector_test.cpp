@@ -17,6 +17,7 @@ namespace glassbot::detector {
 namespace {
 
 namespace fs = std::filesystem;
+namespace onnx = glassbot::testing::onnx;
 using ::testing::HasSubstr;
 
 class NetDetectorTest : public ::testing::Test {
@@ -28,7 +29,7 @@ class NetDetectorTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   // The model written to a file; its name for the factory.
-  std::string Write(const testing::onnx::Model& model, const std::string& file = "m.onnx") {
+  std::string Write(const onnx::Model& model, const std::string& file = "m.onnx") {
     WriteFileAtomically(dir_ / file, model.Serialise());
     return "onnx:" + (dir_ / file).string();
   }
@@ -55,7 +56,7 @@ DetectorInput Image(const cv::Mat& bgr) {
 // A frame bright on the left half and dark on the right: the bright-is-glass model highlights
 // the left two columns of regions.
 TEST_F(NetDetectorTest, AUsersModelRunsInTheNetSlotUnderItsMetadataContract) {
-  testing::onnx::Model model = testing::onnx::BrightIsGlass(32, 24);
+  onnx::Model model = onnx::BrightIsGlass(32, 24);
   model.metadata = {{"output", "logits"}, {"data_spec", "made by hand"}};
   const std::string name = Write(model);
   const std::unique_ptr<GlassDetector> net = MakeDetector(name, {});
@@ -88,13 +89,13 @@ TEST_F(NetDetectorTest, AUsersModelRunsInTheNetSlotUnderItsMetadataContract) {
 }
 
 TEST_F(NetDetectorTest, ABatchAxisOfAnySizeIsFine) {
-  testing::onnx::Model model = testing::onnx::BrightIsGlass(32, 24);
-  model.inputs = testing::onnx::Bytes(11, testing::onnx::ValueInfo("image", {-1, 3, 24, 32}));
+  onnx::Model model = onnx::BrightIsGlass(32, 24);
+  model.inputs = onnx::Bytes(11, onnx::ValueInfo("image", {-1, 3, 24, 32}));
   EXPECT_NO_THROW(MakeDetector(Write(model), {}));
 }
 
 TEST_F(NetDetectorTest, AWrongModelFailsWhenItLoadsNamingWhatIsWrong) {
-  using namespace testing::onnx;
+  using namespace onnx;
   WriteFileAtomically(dir_ / "text.onnx", "this is not a model");
   EXPECT_THAT(LoadError("onnx:" + (dir_ / "missing.onnx").string()),
               HasSubstr("missing.onnx: cannot open"));
@@ -117,12 +118,12 @@ TEST_F(NetDetectorTest, AWrongModelFailsWhenItLoadsNamingWhatIsWrong) {
   // OpenCV 4.6's importer crashed on a weight no initializer makes (found by fuzzing:
   // tests/data/fuzz/onnx/conv_weight_made_by_nothing.onnx); the wiring is checked first
   Model unwired = BrightIsGlass(32, 24);
-  unwired.nodes = Bytes(1, testing::onnx::Node("Conv", {"image", "w2", "bias"}, {"logits"},
+  unwired.nodes = Bytes(1, onnx::Node("Conv", {"image", "w2", "bias"}, {"logits"},
                                                IntsAttribute("kernel_shape", {1, 1})));
   EXPECT_THAT(LoadError(Write(unwired)),
               HasSubstr("m.onnx: node 0 (Conv) reads 'w2', which no graph input, initializer or "
                         "earlier node makes"));
-  unwired.nodes = Bytes(1, testing::onnx::Node("Conv", {"image", "weight", "bias"}, {"other"},
+  unwired.nodes = Bytes(1, onnx::Node("Conv", {"image", "weight", "bias"}, {"other"},
                                                IntsAttribute("kernel_shape", {1, 1})));
   EXPECT_THAT(LoadError(Write(unwired)), HasSubstr("graph output 'logits' is made by no node"));
   // OpenCV 4.6's importer copied past the end of raw data shorter than its dims (found by

@@ -19,6 +19,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   return glassbot::fuzz::Run([&] {
     const auto detector = MakeDetector("onnx:" + path, {});
     const cv::Mat frame(30, 40, CV_8UC3, cv::Scalar(40, 160, 220));
-    detector->Detect({.bgr = frame, .size = frame.size()}, 1);
+    detector->Detect({.bgr = frame, .truth = {}, .size = frame.size()}, 1);
   });
 }

@@ -43,7 +43,7 @@ std::string Edit(const std::string& from, const std::string& to) {
   return text.replace(at, from.size(), to);
 }
 
-std::string ErrorOf(const std::string& text) {
+std::string SpecErrorOf(const std::string& text) {
   try {
     ParseDatagenSpec(text, "spec.yaml");
   } catch (const Error& e) {
@@ -226,45 +226,45 @@ TEST(DatagenFittingsTest, GlassFreeViewsOfTheShippedSpecsKeepFramesWithoutGlass)
 
 TEST(DatagenSpecTest, BadSpecsNameTheFileLineKeyAndValue) {
   // an unknown key, with a suggestion
-  EXPECT_THAT(ErrorOf(Edit("p_none: 0.0", "p_nnoe: 0.0")),
+  EXPECT_THAT(SpecErrorOf(Edit("p_none: 0.0", "p_nnoe: 0.0")),
               AllOf(HasSubstr("spec.yaml:7:3: glass.p_nnoe: unknown key 'p_nnoe'"),
                     HasSubstr("did you mean 'p_none'?")));
   // an empty range, min > max, an empty list
-  EXPECT_THAT(ErrorOf(Edit("distance: [1.0, 3.0]", "distance: []")),
+  EXPECT_THAT(SpecErrorOf(Edit("distance: [1.0, 3.0]", "distance: []")),
               HasSubstr("spec.yaml:10:13: glass.distance: empty range: expected [min, max]"));
-  EXPECT_THAT(ErrorOf(Edit("distance: [1.0, 3.0]", "distance: [3.0, 1.0]")),
+  EXPECT_THAT(SpecErrorOf(Edit("distance: [1.0, 3.0]", "distance: [3.0, 1.0]")),
               AllOf(HasSubstr("spec.yaml:10:13: glass.distance: min > max"),
                     HasSubstr("got the list [3.0, 1.0]")));
-  EXPECT_THAT(ErrorOf(Edit("textures: [tiles, wood]", "textures: []")),
+  EXPECT_THAT(SpecErrorOf(Edit("textures: [tiles, wood]", "textures: []")),
               HasSubstr("floor.textures: empty list"));
-  EXPECT_THAT(ErrorOf(Edit("hfov: [55, 65]", "hfov: [55, 650]")),
+  EXPECT_THAT(SpecErrorOf(Edit("hfov: [55, 65]", "hfov: [55, 650]")),
               HasSubstr("camera.hfov[1]: must be in [1, 170], got '650'"));
-  EXPECT_THAT(ErrorOf(Edit("shapes: {pane: 1, bottle: 1}", "shapes: [pane, bottel]")),
+  EXPECT_THAT(SpecErrorOf(Edit("shapes: {pane: 1, bottle: 1}", "shapes: [pane, bottel]")),
               HasSubstr("glass.shapes[1]: expected one of pane, box, cylinder, bottle, vase, "
                         "door, spill (did you mean 'bottle'?)"));
-  EXPECT_THAT(ErrorOf(Edit("count: [1, 2]", "count: [1, 2.5]")),
+  EXPECT_THAT(SpecErrorOf(Edit("count: [1, 2]", "count: [1, 2.5]")),
               HasSubstr("glass.count[1]: expected a whole number, got '2.5'"));
   // a mesh family without its meshes, a base scene that is not there, no bases at all
-  EXPECT_THAT(ErrorOf(Edit("shapes: {pane: 1, bottle: 1}", "shapes: [pane, vase]")),
+  EXPECT_THAT(SpecErrorOf(Edit("shapes: {pane: 1, bottle: 1}", "shapes: [pane, vase]")),
               HasSubstr("shape 'vase' needs its mesh files: glass.vase.mesh"));
-  EXPECT_THAT(ErrorOf(Edit("scenes/datagen/layouts/office.yaml", "nope.yaml")),
+  EXPECT_THAT(SpecErrorOf(Edit("scenes/datagen/layouts/office.yaml", "nope.yaml")),
               AllOf(HasSubstr("spec.yaml:3:13: bases[0].scene: "), HasSubstr("nope.yaml")));
-  EXPECT_THAT(ErrorOf("bases: []\n"), HasSubstr("spec.yaml:1:8: bases: empty list"));
+  EXPECT_THAT(SpecErrorOf("bases: []\n"), HasSubstr("spec.yaml:1:8: bases: empty list"));
   // fittings: a misspelt one, a depth the glass would stick out of, an unknown handle
-  EXPECT_THAT(ErrorOf(Edit("p_none: 0.0", "p_none: 0.0\n  fittings: {mullion: {p: 0.5}}")),
+  EXPECT_THAT(SpecErrorOf(Edit("p_none: 0.0", "p_none: 0.0\n  fittings: {mullion: {p: 0.5}}")),
               AllOf(HasSubstr("glass.fittings.mullion: unknown key"),
                     HasSubstr("did you mean 'mullions'?")));
-  EXPECT_THAT(ErrorOf(Edit("p_none: 0.0",
+  EXPECT_THAT(SpecErrorOf(Edit("p_none: 0.0",
                            "p_none: 0.0\n  fittings: {clamps: {p: 0.5, depth: [0.01, 0.3]}}")),
               AllOf(HasSubstr("glass.fittings.clamps.depth: min must exceed the largest pane "
                               "thickness (glass.pane.thickness max 0.015 m)"),
                     HasSubstr("got the list [0.01, 0.3]")));
-  EXPECT_THAT(ErrorOf(Edit("p_none: 0.0",
+  EXPECT_THAT(SpecErrorOf(Edit("p_none: 0.0",
                            "p_none: 0.0\n  fittings: {handle: {p: 1.5, types: [lever]}}")),
               HasSubstr("glass.fittings.handle.p: must be in [0, 1], got '1.5'"));
-  EXPECT_THAT(ErrorOf(Edit("p_none: 0.0", "p_none: 0.0\n  fittings: {handle: {types: [lever]}}")),
+  EXPECT_THAT(SpecErrorOf(Edit("p_none: 0.0", "p_none: 0.0\n  fittings: {handle: {types: [lever]}}")),
               HasSubstr("glass.fittings.handle.types[0]: expected one of pull_bar, knob, push_plate"));
-  EXPECT_THAT(ErrorOf("bases: [\n"), HasSubstr("malformed YAML"));
+  EXPECT_THAT(SpecErrorOf("bases: [\n"), HasSubstr("malformed YAML"));
 }
 
 }  // namespace

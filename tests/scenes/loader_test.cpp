@@ -21,7 +21,6 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 using testing::TempDir;
 
-constexpr double kPi = std::numbers::pi;
 
 // A small but complete scene; the bad-input tests edit one line of it.
 constexpr const char* kScene = R"(description: a pane in a room
@@ -60,7 +59,7 @@ std::string Edit(const std::string& from, const std::string& to) {
   return text.replace(at, from.size(), to);
 }
 
-std::string ErrorOf(const std::string& text, const std::string& base_dir = ".") {
+std::string SceneErrorOf(const std::string& text, const std::string& base_dir = ".") {
   try {
     ParseScene(text, "test.yaml", base_dir);
   } catch (const Error& e) {
@@ -99,7 +98,7 @@ TEST(ParseSceneTest, CompleteSceneFillsTheModel) {
   EXPECT_EQ(pane.shape, Shape::kPane);
   EXPECT_EQ(pane.role, Role::kObstacle);
   EXPECT_TRUE(scene.IsTransparent(pane));
-  EXPECT_NEAR(pane.pose.yaw, kPi / 2, 1e-12);  // degrees in the file, radians in the model
+  EXPECT_NEAR(pane.pose.yaw, std::numbers::pi / 2, 1e-12);  // degrees in the file, radians in the model
   EXPECT_TRUE(pane.size.isApprox(Eigen::Vector3d(0.012, 1.0, 1.2)));
   EXPECT_TRUE(Bounds(*pane.mesh).sizes().isApprox(Eigen::Vector3f(0.012f, 1.0f, 1.2f)));
 
@@ -204,85 +203,85 @@ TEST(LoadSceneTest, MissingFileNamesIt) {
 // --- bad input: each case names the file, the 1-based line, the key path and the value ---
 
 TEST(SceneErrorsTest, UnknownKeySuggestsTheClosest) {
-  EXPECT_THAT(ErrorOf(Edit("pose: {xyz: [3, 0, 0.6], yaw: 90}", "pose: {xyz: [3, 0, 0.6], yaww: 90}")),
+  EXPECT_THAT(SceneErrorOf(Edit("pose: {xyz: [3, 0, 0.6], yaw: 90}", "pose: {xyz: [3, 0, 0.6], yaww: 90}")),
               AllOf(HasSubstr("test.yaml:17:"), HasSubstr("objects[0].pose.yaww"),
                     HasSubstr("unknown key 'yaww'"), HasSubstr("did you mean 'yaw'?")));
-  EXPECT_THAT(ErrorOf(Edit("time_limit: 40", "time_limt: 40")),
+  EXPECT_THAT(SceneErrorOf(Edit("time_limit: 40", "time_limt: 40")),
               AllOf(HasSubstr("test.yaml:26:1: time_limt"), HasSubstr("'time_limit'")));
 }
 
 TEST(SceneErrorsTest, WrongTypeNamesKeyAndValue) {
-  EXPECT_THAT(ErrorOf(Edit("width: 1.0", "width: wide")),
+  EXPECT_THAT(SceneErrorOf(Edit("width: 1.0", "width: wide")),
               HasSubstr("test.yaml:15:12: objects[0].width: expected a number, got 'wide'"));
-  EXPECT_THAT(ErrorOf(Edit("size: [8, 4]", "size: 8")),
+  EXPECT_THAT(SceneErrorOf(Edit("size: [8, 4]", "size: 8")),
               HasSubstr("test.yaml:9:"));
-  EXPECT_THAT(ErrorOf(Edit("size: [8, 4]", "size: 8")),
+  EXPECT_THAT(SceneErrorOf(Edit("size: [8, 4]", "size: 8")),
               HasSubstr("floor.size: expected a list of 2 numbers, got '8'"));
-  EXPECT_THAT(ErrorOf(Edit("camera: {width: 320", "camera: {width: 320.5")),
+  EXPECT_THAT(SceneErrorOf(Edit("camera: {width: 320", "camera: {width: 320.5")),
               HasSubstr("robot.camera.width: expected a whole number, got '320.5'"));
 }
 
 TEST(SceneErrorsTest, NonFiniteNumbersAreRejected) {
-  EXPECT_THAT(ErrorOf(Edit("yaw: 90", "yaw: .nan")),
+  EXPECT_THAT(SceneErrorOf(Edit("yaw: 90", "yaw: .nan")),
               AllOf(HasSubstr("test.yaml:17:"), HasSubstr("objects[0].pose.yaw"),
                     HasSubstr("finite"), HasSubstr("'.nan'")));
-  EXPECT_THAT(ErrorOf(Edit("[3, 0, 0.6]", "[3, inf, 0.6]")),
+  EXPECT_THAT(SceneErrorOf(Edit("[3, 0, 0.6]", "[3, inf, 0.6]")),
               AllOf(HasSubstr("objects[0].pose.xyz[1]"), HasSubstr("'inf'")));
 }
 
 TEST(SceneErrorsTest, NonPositiveSizesAreRejected) {
-  EXPECT_THAT(ErrorOf(Edit("height: 1.2", "height: -1.2")),
+  EXPECT_THAT(SceneErrorOf(Edit("height: 1.2", "height: -1.2")),
               AllOf(HasSubstr("test.yaml:16:13:"), HasSubstr("objects[0].height: must be > 0"),
                     HasSubstr("'-1.2'")));
-  EXPECT_THAT(ErrorOf(Edit("radius: 0.2", "radius: 0")),
+  EXPECT_THAT(SceneErrorOf(Edit("radius: 0.2", "radius: 0")),
               AllOf(HasSubstr("test.yaml:19:"), HasSubstr("objects[1].radius: must be > 0")));
-  EXPECT_THAT(ErrorOf(Edit("size: [8, 4]", "size: [8, 0]")),
+  EXPECT_THAT(SceneErrorOf(Edit("size: [8, 4]", "size: [8, 0]")),
               HasSubstr("floor.size[1]: must be > 0, got '0'"));
   // zero-size and zero-mass objects
-  EXPECT_THAT(ErrorOf(Edit("width: 1.0", "width: 0")), HasSubstr("objects[0].width: must be > 0, got '0'"));
-  EXPECT_THAT(ErrorOf(Edit("mass: 1.5", "mass: 0")), HasSubstr("objects[1].mass: must be > 0, got '0'"));
+  EXPECT_THAT(SceneErrorOf(Edit("width: 1.0", "width: 0")), HasSubstr("objects[0].width: must be > 0, got '0'"));
+  EXPECT_THAT(SceneErrorOf(Edit("mass: 1.5", "mass: 0")), HasSubstr("objects[1].mass: must be > 0, got '0'"));
 }
 
 TEST(SceneErrorsTest, OutOfRangeValuesNameTheBound) {
-  EXPECT_THAT(ErrorOf(Edit("opacity: 0.2", "opacity: 1.2")),
+  EXPECT_THAT(SceneErrorOf(Edit("opacity: 0.2", "opacity: 1.2")),
               AllOf(HasSubstr("test.yaml:7:"), HasSubstr("materials[1].opacity: must be in [0, 1]"),
                     HasSubstr("'1.2'")));
-  EXPECT_THAT(ErrorOf(Edit("hfov: 60", "hfov: 180")),
+  EXPECT_THAT(SceneErrorOf(Edit("hfov: 60", "hfov: 180")),
               HasSubstr("robot.camera.hfov: must be in (0, 180), got '180'"));
-  EXPECT_THAT(ErrorOf(Edit("ior: 1.5", "ior: 0.9")), HasSubstr("materials[1].ior"));
-  EXPECT_THAT(ErrorOf(WithRangeSensor("{rays: 1}")),
+  EXPECT_THAT(SceneErrorOf(Edit("ior: 1.5", "ior: 0.9")), HasSubstr("materials[1].ior"));
+  EXPECT_THAT(SceneErrorOf(WithRangeSensor("{rays: 1}")),
               HasSubstr("robot.range_sensor.rays: must be in [2, 4096], got '1'"));
-  EXPECT_THAT(ErrorOf(WithRangeSensor("{fov: 0}")), HasSubstr("robot.range_sensor.fov: must be in (0, 360), got '0'"));
-  EXPECT_THAT(ErrorOf(WithRangeSensor("{max_rang: 3}")), HasSubstr("did you mean 'max_range'?"));
+  EXPECT_THAT(SceneErrorOf(WithRangeSensor("{fov: 0}")), HasSubstr("robot.range_sensor.fov: must be in (0, 360), got '0'"));
+  EXPECT_THAT(SceneErrorOf(WithRangeSensor("{max_rang: 3}")), HasSubstr("did you mean 'max_range'?"));
 }
 
 TEST(SceneErrorsTest, UnknownMaterialSuggestsOne) {
-  EXPECT_THAT(ErrorOf(Edit("material: glass", "material: glas")),
+  EXPECT_THAT(SceneErrorOf(Edit("material: glass", "material: glas")),
               AllOf(HasSubstr("test.yaml:18:15: objects[0].material: unknown material"),
                     HasSubstr("did you mean 'glass'?"), HasSubstr("'glas'")));
 }
 
 TEST(SceneErrorsTest, DuplicateNamesPointAtTheSecond) {
-  EXPECT_THAT(ErrorOf(Edit("{name: ball,", "{name: pane,")),
+  EXPECT_THAT(SceneErrorOf(Edit("{name: ball,", "{name: pane,")),
               AllOf(HasSubstr("test.yaml:19:12: objects[1].name: duplicate object name 'pane'"),
                     HasSubstr("first used on line 13")));
-  EXPECT_THAT(ErrorOf(Edit("- name: glass", "- name: tiles")),
+  EXPECT_THAT(SceneErrorOf(Edit("- name: glass", "- name: tiles")),
               AllOf(HasSubstr("materials[1].name: duplicate material name"), HasSubstr("'tiles'")));
   // a shorthand wall's generated name counts too
-  EXPECT_THAT(ErrorOf(Edit("- name: pane", "- name: wall0")),
+  EXPECT_THAT(SceneErrorOf(Edit("- name: pane", "- name: wall0")),
               HasSubstr("duplicate object name 'wall0'"));
 }
 
 TEST(SceneErrorsTest, KeysOfAnotherShapeOrMaterialTypeAreRefused) {
-  EXPECT_THAT(ErrorOf(Edit("radius: 0.2,", "size: [1, 1, 1],")),
+  EXPECT_THAT(SceneErrorOf(Edit("radius: 0.2,", "size: [1, 1, 1],")),
               AllOf(HasSubstr("objects[1].size"), HasSubstr("shape sphere takes radius")));
-  EXPECT_THAT(ErrorOf(Edit("specular: 0.3", "opacity: 0.3")),
+  EXPECT_THAT(SceneErrorOf(Edit("specular: 0.3", "opacity: 0.3")),
               AllOf(HasSubstr("materials[0].opacity"), HasSubstr("type: glass")));
-  EXPECT_THAT(ErrorOf(Edit("physics: dynamic, mass: 1.5", "mass: 1.5")),
+  EXPECT_THAT(SceneErrorOf(Edit("physics: dynamic, mass: 1.5", "mass: 1.5")),
               HasSubstr("objects[1].mass: 'mass' does not apply here"));
-  EXPECT_THAT(ErrorOf(Edit("physics: dynamic, mass: 1.5", "physics: dynamic")),
+  EXPECT_THAT(SceneErrorOf(Edit("physics: dynamic, mass: 1.5", "physics: dynamic")),
               AllOf(HasSubstr("test.yaml:19:"), HasSubstr("objects[1]: missing required key 'mass'")));
-  EXPECT_THAT(ErrorOf(Edit("shape: pane", "shape: panes")),
+  EXPECT_THAT(SceneErrorOf(Edit("shape: pane", "shape: panes")),
               AllOf(HasSubstr("objects[0].shape: expected one of"), HasSubstr("'pane'?"),
                     HasSubstr("got 'panes'")));
 }
@@ -323,7 +322,7 @@ TEST(ParseSceneTest, WhatMarksAndSoilsGlassAndWhatShinesParses) {
 
 TEST(SceneErrorsTest, MarkingsDirtAndShineAreChecked) {
   const auto glass = [](const std::string& line) {
-    return ErrorOf(Edit("    ior: 1.5\n", "    ior: 1.5\n    " + line + "\n"));
+    return SceneErrorOf(Edit("    ior: 1.5\n", "    ior: 1.5\n    " + line + "\n"));
   };
   EXPECT_THAT(glass("manifestation: {kind: stripes}"),
               AllOf(HasSubstr("materials[1].manifestation.kind: expected one of"),
@@ -340,66 +339,66 @@ TEST(SceneErrorsTest, MarkingsDirtAndShineAreChecked) {
               AllOf(HasSubstr("materials[1].dirt.dust: must be in [0, 1]"), HasSubstr("'1.5'")));
   EXPECT_THAT(glass("dirt: {fingerprint: 0.5}"), HasSubstr("did you mean 'fingerprints'?"));
   EXPECT_THAT(glass("scatter: 60"), HasSubstr("materials[1].scatter: must be in [0, 45], got '60'"));
-  EXPECT_THAT(ErrorOf(Edit("specular: 0.3}", "specular: 0.3, reflectivity: 2}")),
+  EXPECT_THAT(SceneErrorOf(Edit("specular: 0.3}", "specular: 0.3, reflectivity: 2}")),
               HasSubstr("materials[0].reflectivity: must be in [0, 1], got '2'"));
-  EXPECT_THAT(ErrorOf(Edit("opacity: 0.2", "opacity: 0.2\n    reflectivity: 0.5")),
+  EXPECT_THAT(SceneErrorOf(Edit("opacity: 0.2", "opacity: 0.2\n    reflectivity: 0.5")),
               AllOf(HasSubstr("materials[1].reflectivity"), HasSubstr("glass takes")));
-  EXPECT_THAT(ErrorOf(Edit("specular: 0.3}", "specular: 0.3, dirt: {dust: 0.2}}")),
+  EXPECT_THAT(SceneErrorOf(Edit("specular: 0.3}", "specular: 0.3, dirt: {dust: 0.2}}")),
               AllOf(HasSubstr("materials[0].dirt"), HasSubstr("glass property")));
-  EXPECT_THAT(ErrorOf(Edit("intensity: 0.8}", "intensity: 0.8, radius: -1}")),
+  EXPECT_THAT(SceneErrorOf(Edit("intensity: 0.8}", "intensity: 0.8, radius: -1}")),
               HasSubstr("lights[0].radius: must be in [0, 1], got '-1'"));
 }
 
 TEST(SceneErrorsTest, MissingOrBrokenMeshNamesFileAndKey) {
   TempDir dir;
   std::ofstream(dir.File("broken.ply")) << "ply\nformat ascii 1.0\nelement vertex x\n";
-  const std::string missing = ErrorOf(
+  const std::string missing = SceneErrorOf(
       "materials: [{name: m}]\nobjects:\n  - name: a\n    mesh: meshes/nope.obj\n    material: m\n",
       dir.path().string());
   EXPECT_THAT(missing, AllOf(HasSubstr("test.yaml:4:11: objects[0].mesh"),
                              HasSubstr("meshes/nope.obj: mesh file not found")));
   const std::string broken =
-      ErrorOf("materials: [{name: m}]\nobjects:\n  - {name: a, mesh: broken.ply, material: m}\n",
+      SceneErrorOf("materials: [{name: m}]\nobjects:\n  - {name: a, mesh: broken.ply, material: m}\n",
               dir.path().string());
   EXPECT_THAT(broken, AllOf(HasSubstr("test.yaml:3:"), HasSubstr("objects[0].mesh"),
                             HasSubstr("broken.ply: cannot read mesh")));
 }
 
 TEST(SceneErrorsTest, MalformedYamlGivesLineAndReason) {
-  EXPECT_THAT(ErrorOf(Edit("  - {name: ball,", "  - {name: ball,]")),
+  EXPECT_THAT(SceneErrorOf(Edit("  - {name: ball,", "  - {name: ball,]")),
               AllOf(HasSubstr("test.yaml:19:"), HasSubstr("malformed YAML")));
-  EXPECT_THAT(ErrorOf("materials:\n  - name: a\n   bad indent: 1\n"),
+  EXPECT_THAT(SceneErrorOf("materials:\n  - name: a\n   bad indent: 1\n"),
               AllOf(HasSubstr("test.yaml:3:"), HasSubstr("malformed YAML")));
-  EXPECT_THAT(ErrorOf(""), HasSubstr("test.yaml:1:1: the scene file is empty"));
-  EXPECT_THAT(ErrorOf("- just\n- a list\n"), HasSubstr("expected a mapping"));
+  EXPECT_THAT(SceneErrorOf(""), HasSubstr("test.yaml:1:1: the scene file is empty"));
+  EXPECT_THAT(SceneErrorOf("- just\n- a list\n"), HasSubstr("expected a mapping"));
 }
 
 TEST(SceneErrorsTest, RepeatedKeyIsAnError) {
-  EXPECT_THAT(ErrorOf(Edit("time_limit: 40", "time_limit: 40\ntime_limit: 50")),
+  EXPECT_THAT(SceneErrorOf(Edit("time_limit: 40", "time_limit: 40\ntime_limit: 50")),
               AllOf(HasSubstr("test.yaml:27:1: time_limit"), HasSubstr("given twice")));
 }
 
 TEST(SceneErrorsTest, ShorthandMistakes) {
-  EXPECT_THAT(ErrorOf(Edit("to: [7, 2]", "to: [-1, 2]")),
+  EXPECT_THAT(SceneErrorOf(Edit("to: [7, 2]", "to: [-1, 2]")),
               AllOf(HasSubstr("walls[0].to: a wall must have length"), HasSubstr("test.yaml:11:")));
-  EXPECT_THAT(ErrorOf(Edit("height: 2.4", "height: 2.4, bottom: 3")),
+  EXPECT_THAT(SceneErrorOf(Edit("height: 2.4", "height: 2.4, bottom: 3")),
               HasSubstr("walls[0].bottom: must be below the wall's height"));
 }
 
 // lights cast no shadows, so a lamp inside a wall would light the room through it; one inside a
 // glass object is a lamp in a glass shade and stays
 TEST(SceneErrorsTest, APointLightInsideAnOpaqueSolidIsRefused) {
-  EXPECT_THAT(ErrorOf(Edit("position: [0, 0, 2.5]", "position: [3, 2.02, 1]")),
+  EXPECT_THAT(SceneErrorOf(Edit("position: [0, 0, 2.5]", "position: [3, 2.02, 1]")),
               AllOf(HasSubstr("test.yaml: lights[0].position: [3, 2.02, 1] is inside 'wall0'"),
                     HasSubstr("lights cast no shadows")));
-  EXPECT_THAT(ErrorOf(Edit("position: [0, 0, 2.5]", "position: [3, 1, -0.05]")),
+  EXPECT_THAT(SceneErrorOf(Edit("position: [0, 0, 2.5]", "position: [3, 1, -0.05]")),
               HasSubstr("lights[0].position: [3, 1, -0.05] is inside 'floor'"));
-  EXPECT_EQ(ErrorOf(Edit("position: [0, 0, 2.5]", "position: [2, 1, 0.2]")), "no error");  // the glass ball
-  EXPECT_EQ(ErrorOf(Edit("position: [0, 0, 2.5]", "position: [3, 1.9, 1]")), "no error");  // beside the wall
+  EXPECT_EQ(SceneErrorOf(Edit("position: [0, 0, 2.5]", "position: [2, 1, 0.2]")), "no error");  // the glass ball
+  EXPECT_EQ(SceneErrorOf(Edit("position: [0, 0, 2.5]", "position: [3, 1.9, 1]")), "no error");  // beside the wall
 }
 
 TEST(SceneErrorsTest, ImageTextureNeedsAnExistingFile) {
-  EXPECT_THAT(ErrorOf(Edit("kind: tiles", "kind: image, image: posters/missing.png")),
+  EXPECT_THAT(SceneErrorOf(Edit("kind: tiles", "kind: image, image: posters/missing.png")),
               AllOf(HasSubstr("materials[0].texture.image: image file not found"),
                     HasSubstr("posters/missing.png")));
 }

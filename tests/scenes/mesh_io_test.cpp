@@ -68,7 +68,7 @@ void ExpectBoxOfSize(const Mesh& mesh, const Eigen::Vector3f& size) {
   EXPECT_NEAR(SignedVolume(mesh), size.prod(), 1e-5);
 }
 
-std::string ErrorOf(const std::string& path) {
+std::string MeshErrorOf(const std::string& path) {
   try {
     LoadMesh(path);
   } catch (const Error& e) {
@@ -121,14 +121,14 @@ TEST(LoadMeshTest, LatheBottleSurvivesTheObjRoundTrip) {
 TEST(LoadMeshTest, MissingFileNamesThePath) {
   TempDir dir;
   const std::string path = dir.File("nope.obj");
-  EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": mesh file not found"));
+  EXPECT_THAT(MeshErrorOf(path), HasSubstr(path + ": mesh file not found"));
 }
 
 TEST(LoadMeshTest, UnparsableFileIsAnErrorWithAssimpsReason) {
   TempDir dir;
   const std::string path = dir.File("broken.ply");
   WriteText(path, "ply\nformat ascii 1.0\nelement vertex banana\nend_header\n1 2\n");
-  const std::string message = ErrorOf(path);
+  const std::string message = MeshErrorOf(path);
   EXPECT_THAT(message, HasSubstr(path + ": cannot read mesh: "));
   EXPECT_GT(message.size(), (path + ": cannot read mesh: ").size() + 5);  // assimp said why
 }
@@ -137,17 +137,17 @@ TEST(LoadMeshTest, TruncatedPlyHeaderIsAnErrorNotAHang) {
   TempDir dir;
   const std::string path = dir.File("truncated.ply");
   WriteText(path, "ply\nformat ascii 1.0\nelement vertex 8\n");
-  EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
+  EXPECT_THAT(MeshErrorOf(path), HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
   // found by fuzzing (tests/data/fuzz/mesh/ply_end_header_run_on.bin): text run on after
   // end_header on its line hung assimp as a missing one does
   WriteText(path, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                   "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
                   "end_headervn \n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
+  EXPECT_THAT(MeshErrorOf(path), HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
   // and joined to the line before it (tests/data/fuzz/mesh/ply_end_header_joined.bin)
   WriteText(path, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                   "propend_header\n0 0 0\n1 0 0\n0 1 0\n");
-  EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
+  EXPECT_THAT(MeshErrorOf(path), HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
 }
 
 // found by fuzzing (tests/data/fuzz/mesh/ply_face_without_indices.bin): a face of no indices
@@ -159,7 +159,7 @@ TEST(LoadMeshTest, AFaceWithoutIndicesIsAnErrorNotAnAbort) {
   WriteText(path, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                   "property float z\nelement face 2\nproperty list uchar int vertex_indices\n"
                   "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0\n");
-  EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": cannot read mesh: Validation failed: "
+  EXPECT_THAT(MeshErrorOf(path), HasSubstr(path + ": cannot read mesh: Validation failed: "
                                               "aiMesh::mFaces[1].mNumIndices is 0"));
 }
 
@@ -167,14 +167,14 @@ TEST(LoadMeshTest, UnknownFormatIsAnError) {
   TempDir dir;
   const std::string path = dir.File("box.xyz123");
   WriteText(path, "this is not a mesh\n");
-  EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": cannot read mesh"));
+  EXPECT_THAT(MeshErrorOf(path), HasSubstr(path + ": cannot read mesh"));
 }
 
 TEST(LoadMeshTest, FileWithoutTrianglesIsAnError) {
   TempDir dir;
   const std::string path = dir.File("points.obj");
   WriteText(path, "v 0 0 0\nv 1 0 0\nl 1 2\n");
-  EXPECT_THAT(ErrorOf(path), HasSubstr(path));
+  EXPECT_THAT(MeshErrorOf(path), HasSubstr(path));
 }
 
 // what assimp passes on from the file unchecked: a zero-size mesh (every triangle on a line)
@@ -183,10 +183,10 @@ TEST(LoadMeshTest, AMeshWithoutAreaOrWithNonFiniteCoordinatesIsAnError) {
   TempDir dir;
   const std::string line = dir.File("line.obj");
   WriteText(line, "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
-  EXPECT_THAT(ErrorOf(line), HasSubstr(line + ": mesh has no area"));
+  EXPECT_THAT(MeshErrorOf(line), HasSubstr(line + ": mesh has no area"));
   const std::string nan = dir.File("nan.obj");
   WriteText(nan, "v 0 0 0\nv 1 0 0\nv 0 nan 1\nf 1 2 3\n");
-  EXPECT_THAT(ErrorOf(nan), HasSubstr(nan + ": "));  // assimp's FindInvalidData or ours
+  EXPECT_THAT(MeshErrorOf(nan), HasSubstr(nan + ": "));  // assimp's FindInvalidData or ours
   const std::string big = dir.File("big.obj");
   WriteText(big, "v 0 0 0\nv 3e38 0 0\nv 0 1 0\nf 1 2 3\n");
   EXPECT_NO_THROW(LoadMesh(big));

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <charconv>
+#include <sstream>
 #include <string>
 #include <type_traits>
 #include <variant>
@@ -73,5 +74,24 @@ std::vector<std::string> NamedFieldNames(const std::array<NamedField<Options>, N
   for (const NamedField<Options>& named : table) names.emplace_back(named.name);
   return names;
 }
+
+// The check of one field that an Options struct's Validate makes, naming the struct:
+//   const OptionCheck require{"planner"};
+//   require(x > 0, "x", "> 0", x);  // throws Error "planner option x = -1 must be > 0"
+class OptionCheck {
+ public:
+  explicit constexpr OptionCheck(const char* what) : what_(what) {}
+
+  template <typename T>
+  void operator()(bool ok, const char* field, const std::string& bound, T value) const {
+    if (ok) return;
+    std::ostringstream out;
+    out << what_ << " option " << field << " = " << value << " must be " << bound;
+    throw Error(out.str());
+  }
+
+ private:
+  const char* what_;
+};
 
 }  // namespace glassbot
