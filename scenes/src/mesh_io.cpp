@@ -6,13 +6,16 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
@@ -82,6 +85,153 @@ void RejectTruncatedPlyHeader(const std::string& path) {
   throw Error(path + ": cannot read mesh: PLY header has no end_header line (truncated file?)");
 }
 
+// whether assimp 5.2 reads `path` with its OFF reader: by the extension (any case), or, for an
+// extension it does not know, by its signature check, "off" (any case) as the first three bytes
+bool ReadAsOff(const std::string& path, const Assimp::Importer& importer) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".off") return true;
+  if (ext.size() > 1 && importer.IsExtensionSupported(ext)) return false;
+  std::ifstream in(path, std::ios::binary);
+  char head[3] = {};
+  in.read(head, sizeof head);
+  for (char& c : head) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return in.gcount() == 3 && std::string(head, 3) == "off";
+}
+
+// assimp 5.2's OFF reader (code/AssetLib/OFF/OFFLoader.cpp) believes what the file says:
+// - it allocates what the header's counts say (its strtoul10 wraps past 2^32, and 3.3e9 faces
+//   is 53 GB);
+// - a face line whose vertex count is 0, not a number or above 9 is dropped by decrementing the
+//   mesh's face count without counting the line as a face, so where such lines outnumber the
+//   header's faces the count wraps below zero and ReadFile's scene preprocessing walks four
+//   billion faces off the array (a SEGV; found by fuzzing, tests/data/fuzz/mesh/off_*.bin);
+// - a face without all its indices reads the missing ones as vertex 0, an index past the last
+//   vertex silently becomes the last vertex;
+// - it copies each line into a 4096-byte buffer, writing the terminator one past its end for a
+//   line of 4096 characters or more.
+// So a file the OFF reader takes is read here first the way it reads it (header tokens, then its
+// lines, a run of line ends being one) and refused, naming the line, on any of these. Headers
+// assimp refuses itself (no counts, a zero count, over 3 coordinates) are left to its message.
+void RejectOffMisreads(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto fail = [&](const std::string& what) {
+    throw Error(path + ": cannot read mesh: OFF " + what);
+  };
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // assimp drops a UTF-8 BOM too
+  if (text.rfind("\xFF\xFE", 0) == 0 || text.rfind("\xFE\xFF", 0) == 0)
+    fail("file is UTF-16 or UTF-32 text; it must be ASCII (or UTF-8)");
+  if (text.find('\0') != std::string::npos) fail("file holds a NUL byte; it must be text");
+  text.push_back('\0');  // as assimp's buffer ends
+  const char* car = text.data();
+  const char* const end = car + text.size();
+  const auto line_of = [&](const char* at) {
+    return std::to_string(1 + std::count(text.c_str(), at, '\n'));
+  };
+  // assimp's strtoul10: the digits at `at` (none: 0), wrapped to 32 bits as assimp has them;
+  // `exact` saturates instead
+  const auto digits = [](const char*& at, std::uint64_t* exact = nullptr) {
+    constexpr std::uint64_t kBig = std::numeric_limits<std::uint64_t>::max() / 10 - 1;
+    std::uint32_t wrapped = 0;
+    std::uint64_t value = 0;
+    for (; *at >= '0' && *at <= '9'; ++at) {
+      const auto digit = static_cast<std::uint32_t>(*at - '0');
+      wrapped = wrapped * 10u + digit;
+      value = value > kBig ? value : value * 10 + digit;
+    }
+    if (exact != nullptr) *exact = value;
+    return wrapped;
+  };
+  // assimp's NextToken: blanks, line ends and '#' comment lines
+  const auto next_token = [&] {
+    const auto blanks = [&] {
+      while (*car == ' ' || *car == '\t' || *car == '\r' || *car == '\n') ++car;
+    };
+    blanks();
+    while (car < end && (*car == '#' || *car == '\n' || *car == '\r')) {
+      while (*car != '\r' && *car != '\n' && *car != '\0') ++car;
+      while (*car == '\r' || *car == '\n') ++car;
+      blanks();
+    }
+  };
+
+  // the header: [ST][C][N][4][n]OFF (the keyword may be left out), [dimension], counts
+  next_token();
+  if (car < end - 2 && car[0] == 'S' && car[1] == 'T') car += 2;
+  if (car < end - 1 && car[0] == 'C') ++car;
+  if (car < end - 1 && car[0] == 'N') ++car;
+  if (car < end - 1 && car[0] == '4') ++car;
+  const bool has_dimension = car < end - 1 && car[0] == 'n';
+  if (has_dimension) ++car;
+  if (car < end - 3 && car[0] == 'O' && car[1] == 'F' && car[2] == 'F') {
+    car += 3;
+    next_token();
+  } else {
+    next_token();
+    if (car >= end - 1 || *car < '0' || *car > '9') return;  // assimp: "Header is invalid"
+  }
+  if (has_dimension) {
+    if (digits(car) > 3) return;  // assimp: "higher than 3 unsupported"
+    next_token();
+  }
+  next_token();
+  std::uint64_t vertices = 0, faces = 0;
+  const char* const vertices_at = car;
+  const bool no_vertices = digits(car, &vertices) == 0;
+  const std::string vertex_count(vertices_at, car);
+  next_token();
+  const char* const faces_at = car;
+  const bool no_faces = digits(car, &faces) == 0;
+  const std::string face_count(faces_at, car);
+  next_token();
+  digits(car);  // the edge count, unused
+  next_token();
+  if (no_vertices || no_faces) return;  // assimp: "There are no valid vertices/faces"
+
+  // the lines after it, as assimp's GetNextLine takes them
+  const auto next_line = [&](const char*& start) {
+    if (*car == '\0') return false;
+    start = car;
+    while (*car != '\r' && *car != '\n' && *car != '\f' && *car != '\0') ++car;
+    if (car - start >= 4096) fail("line " + line_of(start) + " is longer than 4095 characters");
+    while (*car == '\r' || *car == '\n' || *car == '\f') ++car;
+    return true;
+  };
+  // first that the file holds the lines its header counts (assimp allocates for those)
+  std::vector<const char*> lines;
+  const char* line = nullptr;
+  while (lines.size() < vertices + faces && next_line(line)) lines.push_back(line);
+  if (lines.size() < vertices + faces)
+    fail("header says " + vertex_count + " vertices and " + face_count +
+         " faces, but the file has only " + std::to_string(lines.size()) +
+         " lines after it (truncated file?)");
+  for (std::uint64_t f = 0; f < faces; ++f) {
+    line = lines[vertices + f];
+    const auto face = [&] { return "face " + std::to_string(f) + " (line " + line_of(line) + ")"; };
+    const char* at = line;
+    while (*at == ' ' || *at == '\t') ++at;
+    const char* const count_at = at;
+    std::uint64_t count = 0;
+    digits(at, &count);
+    if (at == count_at) fail(face() + " does not start with its number of vertices");
+    if (count == 0 || count > 9)
+      fail(face() + " has " + std::string(count_at, at) + " vertices; 1 to 9 are supported");
+    for (std::uint64_t k = 0; k < count; ++k) {
+      while (*at == ' ' || *at == '\t') ++at;
+      const char* const index_at = at;
+      std::uint64_t index = 0;
+      digits(at, &index);
+      if (at == index_at)
+        fail(face() + " lists fewer vertex indices than the " + std::to_string(count) +
+             " it starts with");
+      if (index >= vertices)
+        fail(face() + " names vertex " + std::string(index_at, at) + ", but the file has " +
+             vertex_count + " (0 to " + std::to_string(vertices - 1) + ")");
+    }
+  }
+}
+
 }  // namespace
 }  // namespace internal
 
@@ -102,6 +252,7 @@ Mesh LoadMesh(const std::string& path, const Eigen::Vector3d& scale) {
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 80.0f);
+  if (internal::ReadAsOff(path, importer)) internal::RejectOffMisreads(path);
   // read, then post-process apart: ApplyPostProcessing validates the imported data before its
   // first step, where ReadFile with the steps ran them on it unchecked, and a PLY face without
   // indices then hit an assertion (abort) in assimp 5.2's triangulation (found by fuzzing)

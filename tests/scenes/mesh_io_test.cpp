@@ -1,4 +1,4 @@
-// Meshes load through assimp from OBJ, STL and PLY; bad files are clear errors.
+// Meshes load through assimp from OBJ, STL, PLY and OFF; bad files are clear errors.
 #include "glassbot/scenes/mesh_io.hpp"
 
 #include <gmock/gmock.h>
@@ -161,6 +161,44 @@ TEST(LoadMeshTest, AFaceWithoutIndicesIsAnErrorNotAnAbort) {
                   "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0\n");
   EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": cannot read mesh: Validation failed: "
                                               "aiMesh::mFaces[1].mNumIndices is 0"));
+}
+
+// OFF: a header line, vertex lines, face lines (count, then indices); comments and the edge count
+TEST(LoadMeshTest, OffFileLoads) {
+  TempDir dir;
+  const std::string path = dir.File("quad.off");
+  WriteText(path, "OFF\n# a unit square as one quad\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
+                  "4 0 1 2 3\n");
+  const Mesh mesh = LoadMesh(path);
+  EXPECT_EQ(mesh.indices.size(), 6u);  // two triangles
+  EXPECT_TRUE(Bounds(mesh).sizes().isApprox(Eigen::Vector3f(1, 1, 0)));
+}
+
+// found by fuzzing (tests/data/fuzz/mesh/off_*.bin): assimp's OFF reader allocates what the
+// header says (crash-0673: 3.3e9 faces, 53 GB) and drops a face line without a vertex count by
+// decrementing its face count, which wrapped below zero and crashed ReadFile (SEGV); the file is
+// now read against its header first and such lines refused, naming them
+TEST(LoadMeshTest, AnOffFileThatDisagreesWithItsHeaderIsAnErrorNotACrash) {
+  TempDir dir;
+  const std::string path = dir.File("bad.off");
+  const std::string triangle = "0 0 0\n1 0 0\n0 1 0\n";
+  WriteText(path, "OFF\n3 1 0\n" + triangle + "usemtl a\n0\n3 0 1 2\n");
+  EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": cannot read mesh: OFF face 0 (line 6) does not "
+                                              "start with its number of vertices"));
+  WriteText(path, "OFF\n3 11111111111 0\n" + triangle + "3 0 1 2\n");
+  EXPECT_THAT(ErrorOf(path),
+              HasSubstr(path + ": cannot read mesh: OFF header says 3 vertices and 11111111111 "
+                               "faces, but the file has only 4 lines after it (truncated file?)"));
+  WriteText(path, "OFF\n3 1 0\n" + triangle + "3 0 1 3\n");
+  EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": cannot read mesh: OFF face 0 (line 6) names "
+                                              "vertex 3, but the file has 3 (0 to 2)"));
+  WriteText(path, "OFF\n3 1 0\n" + triangle + "3 0 1\n");
+  EXPECT_THAT(ErrorOf(path), HasSubstr(": OFF face 0 (line 6) lists fewer vertex indices than "
+                                      "the 3 it starts with"));
+  WriteText(path, "OFF\n3 1 0\n" + triangle + "12 0 1 2 0 1 2 0 1 2 0 1 2\n");
+  EXPECT_THAT(ErrorOf(path), HasSubstr(": OFF face 0 (line 6) has 12 vertices; 1 to 9 are"));
+  WriteText(path, "OFF\n3 1 0\n" + triangle + "3 0 1 2" + std::string(5000, ' ') + "\n");
+  EXPECT_THAT(ErrorOf(path), HasSubstr(": OFF line 6 is longer than 4095 characters"));
 }
 
 TEST(LoadMeshTest, UnknownFormatIsAnError) {
