@@ -5,6 +5,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <assimp/BaseImporter.h>
 #include <assimp/Importer.hpp>
 #include <algorithm>
 #include <cctype>
@@ -14,6 +15,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -83,6 +85,45 @@ void RejectTruncatedPlyHeader(const std::string& path) {
       return;
   }
   throw Error(path + ": cannot read mesh: PLY header has no end_header line (truncated file?)");
+}
+
+// assimp 5.2 picks its reader by the file's extension. Where several claim the extension (.gltf
+// and .glb: glTF 1 and glTF 2) each looks at the data, and where none takes it assimp tries every
+// reader it has on the data, so a broken .gltf goes to whichever of 46 other formats' readers
+// finds its signature in it (a .gltf starting "quick3ds" went to the Quick3D reader, which
+// reserved what its header counts, 1.7 TB; found by fuzzing). Such a file is refused here instead:
+// a file is read as what its extension says or not at all.
+void RejectMisnamedFile(const std::string& path, const Assimp::Importer& importer) {
+  const auto ends_with = [&](const std::string& tail) {
+    return tail.size() <= path.size() &&
+           std::equal(tail.rbegin(), tail.rend(), path.rbegin(), [](char a, char b) {
+             return std::tolower(static_cast<unsigned char>(a)) ==
+                    std::tolower(static_cast<unsigned char>(b));
+           });
+  };
+  std::vector<Assimp::BaseImporter*> readers;  // as assimp gathers them
+  std::string extension;
+  for (std::size_t i = 0; i < importer.GetImporterCount(); ++i) {
+    Assimp::BaseImporter* reader = importer.GetImporter(i);
+    std::set<std::string> extensions;
+    reader->GetExtensionList(extensions);
+    for (const std::string& ext : extensions) {
+      if (!ends_with("." + ext)) continue;
+      readers.push_back(reader);
+      extension = ext;
+      break;
+    }
+  }
+  // none: an extension assimp does not know, so it goes by the data; one: assimp takes that one
+  if (readers.size() < 2) return;
+  std::string names;
+  for (std::size_t i = 0; i < readers.size(); ++i) {
+    if (readers[i]->CanRead(path, importer.GetIOHandler(), true)) return;
+    names += (i == 0 ? "" : i + 1 == readers.size() ? " and " : ", ");
+    names += readers[i]->GetInfo()->mName;
+  }
+  throw Error(path + ": cannot read mesh: not a ." + extension + " file (refused by assimp's " +
+              names + ")");
 }
 
 // whether assimp 5.2 reads `path` with its OFF reader: by the extension (any case), or, for an
@@ -252,6 +293,7 @@ Mesh LoadMesh(const std::string& path, const Eigen::Vector3d& scale) {
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 80.0f);
+  internal::RejectMisnamedFile(path, importer);
   if (internal::ReadAsOff(path, importer)) internal::RejectOffMisreads(path);
   // read, then post-process apart: ApplyPostProcessing validates the imported data before its
   // first step, where ReadFile with the steps ran them on it unchecked, and a PLY face without

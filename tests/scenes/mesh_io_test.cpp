@@ -1,4 +1,4 @@
-// Meshes load through assimp from OBJ, STL, PLY and OFF; bad files are clear errors.
+// Meshes load through assimp from OBJ, STL, PLY, OFF and glTF; bad files are clear errors.
 #include "glassbot/scenes/mesh_io.hpp"
 
 #include <gmock/gmock.h>
@@ -199,6 +199,31 @@ TEST(LoadMeshTest, AnOffFileThatDisagreesWithItsHeaderIsAnErrorNotACrash) {
   EXPECT_THAT(ErrorOf(path), HasSubstr(": OFF face 0 (line 6) has 12 vertices; 1 to 9 are"));
   WriteText(path, "OFF\n3 1 0\n" + triangle + "3 0 1 2" + std::string(5000, ' ') + "\n");
   EXPECT_THAT(ErrorOf(path), HasSubstr(": OFF line 6 is longer than 4095 characters"));
+}
+
+// glTF 2.0: one triangle, its buffer inline
+constexpr const char* kTriangleGltf =
+    R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
+    R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
+    R"("buffers":[{"byteLength":44,"uri":"data:application/octet-stream;base64,)"
+    R"(AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAABAAIAAAA="}],)"
+    R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},)"
+    R"({"buffer":0,"byteOffset":36,"byteLength":6}],)"
+    R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3",)"
+    R"("min":[0,0,0],"max":[1,1,0]},{"bufferView":1,"componentType":5123,"count":3,)"
+    R"("type":"SCALAR"}]})";
+
+// found by fuzzing (tests/data/fuzz/mesh/gltf_not_gltf_read_as_quick3d.bin): a .gltf that assimp's
+// two glTF readers refuse went to whichever other reader found its signature in the data (there
+// the Quick3D one, which reserved 1.7 TB); a file is read as what its extension says or not at all
+TEST(LoadMeshTest, AGltfFileLoadsAndOneThatIsNotIsAnError) {
+  TempDir dir;
+  const std::string path = dir.File("triangle.gltf");
+  WriteText(path, kTriangleGltf);
+  EXPECT_EQ(LoadMesh(path).indices.size(), 3u);
+  WriteText(path, "quick3ds\r\r\r\r-\r\r\r\r`\r\r\r\r\r\r\b");
+  EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": cannot read mesh: not a .gltf file (refused by "
+                                              "assimp's glTF Importer and glTF2 Importer)"));
 }
 
 TEST(LoadMeshTest, UnknownFormatIsAnError) {

@@ -16,8 +16,9 @@ namespace glassbot::scenes {
 // lines dropped; normals are generated (smooth, up to 80 degrees) when the file has none; uvs
 // come from the first channel, or, without one, from a box projection in metres. Throws Error
 // naming the file when it is missing, when assimp cannot parse it (assimp's message included),
-// when an OFF file disagrees with its header (the line named) or when it holds no triangles,
-// and naming the scale when that is invalid.
+// when it is not what its extension says (a .gltf no glTF reader takes), when an OFF file
+// disagrees with its header (the line named) or when it holds no triangles, and naming the
+// scale when that is invalid.
 Mesh LoadMesh(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
 
 // Writes `mesh` as a Wavefront OBJ (v, vt, vn, f v/vt/vn; 1-based) atomically, each line of
