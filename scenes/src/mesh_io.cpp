@@ -17,6 +17,7 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "glassbot/error.hpp"
@@ -70,7 +71,9 @@ void AppendMesh(const aiMesh& in, const Eigen::Vector3f& scale, Mesh& out) {
 
 // assimp 5.2's PLY reader loops forever on a header without an `end_header` line: one cut off
 // (a truncated file), run on into other text ("end_headervn ...") or joined to the line before
-// ("propend_header"; both found by fuzzing), so such headers are refused before assimp sees them
+// ("propend_header"; both found by fuzzing), so such headers are refused before assimp sees them.
+// What may follow the token is what assimp's TokenMatch takes as its end (a space, a tab or a line
+// end: \r, \n, \f); a vertical tab, which isspace() also takes, hung it (found by fuzzing)
 void RejectTruncatedPlyHeader(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string head(64 * 1024, '\0');
@@ -81,7 +84,8 @@ void RejectTruncatedPlyHeader(const std::string& path) {
   for (std::size_t at = head.find(token); at != std::string::npos; at = head.find(token, at + 1)) {
     const std::size_t after = at + token.size();
     const bool line_start = head[at - 1] == '\n' || head[at - 1] == '\r';  // at > 0: "ply" first
-    if (line_start && after < head.size() && std::isspace(static_cast<unsigned char>(head[after])))
+    const std::string_view ends = " \t\r\n\f";
+    if (line_start && after < head.size() && ends.find(head[after]) != std::string_view::npos)
       return;
   }
   throw Error(path + ": cannot read mesh: PLY header has no end_header line (truncated file?)");

@@ -144,6 +144,10 @@ TEST(LoadMeshTest, TruncatedPlyHeaderIsAnErrorNotAHang) {
                   "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
                   "end_headervn \n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
+  // and followed by a vertical tab (tests/data/fuzz/mesh/ply_end_header_vertical_tab.bin)
+  WriteText(path, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                  "property float z\nend_header\v0 0 0\n1 0 0\n0 1 0\n");
+  EXPECT_THAT(ErrorOf(path), HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
   // and joined to the line before it (tests/data/fuzz/mesh/ply_end_header_joined.bin)
   WriteText(path, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                   "propend_header\n0 0 0\n1 0 0\n0 1 0\n");
