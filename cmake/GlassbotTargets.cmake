@@ -19,14 +19,35 @@ function(glassbot_add_library name)
   set_target_properties(glassbot_${name} PROPERTIES POSITION_INDEPENDENT_CODE ${GLASSBOT_BUILD_PYTHON})
 endfunction()
 
-# glassbot_add_test(NAME SOURCES ... LIBS ...)
-# One GoogleTest executable, registered test by test with CTest. Tests run from the source
-# root so that shipped files (scenes/, detector/models/, tests/data/) resolve by relative path.
+# glassbot_discover_tests(TARGET [FILTER GTEST_FILTER] [ENVIRONMENT VAR=VALUE ...])
+# Registers a GoogleTest executable's tests (those FILTER selects, all without one) with CTest,
+# each run from the source root so that shipped files (scenes/, detector/models/, tests/data/)
+# resolve by relative path, with ENVIRONMENT set for it.
+function(glassbot_discover_tests target)
+  cmake_parse_arguments(ARG "" "FILTER" "ENVIRONMENT" ${ARGN})
+  set(properties TIMEOUT 600)
+  if(ARG_ENVIRONMENT)
+    list(APPEND properties ENVIRONMENT "${ARG_ENVIRONMENT}")
+  endif()
+  set(filter)
+  if(ARG_FILTER)
+    set(filter TEST_FILTER ${ARG_FILTER})
+  endif()
+  gtest_discover_tests(${target}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    DISCOVERY_TIMEOUT 60
+    ${filter}
+    PROPERTIES ${properties})
+endfunction()
+
+# glassbot_add_test(NAME SOURCES ... LIBS ... [NO_DISCOVERY])
+# One GoogleTest executable, registered test by test with CTest (glassbot_discover_tests), unless
+# NO_DISCOVERY leaves that to the caller.
 function(glassbot_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_DISCOVERY" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  if(GLASSBOT_TSAN)  # OpenCV's loops off TBB, whose synchronisation TSan cannot see
-    target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/tsan_serial_opencv.cpp)
+  if(GLASSBOT_TSAN)  # OpenCV made ready for TSan: loops off TBB, statics made before threads
+    target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/tsan_opencv.cpp)
     target_link_libraries(${name} PRIVATE ${OpenCV_LIBS})
   endif()
   target_compile_options(${name} PRIVATE ${GLASSBOT_WARNINGS})
@@ -34,10 +55,9 @@ function(glassbot_add_test name)
   target_compile_definitions(${name} PRIVATE
     GLASSBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GLASSBOT_CLI="$<TARGET_FILE:glassbot>")
-  gtest_discover_tests(${name}
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 600)
+  if(NOT ARG_NO_DISCOVERY)
+    glassbot_discover_tests(${name})
+  endif()
 endfunction()
 
 # glassbot_add_benchmark(NAME SOURCES ... LIBS ...)

@@ -91,6 +91,16 @@ void RejectTruncatedPlyHeader(const std::string& path) {
   throw Error(path + ": cannot read mesh: PLY header has no end_header line (truncated file?)");
 }
 
+// the extension assimp 5.2 picks a reader by (BaseImporter::GetExtension): what follows the
+// path's last dot, lowercased; "" where there is no dot
+std::string AssimpExtension(const std::string& path) {
+  const std::size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos) return "";
+  std::string ext = path.substr(dot + 1);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
 // assimp 5.2 picks its reader by the file's extension. Where several claim the extension (.gltf
 // and .glb: glTF 1 and glTF 2) each looks at the data, and where none takes it assimp tries every
 // reader it has on the data, so a broken .gltf goes to whichever of 46 other formats' readers
@@ -98,25 +108,13 @@ void RejectTruncatedPlyHeader(const std::string& path) {
 // reserved what its header counts, 1.7 TB; found by fuzzing). Such a file is refused here instead:
 // a file is read as what its extension says or not at all.
 void RejectMisnamedFile(const std::string& path, const Assimp::Importer& importer) {
-  const auto ends_with = [&](const std::string& tail) {
-    return tail.size() <= path.size() &&
-           std::equal(tail.rbegin(), tail.rend(), path.rbegin(), [](char a, char b) {
-             return std::tolower(static_cast<unsigned char>(a)) ==
-                    std::tolower(static_cast<unsigned char>(b));
-           });
-  };
+  const std::string extension = AssimpExtension(path);
   std::vector<Assimp::BaseImporter*> readers;  // as assimp gathers them
-  std::string extension;
   for (std::size_t i = 0; i < importer.GetImporterCount(); ++i) {
     Assimp::BaseImporter* reader = importer.GetImporter(i);
     std::set<std::string> extensions;
     reader->GetExtensionList(extensions);
-    for (const std::string& ext : extensions) {
-      if (!ends_with("." + ext)) continue;
-      readers.push_back(reader);
-      extension = ext;
-      break;
-    }
+    if (extensions.count(extension) != 0) readers.push_back(reader);
   }
   // none: an extension assimp does not know, so it goes by the data; one: assimp takes that one
   if (readers.size() < 2) return;
@@ -133,10 +131,9 @@ void RejectMisnamedFile(const std::string& path, const Assimp::Importer& importe
 // whether assimp 5.2 reads `path` with its OFF reader: by the extension (any case), or, for an
 // extension it does not know, by its signature check, "off" (any case) as the first three bytes
 bool ReadAsOff(const std::string& path, const Assimp::Importer& importer) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".off") return true;
-  if (ext.size() > 1 && importer.IsExtensionSupported(ext)) return false;
+  const std::string ext = AssimpExtension(path);
+  if (ext == "off") return true;
+  if (!ext.empty() && importer.IsExtensionSupported(ext)) return false;
   std::ifstream in(path, std::ios::binary);
   char head[3] = {};
   in.read(head, sizeof head);

@@ -5,7 +5,6 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -14,6 +13,7 @@
 #include <sstream>
 
 #include "../file_tree.hpp"
+#include "../scenes/temp_dir.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
 
@@ -21,6 +21,7 @@ namespace glassbot::sim {
 namespace {
 
 namespace fs = std::filesystem;
+using scenes::testing::TempDir;
 using ::testing::HasSubstr;
 
 // Small views on the office layout with near panes and bottles, some negatives.
@@ -44,26 +45,6 @@ const scenes::DatagenSpec& Spec() {
   static const scenes::DatagenSpec spec = scenes::ParseDatagenSpec(kSpec, "spec.yaml");
   return spec;
 }
-
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("glassbot_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
-
-// Every file of a data set folder (relative path -> bytes).
 
 DatagenOptions Options(int count, int jobs = 1) {
   DatagenOptions o;
@@ -127,7 +108,7 @@ TEST(DatagenTest, TheMaskCoversThePixelsTheGlassChanges) {
 TEST(DatagenTest, WritesTheLayoutAndOneMetaLinePerImageInIndexOrder) {
   TempDir dir;
   std::ostringstream log;
-  const DatagenReport report = Generate(dir / "set", Options(6, 2), log);
+  const DatagenReport report = Generate(dir.path() / "set", Options(6, 2), log);
   EXPECT_EQ(report.written, 6);
   EXPECT_TRUE(report.failed.empty());
   EXPECT_THAT(log.str(), HasSubstr("6/6 images (100%)"));
@@ -136,12 +117,13 @@ TEST(DatagenTest, WritesTheLayoutAndOneMetaLinePerImageInIndexOrder) {
     for (int i = 0; i < 6; ++i) {
       char name[32];
       std::snprintf(name, sizeof(name), "/%06d.png", i);
-      const cv::Mat m = cv::imread((dir / "set").string() + "/" + sub + name, cv::IMREAD_UNCHANGED);
+      const cv::Mat m =
+          cv::imread((dir.path() / "set").string() + "/" + sub + name, cv::IMREAD_UNCHANGED);
       ASSERT_FALSE(m.empty()) << sub << name;
       EXPECT_EQ(m.cols, 160);
       EXPECT_EQ(m.depth(), std::string(sub) == "depth" ? CV_16U : CV_8U);
     }
-  std::ifstream meta(dir / "set" / "meta.jsonl");
+  std::ifstream meta(dir.path() / "set" / "meta.jsonl");
   std::string line;
   int n = 0;
   while (std::getline(meta, line)) {
@@ -152,7 +134,7 @@ TEST(DatagenTest, WritesTheLayoutAndOneMetaLinePerImageInIndexOrder) {
   }
   EXPECT_EQ(n, 6);
   // a second run into the same folder must be asked for
-  EXPECT_THROW(Generate(dir / "set", Options(6), log), Error);
+  EXPECT_THROW(Generate(dir.path() / "set", Options(6), log), Error);
 }
 
 TEST(DatagenTest, AThrowingSampleIsReportedAndTheRunGoesOnAndResumeRetriesIt) {
@@ -168,27 +150,27 @@ TEST(DatagenTest, AThrowingSampleIsReportedAndTheRunGoesOnAndResumeRetriesIt) {
     };
   };
   const DatagenReport first =
-      WriteDatagenDataset((dir / "set").string(), Options(5), "{}", factory(2), log);
+      WriteDatagenDataset((dir.path() / "set").string(), Options(5), "{}", factory(2), log);
   EXPECT_EQ(first.written, 4);
   EXPECT_EQ(first.failed, std::vector<int>{2});
   EXPECT_THAT(log.str(), HasSubstr("sample 2 failed: no such luck"));
-  EXPECT_FALSE(fs::exists(dir / "set" / "images" / "000002.png"));
+  EXPECT_FALSE(fs::exists(dir.path() / "set" / "images" / "000002.png"));
   DatagenOptions resume = Options(5);
   resume.resume = true;
   const DatagenReport second =
-      WriteDatagenDataset((dir / "set").string(), resume, "{}", factory(-1), log);
+      WriteDatagenDataset((dir.path() / "set").string(), resume, "{}", factory(-1), log);
   EXPECT_EQ(second.already_done, 4);
   EXPECT_EQ(second.written, 1);
-  EXPECT_TRUE(fs::exists(dir / "set" / "images" / "000002.png"));
+  EXPECT_TRUE(fs::exists(dir.path() / "set" / "images" / "000002.png"));
 }
 
 TEST(DatagenTest, ResumingAnInterruptedRunGivesExactlyTheFilesOfAnUninterruptedOne) {
   TempDir dir;
   std::ostringstream log;
-  Generate(dir / "whole", Options(8, 2), log);
+  Generate(dir.path() / "whole", Options(8, 2), log);
   // an interrupted run: what a kill can leave behind
-  Generate(dir / "cut", Options(8, 1), log);
-  const fs::path cut = dir / "cut";
+  Generate(dir.path() / "cut", Options(8, 1), log);
+  const fs::path cut = dir.path() / "cut";
   fs::remove(cut / "images" / "000003.png");                   // files of an image half written
   WriteFileAtomically(cut / "masks" / "000006.png.tmp", "x");  // a temporary never renamed
   std::string meta = ReadFile(cut / "meta.jsonl");
@@ -200,7 +182,7 @@ TEST(DatagenTest, ResumingAnInterruptedRunGivesExactlyTheFilesOfAnUninterruptedO
   const DatagenReport report = Generate(cut, resume, log);
   EXPECT_EQ(report.already_done, 6);
   EXPECT_EQ(report.written, 2);
-  EXPECT_EQ(testing::FileTree(cut), testing::FileTree(dir / "whole"));
+  EXPECT_EQ(glassbot::testing::FileTree(cut), glassbot::testing::FileTree(dir.path() / "whole"));
   // another seed is refused
   resume.seed = 6;
   EXPECT_THROW(Generate(cut, resume, log), Error);
