@@ -2,9 +2,9 @@
 #include "glassbot/render/camera.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <string>
 
+#include "glassbot/angles.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/scenes/scene.hpp"
 
@@ -20,7 +20,7 @@ CameraModel CameraModel::FromFov(int width, int height, double hfov_deg) {
   camera.width = width;
   camera.height = height;
   // the image spans [-0.5, width - 0.5] in pixel coordinates, so half its width is width / 2
-  camera.fx = 0.5 * width / std::tan(0.5 * hfov_deg * std::numbers::pi / 180.0);
+  camera.fx = 0.5 * width / std::tan(0.5 * hfov_deg * kDegToRad);
   camera.fy = camera.fx;
   camera.cx = 0.5 * (width - 1);
   camera.cy = 0.5 * (height - 1);

@@ -5,7 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
+
+#include "glassbot/angles.hpp"
 
 namespace glassbot::render::internal {
 
@@ -71,7 +72,7 @@ std::vector<MirrorGroup> SelectMirrors(const std::vector<MirrorCandidate>& candi
   const Eigen::Vector3d eye_W = X_CW.inverse().translation();
   const Eigen::AlignedBox2d frame(Eigen::Vector2d::Zero(),
                                   Eigen::Vector2d(camera.width, camera.height));
-  const double cos_tolerance = std::cos(0.5 * std::numbers::pi / 180.0);
+  const double cos_tolerance = std::cos(0.5 * kDegToRad);
   std::vector<MirrorGroup> groups;
   for (const MirrorCandidate& candidate : candidates) {
     Plane plane = candidate.plane_W;

@@ -2,9 +2,9 @@
 #include "glassbot/render/robot_view.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <sstream>
 
+#include "glassbot/angles.hpp"
 #include "glassbot/error.hpp"
 
 namespace glassbot::render {
@@ -16,7 +16,7 @@ scenes::Pose2 PoseFromDegrees(double x, double y, double yaw_deg) {
          << "): x, y (m) and yaw (degrees) must be finite";
     throw Error(text.str());
   }
-  return {x, y, yaw_deg * std::numbers::pi / 180.0};
+  return {x, y, yaw_deg * kDegToRad};
 }
 
 void CheckImageSize(int width, int height) {

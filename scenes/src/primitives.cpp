@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "glassbot/angles.hpp"
 #include "glassbot/error.hpp"
 
 namespace glassbot::scenes {
@@ -227,7 +228,7 @@ Mesh MakeLathe(const std::vector<Eigen::Vector2d>& profile, int segments) {
     seg_normal[s] = Eigen::Vector2d(t.y(), -t.x()).normalized();
     arc[s + 1] = arc[s] + t.norm();
   }
-  const double cos_crease = std::cos(internal::kCreaseAngleDeg * std::numbers::pi / 180.0);
+  const double cos_crease = std::cos(internal::kCreaseAngleDeg * kDegToRad);
   auto smooth_at = [&](std::size_t i) {  // interior point i joins segments i-1 and i
     return i > 0 && i < n_seg && seg_normal[i - 1].dot(seg_normal[i]) >= cos_crease;
   };

@@ -2,9 +2,9 @@
 #include "glassbot/scenes/scene.hpp"
 
 #include <array>
-#include <numbers>
 #include <utility>
 
+#include "glassbot/angles.hpp"
 #include "glassbot/enum_names.hpp"
 #include "glassbot/error.hpp"
 
@@ -75,7 +75,7 @@ Eigen::Isometry3d CameraSpec::X_RC() const {
   R_level.col(0) = -Eigen::Vector3d::UnitY();  // camera x (right)
   R_level.col(1) = -Eigen::Vector3d::UnitZ();  // camera y (down)
   R_level.col(2) = Eigen::Vector3d::UnitX();   // camera z (forward)
-  const double pitch = mount_pitch_deg * std::numbers::pi / 180.0;
+  const double pitch = mount_pitch_deg * kDegToRad;
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix() * R_level;
   X.translation() = Eigen::Vector3d(mount_x, 0.0, mount_height);
@@ -83,7 +83,7 @@ Eigen::Isometry3d CameraSpec::X_RC() const {
 }
 
 double RangeSensorSpec::Bearing(int ray) const {
-  const double fov = fov_deg * std::numbers::pi / 180.0;
+  const double fov = fov_deg * kDegToRad;
   return fov / 2.0 - fov * ray / (rays - 1);
 }
 

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "../scenes/temp_dir.hpp"
 #include "cli_runner.hpp"
 
 namespace glassbot {
@@ -13,14 +14,9 @@ namespace {
 
 using testing::RunGlassbot;
 
-std::filesystem::path FreshDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("glassbot_render_cli_" + name);
-  std::filesystem::remove_all(dir);
-  return dir;
-}
-
 TEST(RenderCliTest, WritesTheImageTheGroundTruthAndTheMeta) {
-  const auto dir = FreshDir("ok");
+  const scenes::testing::TempDir temp;
+  const auto dir = temp.path() / "out";
   const auto r = RunGlassbot("render tests/data/render/pane_room.yaml --pose 0,0,0 --size 200x150 --out " +
                              dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -54,7 +50,8 @@ TEST(RenderCliTest, WritesTheImageTheGroundTruthAndTheMeta) {
 }
 
 TEST(RenderCliTest, BadInputExitsWithTwoAndOneClearLineAndWritesNothing) {
-  const auto dir = FreshDir("bad");
+  const scenes::testing::TempDir temp;
+  const auto dir = temp.path() / "out";
   for (const std::string& args :
        {std::string("render no/such/scene.yaml"),
         std::string("render tests/data/render/pane_room.yaml --pose 1,2"),

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "../scenes/temp_dir.hpp"
 #include "cli_runner.hpp"
 
 namespace glassbot {
@@ -11,14 +12,9 @@ namespace {
 
 using testing::RunGlassbot;
 
-std::string TempDir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / name;
-  std::filesystem::remove_all(dir);
-  return dir.string();
-}
-
 TEST(Synth2dCliTest, WritesTheDataSet) {
-  const std::string dir = TempDir("glassbot_synth2d_cli_ok");
+  const scenes::testing::TempDir temp;
+  const std::string dir = temp.File("out");
   auto r = RunGlassbot("synth2d --out " + dir + " --count 2 --seed 3 --size 64x48 --families wood");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(std::filesystem::exists(dir + "/images/00001.png"));
@@ -28,7 +24,8 @@ TEST(Synth2dCliTest, WritesTheDataSet) {
 }
 
 TEST(Synth2dCliTest, BadFlagsExitWithTwoAndWriteNothing) {
-  const std::string dir = TempDir("glassbot_synth2d_cli_bad");
+  const scenes::testing::TempDir temp;
+  const std::string dir = temp.File("out");
   const std::pair<std::string, std::string> cases[] = {
       {"--count 0", "--count"},
       {"--count 2 --size 320", "--size"},

@@ -12,6 +12,7 @@
 
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
+#include "../scenes/temp_dir.hpp"
 #include "test_scenes.hpp"
 
 namespace glassbot::sim {
@@ -169,9 +170,8 @@ TEST(EpisodeTest, ARunnerReusedAcrossRenderOptionsShowsEachEpisodesSensorModel) 
 }
 
 TEST(EpisodeTest, WritesSummaryAndTrajectoryFiles) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / "glassbot_episode_test";
-  std::filesystem::remove_all(dir);
+  const scenes::testing::TempDir temp;
+  const std::filesystem::path dir = temp.path() / "episode";
   scenes::Scene scene = GoalAhead();
   AddBox(scene, "crate", 1.0, 2.0, {0.3, 0.3, 0.3});
   WriteEpisode(dir.string(), RunEpisode(scene, Agent{"none"}, 3));
