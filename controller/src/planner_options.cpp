@@ -30,13 +30,13 @@ constexpr std::array kPlannerFields{
     GLASSBOT_FIELD(heading_weight),     GLASSBOT_FIELD(clearance_weight),
     GLASSBOT_FIELD(clearance_soft_m),   GLASSBOT_FIELD(lookahead_m),
     GLASSBOT_FIELD(navfn_resolution_m), GLASSBOT_FIELD(navfn_margin_m),
-    GLASSBOT_FIELD(inflation_m),
-    GLASSBOT_FIELD(obstacle_cost),      GLASSBOT_FIELD(lethal_cost),
-    GLASSBOT_FIELD(replan_period_s),    GLASSBOT_FIELD(goal_tolerance_m),
-    GLASSBOT_FIELD(stuck_time_s),       GLASSBOT_FIELD(stuck_distance_m),
-    GLASSBOT_FIELD(blocked_frames),     GLASSBOT_FIELD(backoff_speed),
-    GLASSBOT_FIELD(backoff_m),          GLASSBOT_FIELD(recovery_yaw_rate),
-    GLASSBOT_FIELD(recovery_turn_rad),  GLASSBOT_FIELD(heading_tolerance),
+    GLASSBOT_FIELD(inflation_m),        GLASSBOT_FIELD(obstacle_cost),
+    GLASSBOT_FIELD(lethal_cost),        GLASSBOT_FIELD(replan_period_s),
+    GLASSBOT_FIELD(goal_tolerance_m),   GLASSBOT_FIELD(stuck_time_s),
+    GLASSBOT_FIELD(stuck_distance_m),   GLASSBOT_FIELD(blocked_frames),
+    GLASSBOT_FIELD(backoff_speed),      GLASSBOT_FIELD(backoff_m),
+    GLASSBOT_FIELD(recovery_yaw_rate),  GLASSBOT_FIELD(recovery_turn_rad),
+    GLASSBOT_FIELD(heading_tolerance),
 };
 #undef GLASSBOT_FIELD
 

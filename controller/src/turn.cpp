@@ -29,9 +29,9 @@ using internal::WrapAngle;
 
 #define GLASSBOT_FIELD(name) NamedField<TurnOptions>{#name, &TurnOptions::name}
 constexpr std::array kTurnFields{
-    GLASSBOT_FIELD(cruise_speed),  GLASSBOT_FIELD(slow_speed),   GLASSBOT_FIELD(turn_speed),
-    GLASSBOT_FIELD(turn_rate),     GLASSBOT_FIELD(clear_frames), GLASSBOT_FIELD(drive_on_m),
-    GLASSBOT_FIELD(heading_gain),  GLASSBOT_FIELD(max_goal_rate), GLASSBOT_FIELD(heading_tolerance),
+    GLASSBOT_FIELD(cruise_speed), GLASSBOT_FIELD(slow_speed),    GLASSBOT_FIELD(turn_speed),
+    GLASSBOT_FIELD(turn_rate),    GLASSBOT_FIELD(clear_frames),  GLASSBOT_FIELD(drive_on_m),
+    GLASSBOT_FIELD(heading_gain), GLASSBOT_FIELD(max_goal_rate), GLASSBOT_FIELD(heading_tolerance),
     GLASSBOT_FIELD(range_turn_m),
 };
 #undef GLASSBOT_FIELD
@@ -62,8 +62,7 @@ void TurnOptions::Validate() const {
   require(clear_frames >= 1, "clear_frames", ">= 1", clear_frames);
   require(std::isfinite(drive_on_m) && drive_on_m >= 0, "drive_on_m", ">= 0", drive_on_m);
   require(std::isfinite(heading_gain) && heading_gain > 0, "heading_gain", "> 0", heading_gain);
-  require(std::isfinite(max_goal_rate) && max_goal_rate > 0, "max_goal_rate", "> 0",
-          max_goal_rate);
+  require(std::isfinite(max_goal_rate) && max_goal_rate > 0, "max_goal_rate", "> 0", max_goal_rate);
   require(std::isfinite(heading_tolerance) && heading_tolerance > 0, "heading_tolerance", "> 0",
           heading_tolerance);
   require(std::isfinite(range_turn_m) && range_turn_m >= 0, "range_turn_m", ">= 0", range_turn_m);

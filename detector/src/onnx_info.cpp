@@ -199,7 +199,7 @@ void CheckTensor(std::string_view bytes, const std::string& source) {
                   std::to_string(static_cast<std::int64_t>(d)) + " or more values than 2^31");
     count *= d;
     if (!shape.empty()) shape += 'x';  // appended piece by piece: "x" + string trips GCC 12's
-    shape += std::to_string(d);       // -Wrestrict false positive (GCC bug 105329)
+    shape += std::to_string(d);        // -Wrestrict false positive (GCC bug 105329)
   }
   if (shape.empty()) shape = "(scalar)";
   if (has_raw) {

@@ -11,18 +11,18 @@
 #include <set>
 #include <sstream>
 
+#include "datagen_fittings.hpp"
 #include "glassbot/angles.hpp"
 #include "glassbot/enum_names.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
 #include "glassbot/hash.hpp"
-#include "datagen_fittings.hpp"
-#include "random_draws.hpp"
 #include "glassbot/scenes/fittings.hpp"
 #include "glassbot/scenes/loader.hpp"
 #include "glassbot/scenes/mesh_io.hpp"
 #include "glassbot/scenes/primitives.hpp"
 #include "glassbot/scenes/yaml_reader.hpp"
+#include "random_draws.hpp"
 
 namespace glassbot::scenes {
 namespace internal {

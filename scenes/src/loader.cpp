@@ -27,7 +27,6 @@ using yaml::PositiveNumbers;
 using yaml::ResolvePath;
 using yaml::Value;
 
-
 // defaults of the shorthand sections (m)
 constexpr double kWallHeight = 2.5;
 constexpr double kWallThickness = 0.1;

@@ -2,12 +2,12 @@
 // writer used to generate scenes/meshes/.
 #include "glassbot/scenes/mesh_io.hpp"
 
+#include <assimp/BaseImporter.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
-#include <assimp/BaseImporter.h>
-#include <assimp/Importer.hpp>
 #include <algorithm>
+#include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -91,14 +91,16 @@ void RejectTruncatedPlyHeader(const std::string& path) {
   throw Error(path + ": cannot read mesh: PLY header has no end_header line (truncated file?)");
 }
 
+std::string Lowercase(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
 // the extension assimp 5.2 picks a reader by (BaseImporter::GetExtension): what follows the
 // path's last dot, lowercased; "" where there is no dot
 std::string AssimpExtension(const std::string& path) {
   const std::size_t dot = path.find_last_of('.');
-  if (dot == std::string::npos) return "";
-  std::string ext = path.substr(dot + 1);
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
+  return dot == std::string::npos ? "" : Lowercase(path.substr(dot + 1));
 }
 
 // assimp 5.2 picks its reader by the file's extension. Where several claim the extension (.gltf
@@ -137,8 +139,7 @@ bool ReadAsOff(const std::string& path, const Assimp::Importer& importer) {
   std::ifstream in(path, std::ios::binary);
   char head[3] = {};
   in.read(head, sizeof head);
-  for (char& c : head) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return in.gcount() == 3 && std::string(head, 3) == "off";
+  return in.gcount() == 3 && Lowercase(std::string(head, 3)) == "off";
 }
 
 // assimp 5.2's OFF reader (code/AssetLib/OFF/OFFLoader.cpp) believes what the file says:

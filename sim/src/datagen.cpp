@@ -108,11 +108,13 @@ DatagenReport WriteDatagenDataset(const std::string& dir_name, const DatagenOpti
   // the manifest says which spec and seed made the folder; a resumed run must match it
   nlohmann::json manifest = nlohmann::json::parse(manifest_json);
   manifest["seed"] = options.seed;
-  const bool existing = fs::exists(dir / kDatagenMetaFile, ec) || fs::exists(dir / kManifestFile, ec);
+  const bool existing =
+      fs::exists(dir / kDatagenMetaFile, ec) || fs::exists(dir / kManifestFile, ec);
   if (existing && !options.resume)
-    throw Error(dir_name + ": already holds a data set (" + kDatagenMetaFile + " or " + kManifestFile +
-                "); pass --resume to continue it, or choose another --out");
-  if (options.resume && fs::exists(dir / kDatagenMetaFile, ec) && !fs::exists(dir / kManifestFile, ec))
+    throw Error(dir_name + ": already holds a data set (" + kDatagenMetaFile + " or " +
+                kManifestFile + "); pass --resume to continue it, or choose another --out");
+  if (options.resume && fs::exists(dir / kDatagenMetaFile, ec) &&
+      !fs::exists(dir / kManifestFile, ec))
     throw Error(dir_name + ": has a " + kDatagenMetaFile + " but no " + kManifestFile +
                 ": not a glassbot datagen folder, so there is nothing to resume");
   if (options.resume && fs::exists(dir / kManifestFile, ec)) {
@@ -151,7 +153,8 @@ DatagenReport WriteDatagenDataset(const std::string& dir_name, const DatagenOpti
         << " images already finished\n";
 
   std::FILE* meta = std::fopen((dir / kDatagenMetaFile).c_str(), "ab");
-  if (meta == nullptr) throw Error((dir / kDatagenMetaFile).string() + ": cannot open for appending");
+  if (meta == nullptr)
+    throw Error((dir / kDatagenMetaFile).string() + ": cannot open for appending");
   std::mutex mutex;  // guards meta, log, report
   std::atomic<std::size_t> next{0};
   std::exception_ptr setup_error;

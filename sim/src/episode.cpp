@@ -21,8 +21,8 @@
 #include "glassbot/detector/glass_detector.hpp"
 #include "glassbot/enum_names.hpp"
 #include "glassbot/error.hpp"
-#include "glassbot/named_fields.hpp"
 #include "glassbot/file_io.hpp"
+#include "glassbot/named_fields.hpp"
 #include "glassbot/render/camera.hpp"
 #include "summary_json.hpp"
 

@@ -6,14 +6,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <numbers>
 #include <numeric>
 #include <optional>
 #include <random>
 #include <set>
 
-#include "glassbot/angles.hpp"
 #include "footprint.hpp"
+#include "glassbot/angles.hpp"
 #include "glassbot/detector/glass_detector.hpp"
 #include "glassbot/enum_names.hpp"
 #include "glassbot/error.hpp"
@@ -29,7 +28,6 @@ namespace {
 
 using scenes::yaml::Map;
 using scenes::yaml::Value;
-
 
 constexpr EnumNames<SweepSampling, 2> kSamplings{{
     {SweepSampling::kGrid, "grid"},

@@ -22,9 +22,9 @@
 
 #include "glassbot/detector/glass_detector.hpp"
 #include "glassbot/error.hpp"
-#include "glassbot/named_fields.hpp"
 #include "glassbot/file_io.hpp"
 #include "glassbot/hash.hpp"
+#include "glassbot/named_fields.hpp"
 #include "summary_json.hpp"
 #include "sweep_files.hpp"
 

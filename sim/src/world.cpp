@@ -2,8 +2,8 @@
 // on hinge motors, contact and hazard events, odometry and anomaly counting.
 #include "glassbot/sim/world.hpp"
 
-#include <btBulletDynamicsCommon.h>
 #include <BulletCollision/CollisionDispatch/btGhostObject.h>
+#include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
 #include <cmath>

@@ -25,7 +25,6 @@ using testing::RunGlassbot;
 using testing::RunShell;
 using testing::SweepEpisodes;
 
-
 bool HaveTool(const std::string& tool) {
   return RunShell("command -v " + tool + " > /dev/null").exit_code == 0;
 }
@@ -61,8 +60,8 @@ TEST_F(SlurmTest, AJobArrayOfShardsMergesIntoTheLocalSweep) {
   const std::string out = (dir_ / "out").string();
   const CliResult submit = RunShell(
       env_ + "GLASSBOT=" + GLASSBOT_CLI + " sbatch --parsable --array=0-2 --cpus-per-task=1 -o " +
-      (dir_ / "slurm-%a.out").string() + " scripts/slurm/sweep.sbatch " + testing::kTinySweep + " " + out +
-      " --quiet");
+      (dir_ / "slurm-%a.out").string() + " scripts/slurm/sweep.sbatch " + testing::kTinySweep +
+      " " + out + " --quiet");
   ASSERT_EQ(submit.exit_code, 0) << submit.output;
   const std::string job = submit.output.substr(0, submit.output.find_first_of(";\n"));
 
@@ -82,8 +81,8 @@ TEST_F(SlurmTest, AJobArrayOfShardsMergesIntoTheLocalSweep) {
   const CliResult merge = RunGlassbot("sweep merge " + out + "/shard-0 " + out + "/shard-1 " + out +
                                       "/shard-2 --out " + out + "/merged");
   ASSERT_EQ(merge.exit_code, 0) << merge.output;
-  const CliResult local =
-      RunGlassbot("sweep " + testing::kTinySweep + " --out " + (dir_ / "local").string() + " --quiet");
+  const CliResult local = RunGlassbot("sweep " + testing::kTinySweep + " --out " +
+                                      (dir_ / "local").string() + " --quiet");
   ASSERT_EQ(local.exit_code, 0) << local.output;
   const auto merged = SweepEpisodes(out + "/merged");
   EXPECT_EQ(merged.size(), 12u);

@@ -27,7 +27,6 @@ using json = nlohmann::json;
 using testing::RunGlassbot;
 using testing::SweepEpisodes;
 
-
 class SweepCommandTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -51,7 +50,8 @@ int CountLines(const std::string& path) {
 }
 
 TEST_F(SweepCommandTest, AKilledSweepResumedHasEveryEpisodeOnceAndTheUninterruptedResults) {
-  const auto whole = RunGlassbot("sweep " + testing::kTinySweep + " --out " + Path("whole") + " --quiet");
+  const auto whole =
+      RunGlassbot("sweep " + testing::kTinySweep + " --out " + Path("whole") + " --quiet");
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
   const int total = CountLines(Path("whole") + "/episodes.jsonl");
   ASSERT_EQ(total, 12);
@@ -61,8 +61,8 @@ TEST_F(SweepCommandTest, AKilledSweepResumedHasEveryEpisodeOnceAndTheUninterrupt
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    ::execl(GLASSBOT_CLI, GLASSBOT_CLI, "sweep", testing::kTinySweep.c_str(), "--out", out.c_str(), "--quiet",
-            static_cast<char*>(nullptr));
+    ::execl(GLASSBOT_CLI, GLASSBOT_CLI, "sweep", testing::kTinySweep.c_str(), "--out", out.c_str(),
+            "--quiet", static_cast<char*>(nullptr));
     ::_exit(127);
   }
   int seen = 0;
@@ -78,7 +78,8 @@ TEST_F(SweepCommandTest, AKilledSweepResumedHasEveryEpisodeOnceAndTheUninterrupt
   ASSERT_LT(before, total) << "the sweep finished before it could be killed";
   ASSERT_GE(before, 3);
 
-  const auto resumed = RunGlassbot("sweep " + testing::kTinySweep + " --out " + out + " --resume --jobs 2");
+  const auto resumed =
+      RunGlassbot("sweep " + testing::kTinySweep + " --out " + out + " --resume --jobs 2");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_THAT(resumed.output, HasSubstr(std::to_string(before) + " already done"));
   EXPECT_EQ(SweepEpisodes(out), SweepEpisodes(Path("whole")));
@@ -89,14 +90,15 @@ TEST_F(SweepCommandTest, AKilledSweepResumedHasEveryEpisodeOnceAndTheUninterrupt
 // write used to end the process in std::terminate, and SIGXFSZ killed it mid-line), and an
 // episodes.jsonl of whole lines that --resume completes to the uninterrupted results.
 TEST_F(SweepCommandTest, AFullDiskEndsTheSweepWithOneLineAndAnIntactFileThatResumes) {
-  const auto whole = RunGlassbot("sweep " + testing::kTinySweep + " --out " + Path("whole") + " --quiet");
+  const auto whole =
+      RunGlassbot("sweep " + testing::kTinySweep + " --out " + Path("whole") + " --quiet");
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
   for (const std::string jobs : {"1", "2"}) {
     const std::string out = Path("full_" + jobs);
     // 6 KB: sweep.json and a few episode lines fit
-    const auto full = testing::RunShell("bash -c 'ulimit -f 6; exec " + std::string(GLASSBOT_CLI) +
-                                        " sweep " + testing::kTinySweep + " --out " + out + " --quiet --jobs " +
-                                        jobs + "'");
+    const auto full =
+        testing::RunShell("bash -c 'ulimit -f 6; exec " + std::string(GLASSBOT_CLI) + " sweep " +
+                          testing::kTinySweep + " --out " + out + " --quiet --jobs " + jobs + "'");
     EXPECT_EQ(full.exit_code, 2) << full.output;
     EXPECT_THAT(full.output, HasSubstr("episodes.jsonl: cannot append an episode: File too large"));
     EXPECT_EQ(std::count(full.output.begin(), full.output.end(), '\n'), 1) << full.output;
@@ -107,7 +109,8 @@ TEST_F(SweepCommandTest, AFullDiskEndsTheSweepWithOneLineAndAnIntactFileThatResu
     EXPECT_LT(before, 12);
     EXPECT_EQ(static_cast<int>(SweepEpisodes(out).size()), before);
 
-    const auto resumed = RunGlassbot("sweep " + testing::kTinySweep + " --out " + out + " --resume --quiet");
+    const auto resumed =
+        RunGlassbot("sweep " + testing::kTinySweep + " --out " + out + " --resume --quiet");
     ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
     EXPECT_EQ(SweepEpisodes(out), SweepEpisodes(Path("whole")));
   }
@@ -128,7 +131,8 @@ TEST_F(SweepCommandTest, BadSweepFilesFailBeforeAnyEpisodeWithExitCodeTwo) {
   const auto missing = RunGlassbot("sweep " + Path("nowhere.yaml") + " --out " + Path("out"));
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
   EXPECT_THAT(missing.output, HasSubstr("nowhere.yaml"));
-  const auto shard = RunGlassbot("sweep " + testing::kTinySweep + " --out " + Path("out") + " --shard 3/3");
+  const auto shard =
+      RunGlassbot("sweep " + testing::kTinySweep + " --out " + Path("out") + " --shard 3/3");
   EXPECT_EQ(shard.exit_code, 2) << shard.output;
   EXPECT_THAT(shard.output, HasSubstr("--shard: '3/3' is not I/N"));
   const auto detector =
@@ -145,8 +149,9 @@ TEST_F(SweepCommandTest, BadSweepFilesFailBeforeAnyEpisodeWithExitCodeTwo) {
 
 TEST_F(SweepCommandTest, ShardsMergeAndReportAndTheReportedCommandReplaysAnEpisode) {
   for (int i = 0; i < 2; ++i) {
-    const auto r = RunGlassbot("sweep " + testing::kTinySweep + " --out " + Path("shard-" + std::to_string(i)) +
-                               " --shard " + std::to_string(i) + "/2 --quiet");
+    const auto r = RunGlassbot("sweep " + testing::kTinySweep + " --out " +
+                               Path("shard-" + std::to_string(i)) + " --shard " +
+                               std::to_string(i) + "/2 --quiet");
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
   const auto partial = RunGlassbot("sweep merge " + Path("shard-0") + " --out " + Path("all"));
@@ -166,15 +171,16 @@ TEST_F(SweepCommandTest, ShardsMergeAndReportAndTheReportedCommandReplaysAnEpiso
   // replay the first worst episode with the command the report gives
   const std::size_t at = md.find(command) + command.size();
   const int id = std::stoi(md.substr(at));
-  const auto replay = RunGlassbot("run --sweep " + testing::kTinySweep + " --episode " + std::to_string(id) +
-                                  " --out " + Path("replay"));
+  const auto replay = RunGlassbot("run --sweep " + testing::kTinySweep + " --episode " +
+                                  std::to_string(id) + " --out " + Path("replay"));
   ASSERT_EQ(replay.exit_code, 0) << replay.output;
   json summary = json::parse(ReadFile(Path("replay") + "/summary.json"));
   const json recorded = SweepEpisodes(Path("all")).at(id);
   for (const char* key :
        {"outcome", "detector", "controller", "seed", "time_s", "path_length_m", "frames"})
     EXPECT_EQ(summary[key], recorded[key]) << key;
-  const auto both = RunGlassbot("run scenes/corridor_pane.yaml --sweep " + testing::kTinySweep + " --episode 1");
+  const auto both =
+      RunGlassbot("run scenes/corridor_pane.yaml --sweep " + testing::kTinySweep + " --episode 1");
   EXPECT_EQ(both.exit_code, 2) << both.output;
 }
 

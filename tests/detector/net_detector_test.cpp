@@ -119,12 +119,12 @@ TEST_F(NetDetectorTest, AWrongModelFailsWhenItLoadsNamingWhatIsWrong) {
   // tests/data/fuzz/onnx/conv_weight_made_by_nothing.onnx); the wiring is checked first
   Model unwired = BrightIsGlass(32, 24);
   unwired.nodes = Bytes(1, onnx::Node("Conv", {"image", "w2", "bias"}, {"logits"},
-                                               IntsAttribute("kernel_shape", {1, 1})));
+                                      IntsAttribute("kernel_shape", {1, 1})));
   EXPECT_THAT(LoadError(Write(unwired)),
               HasSubstr("m.onnx: node 0 (Conv) reads 'w2', which no graph input, initializer or "
                         "earlier node makes"));
   unwired.nodes = Bytes(1, onnx::Node("Conv", {"image", "weight", "bias"}, {"other"},
-                                               IntsAttribute("kernel_shape", {1, 1})));
+                                      IntsAttribute("kernel_shape", {1, 1})));
   EXPECT_THAT(LoadError(Write(unwired)), HasSubstr("graph output 'logits' is made by no node"));
   // OpenCV 4.6's importer copied past the end of raw data shorter than its dims (found by
   // fuzzing: tests/data/fuzz/onnx/initializer_raw_data_shorter_than_dims.onnx)

@@ -255,15 +255,16 @@ TEST(DatagenSpecTest, BadSpecsNameTheFileLineKeyAndValue) {
               AllOf(HasSubstr("glass.fittings.mullion: unknown key"),
                     HasSubstr("did you mean 'mullions'?")));
   EXPECT_THAT(SpecErrorOf(Edit("p_none: 0.0",
-                           "p_none: 0.0\n  fittings: {clamps: {p: 0.5, depth: [0.01, 0.3]}}")),
+                               "p_none: 0.0\n  fittings: {clamps: {p: 0.5, depth: [0.01, 0.3]}}")),
               AllOf(HasSubstr("glass.fittings.clamps.depth: min must exceed the largest pane "
                               "thickness (glass.pane.thickness max 0.015 m)"),
                     HasSubstr("got the list [0.01, 0.3]")));
   EXPECT_THAT(SpecErrorOf(Edit("p_none: 0.0",
-                           "p_none: 0.0\n  fittings: {handle: {p: 1.5, types: [lever]}}")),
+                               "p_none: 0.0\n  fittings: {handle: {p: 1.5, types: [lever]}}")),
               HasSubstr("glass.fittings.handle.p: must be in [0, 1], got '1.5'"));
-  EXPECT_THAT(SpecErrorOf(Edit("p_none: 0.0", "p_none: 0.0\n  fittings: {handle: {types: [lever]}}")),
-              HasSubstr("glass.fittings.handle.types[0]: expected one of pull_bar, knob, push_plate"));
+  EXPECT_THAT(
+      SpecErrorOf(Edit("p_none: 0.0", "p_none: 0.0\n  fittings: {handle: {types: [lever]}}")),
+      HasSubstr("glass.fittings.handle.types[0]: expected one of pull_bar, knob, push_plate"));
   EXPECT_THAT(SpecErrorOf("bases: [\n"), HasSubstr("malformed YAML"));
 }
 

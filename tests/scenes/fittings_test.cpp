@@ -291,65 +291,73 @@ TEST(FittingErrorsTest, ValuesOutOfRangeAndMissingMaterialsAreRefused) {
   EXPECT_THAT(FittingsErrorOf(DoorScene("    clamps: {material: stell}\n")),
               AllOf(HasSubstr("objects[0].clamps.material: unknown material"),
                     HasSubstr("did you mean 'steel'?")));
-  EXPECT_THAT(FittingsErrorOf(DoorScene("    frame: {material: glass}\n")),
-              AllOf(HasSubstr("objects[0].frame.material: fittings are opaque"),
-                    HasSubstr("got 'glass'")));
+  EXPECT_THAT(
+      FittingsErrorOf(DoorScene("    frame: {material: glass}\n")),
+      AllOf(HasSubstr("objects[0].frame.material: fittings are opaque"), HasSubstr("got 'glass'")));
   EXPECT_THAT(FittingsErrorOf(DoorScene("    frame: {sides: [head, head], material: steel}\n")),
               HasSubstr("objects[0].frame.sides[1]: member given twice, got 'head'"));
   EXPECT_THAT(FittingsErrorOf(DoorScene("    clamps: {count: 1, inset: 0.1, material: steel}\n")),
               HasSubstr("objects[0].clamps.inset: 'inset' does not apply here"));
-  EXPECT_THAT(FittingsErrorOf(DoorScene("    handle: {type: knob, length: 0.1, material: steel}\n")),
-              HasSubstr("objects[0].handle.length: 'length' does not apply here: a knob is round"));
+  EXPECT_THAT(
+      FittingsErrorOf(DoorScene("    handle: {type: knob, length: 0.1, material: steel}\n")),
+      HasSubstr("objects[0].handle.length: 'length' does not apply here: a knob is round"));
 }
 
 TEST(FittingErrorsTest, FittingsThatTheirPaneCannotCarryAreRefusedAtTheirKey) {
   // the glass must end inside what holds it
   EXPECT_THAT(FittingsErrorOf(DoorScene("    floor_channel: {depth: 0.01, material: steel}\n")),
-              AllOf(HasSubstr("test.yaml:12:"), HasSubstr("objects[0].floor_channel.depth: must be "
-                                                          "more than the pane's thickness (0.01 m)"),
+              AllOf(HasSubstr("test.yaml:12:"),
+                    HasSubstr("objects[0].floor_channel.depth: must be "
+                              "more than the pane's thickness (0.01 m)"),
                     HasSubstr("got '0.01'")));
-  EXPECT_THAT(FittingsErrorOf(DoorScene("    clamps: {count: 5, length: 0.2, inset: 0.15, material: steel}\n")),
+  EXPECT_THAT(FittingsErrorOf(
+                  DoorScene("    clamps: {count: 5, length: 0.2, inset: 0.15, material: steel}\n")),
               AllOf(HasSubstr("objects[0].clamps.inset: 5 clamps 0.2 m long do not fit along the "
                               "0.9 m bottom edge"),
                     HasSubstr("got '0.15'")));
-  EXPECT_THAT(FittingsErrorOf(DoorScene("    mullions: {count: 9, face_width: 0.1, material: steel}\n")),
-              HasSubstr("objects[0].mullions.face_width: 9 mullions 0.1 m wide leave no glass"));
-  EXPECT_THAT(FittingsErrorOf(DoorScene("    handle: {height: 2.2, material: steel}\n")),
-              HasSubstr("objects[0].handle.height: puts the handle (2.05 to 2.35 m above the floor) "
-                        "beyond the glass (0.05 to 2.05 m), got '2.2'"));
+  EXPECT_THAT(
+      FittingsErrorOf(DoorScene("    mullions: {count: 9, face_width: 0.1, material: steel}\n")),
+      HasSubstr("objects[0].mullions.face_width: 9 mullions 0.1 m wide leave no glass"));
+  EXPECT_THAT(
+      FittingsErrorOf(DoorScene("    handle: {height: 2.2, material: steel}\n")),
+      HasSubstr("objects[0].handle.height: puts the handle (2.05 to 2.35 m above the floor) "
+                "beyond the glass (0.05 to 2.05 m), got '2.2'"));
   // the sill of a pane 5 cm above the floor, at the default face width: named at its section
-  EXPECT_THAT(FittingsErrorOf(DoorScene("    frame: {face_width: 0.08, material: steel}\n")),
-              AllOf(HasSubstr("objects[0].frame: sides: the sill would reach 0.03 m below the floor"),
-                    HasSubstr("got the mapping")));
+  EXPECT_THAT(
+      FittingsErrorOf(DoorScene("    frame: {face_width: 0.08, material: steel}\n")),
+      AllOf(HasSubstr("objects[0].frame: sides: the sill would reach 0.03 m below the floor"),
+            HasSubstr("got the mapping")));
   EXPECT_THAT(
       FittingsErrorOf(DoorScene("    frame: {sides: [sill, head], material: steel}\n"
-                        "    floor_channel: {material: steel}\n")),
+                                "    floor_channel: {material: steel}\n")),
       HasSubstr("objects[0].floor_channel: a pane in a frame with a sill stands on its sill"));
   EXPECT_THAT(FittingsErrorOf(DoorScene("    frame: {sides: [head, jambs], material: steel}\n"
-                                "    clamps: {edges: [top], material: steel}\n")),
+                                        "    clamps: {edges: [top], material: steel}\n")),
               HasSubstr("objects[0].clamps.edges: the top edge is in the frame"));
-  EXPECT_THAT(FittingsErrorOf(DoorScene("    frame: {to_floor: true, material: steel}\n")),
-              HasSubstr("objects[0].frame.to_floor: the jambs cannot run to the floor past a sill"));
-  EXPECT_THAT(FittingsErrorOf(DoorScene("    handle: {material: steel}\n", "xyz: [3, 0, 1.05], roll: 10")),
-              HasSubstr("objects[0].handle: height: is a height above the floor: the pane must "
-                        "stand upright"));
+  EXPECT_THAT(
+      FittingsErrorOf(DoorScene("    frame: {to_floor: true, material: steel}\n")),
+      HasSubstr("objects[0].frame.to_floor: the jambs cannot run to the floor past a sill"));
+  EXPECT_THAT(
+      FittingsErrorOf(DoorScene("    handle: {material: steel}\n", "xyz: [3, 0, 1.05], roll: 10")),
+      HasSubstr("objects[0].handle: height: is a height above the floor: the pane must "
+                "stand upright"));
 }
 
 TEST(FittingErrorsTest, OnlyStaticPanesCarryFittings) {
-  EXPECT_THAT(FittingsErrorOf(DoorScene("    physics: dynamic\n    mass: 20\n"
+  EXPECT_THAT(
+      FittingsErrorOf(DoorScene("    physics: dynamic\n    mass: 20\n"
                                 "    frame: {material: steel}\n")),
-              AllOf(HasSubstr("objects[0].frame: fittings hold static glass"),
-                    HasSubstr("dynamic")));
+      AllOf(HasSubstr("objects[0].frame: fittings hold static glass"), HasSubstr("dynamic")));
   EXPECT_THAT(FittingsErrorOf("materials: [{name: steel}, {name: glass, type: glass}]\n"
-                      "objects:\n"
-                      "  - {name: vitrine, shape: box, size: [1, 1, 1], material: glass,\n"
-                      "     frame: {material: steel}}\n"),
+                              "objects:\n"
+                              "  - {name: vitrine, shape: box, size: [1, 1, 1], material: glass,\n"
+                              "     frame: {material: steel}}\n"),
               AllOf(HasSubstr("test.yaml:4:13: objects[0].frame: 'frame' does not apply here: "
                               "fittings hold panes (shape: pane), not a box")));
   // a generated name is taken like any other
   EXPECT_THAT(FittingsErrorOf(DoorScene("    frame: {material: steel}\n"
-                                "  - {name: door/frame_head, shape: box, size: [1, 1, 1], "
-                                "material: steel}\n")),
+                                        "  - {name: door/frame_head, shape: box, size: [1, 1, 1], "
+                                        "material: steel}\n")),
               HasSubstr("duplicate object name 'door/frame_head'"));
 }
 

@@ -21,7 +21,6 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 using testing::TempDir;
 
-
 // A small but complete scene; the bad-input tests edit one line of it.
 constexpr const char* kScene = R"(description: a pane in a room
 materials:
@@ -98,7 +97,8 @@ TEST(ParseSceneTest, CompleteSceneFillsTheModel) {
   EXPECT_EQ(pane.shape, Shape::kPane);
   EXPECT_EQ(pane.role, Role::kObstacle);
   EXPECT_TRUE(scene.IsTransparent(pane));
-  EXPECT_NEAR(pane.pose.yaw, std::numbers::pi / 2, 1e-12);  // degrees in the file, radians in the model
+  EXPECT_NEAR(pane.pose.yaw, std::numbers::pi / 2,
+              1e-12);  // degrees in the file, radians in the model
   EXPECT_TRUE(pane.size.isApprox(Eigen::Vector3d(0.012, 1.0, 1.2)));
   EXPECT_TRUE(Bounds(*pane.mesh).sizes().isApprox(Eigen::Vector3f(0.012f, 1.0f, 1.2f)));
 
@@ -203,9 +203,10 @@ TEST(LoadSceneTest, MissingFileNamesIt) {
 // --- bad input: each case names the file, the 1-based line, the key path and the value ---
 
 TEST(SceneErrorsTest, UnknownKeySuggestsTheClosest) {
-  EXPECT_THAT(SceneErrorOf(Edit("pose: {xyz: [3, 0, 0.6], yaw: 90}", "pose: {xyz: [3, 0, 0.6], yaww: 90}")),
-              AllOf(HasSubstr("test.yaml:17:"), HasSubstr("objects[0].pose.yaww"),
-                    HasSubstr("unknown key 'yaww'"), HasSubstr("did you mean 'yaw'?")));
+  EXPECT_THAT(
+      SceneErrorOf(Edit("pose: {xyz: [3, 0, 0.6], yaw: 90}", "pose: {xyz: [3, 0, 0.6], yaww: 90}")),
+      AllOf(HasSubstr("test.yaml:17:"), HasSubstr("objects[0].pose.yaww"),
+            HasSubstr("unknown key 'yaww'"), HasSubstr("did you mean 'yaw'?")));
   EXPECT_THAT(SceneErrorOf(Edit("time_limit: 40", "time_limt: 40")),
               AllOf(HasSubstr("test.yaml:26:1: time_limt"), HasSubstr("'time_limit'")));
 }
@@ -213,8 +214,7 @@ TEST(SceneErrorsTest, UnknownKeySuggestsTheClosest) {
 TEST(SceneErrorsTest, WrongTypeNamesKeyAndValue) {
   EXPECT_THAT(SceneErrorOf(Edit("width: 1.0", "width: wide")),
               HasSubstr("test.yaml:15:12: objects[0].width: expected a number, got 'wide'"));
-  EXPECT_THAT(SceneErrorOf(Edit("size: [8, 4]", "size: 8")),
-              HasSubstr("test.yaml:9:"));
+  EXPECT_THAT(SceneErrorOf(Edit("size: [8, 4]", "size: 8")), HasSubstr("test.yaml:9:"));
   EXPECT_THAT(SceneErrorOf(Edit("size: [8, 4]", "size: 8")),
               HasSubstr("floor.size: expected a list of 2 numbers, got '8'"));
   EXPECT_THAT(SceneErrorOf(Edit("camera: {width: 320", "camera: {width: 320.5")),
@@ -238,8 +238,10 @@ TEST(SceneErrorsTest, NonPositiveSizesAreRejected) {
   EXPECT_THAT(SceneErrorOf(Edit("size: [8, 4]", "size: [8, 0]")),
               HasSubstr("floor.size[1]: must be > 0, got '0'"));
   // zero-size and zero-mass objects
-  EXPECT_THAT(SceneErrorOf(Edit("width: 1.0", "width: 0")), HasSubstr("objects[0].width: must be > 0, got '0'"));
-  EXPECT_THAT(SceneErrorOf(Edit("mass: 1.5", "mass: 0")), HasSubstr("objects[1].mass: must be > 0, got '0'"));
+  EXPECT_THAT(SceneErrorOf(Edit("width: 1.0", "width: 0")),
+              HasSubstr("objects[0].width: must be > 0, got '0'"));
+  EXPECT_THAT(SceneErrorOf(Edit("mass: 1.5", "mass: 0")),
+              HasSubstr("objects[1].mass: must be > 0, got '0'"));
 }
 
 TEST(SceneErrorsTest, OutOfRangeValuesNameTheBound) {
@@ -251,8 +253,10 @@ TEST(SceneErrorsTest, OutOfRangeValuesNameTheBound) {
   EXPECT_THAT(SceneErrorOf(Edit("ior: 1.5", "ior: 0.9")), HasSubstr("materials[1].ior"));
   EXPECT_THAT(SceneErrorOf(WithRangeSensor("{rays: 1}")),
               HasSubstr("robot.range_sensor.rays: must be in [2, 4096], got '1'"));
-  EXPECT_THAT(SceneErrorOf(WithRangeSensor("{fov: 0}")), HasSubstr("robot.range_sensor.fov: must be in (0, 360), got '0'"));
-  EXPECT_THAT(SceneErrorOf(WithRangeSensor("{max_rang: 3}")), HasSubstr("did you mean 'max_range'?"));
+  EXPECT_THAT(SceneErrorOf(WithRangeSensor("{fov: 0}")),
+              HasSubstr("robot.range_sensor.fov: must be in (0, 360), got '0'"));
+  EXPECT_THAT(SceneErrorOf(WithRangeSensor("{max_rang: 3}")),
+              HasSubstr("did you mean 'max_range'?"));
 }
 
 TEST(SceneErrorsTest, UnknownMaterialSuggestsOne) {
@@ -279,8 +283,9 @@ TEST(SceneErrorsTest, KeysOfAnotherShapeOrMaterialTypeAreRefused) {
               AllOf(HasSubstr("materials[0].opacity"), HasSubstr("type: glass")));
   EXPECT_THAT(SceneErrorOf(Edit("physics: dynamic, mass: 1.5", "mass: 1.5")),
               HasSubstr("objects[1].mass: 'mass' does not apply here"));
-  EXPECT_THAT(SceneErrorOf(Edit("physics: dynamic, mass: 1.5", "physics: dynamic")),
-              AllOf(HasSubstr("test.yaml:19:"), HasSubstr("objects[1]: missing required key 'mass'")));
+  EXPECT_THAT(
+      SceneErrorOf(Edit("physics: dynamic, mass: 1.5", "physics: dynamic")),
+      AllOf(HasSubstr("test.yaml:19:"), HasSubstr("objects[1]: missing required key 'mass'")));
   EXPECT_THAT(SceneErrorOf(Edit("shape: pane", "shape: panes")),
               AllOf(HasSubstr("objects[0].shape: expected one of"), HasSubstr("'pane'?"),
                     HasSubstr("got 'panes'")));
@@ -357,9 +362,9 @@ TEST(SceneErrorsTest, MissingOrBrokenMeshNamesFileAndKey) {
       dir.path().string());
   EXPECT_THAT(missing, AllOf(HasSubstr("test.yaml:4:11: objects[0].mesh"),
                              HasSubstr("meshes/nope.obj: mesh file not found")));
-  const std::string broken =
-      SceneErrorOf("materials: [{name: m}]\nobjects:\n  - {name: a, mesh: broken.ply, material: m}\n",
-              dir.path().string());
+  const std::string broken = SceneErrorOf(
+      "materials: [{name: m}]\nobjects:\n  - {name: a, mesh: broken.ply, material: m}\n",
+      dir.path().string());
   EXPECT_THAT(broken, AllOf(HasSubstr("test.yaml:3:"), HasSubstr("objects[0].mesh"),
                             HasSubstr("broken.ply: cannot read mesh")));
 }
@@ -393,8 +398,10 @@ TEST(SceneErrorsTest, APointLightInsideAnOpaqueSolidIsRefused) {
                     HasSubstr("lights cast no shadows")));
   EXPECT_THAT(SceneErrorOf(Edit("position: [0, 0, 2.5]", "position: [3, 1, -0.05]")),
               HasSubstr("lights[0].position: [3, 1, -0.05] is inside 'floor'"));
-  EXPECT_EQ(SceneErrorOf(Edit("position: [0, 0, 2.5]", "position: [2, 1, 0.2]")), "no error");  // the glass ball
-  EXPECT_EQ(SceneErrorOf(Edit("position: [0, 0, 2.5]", "position: [3, 1.9, 1]")), "no error");  // beside the wall
+  EXPECT_EQ(SceneErrorOf(Edit("position: [0, 0, 2.5]", "position: [2, 1, 0.2]")),
+            "no error");  // the glass ball
+  EXPECT_EQ(SceneErrorOf(Edit("position: [0, 0, 2.5]", "position: [3, 1.9, 1]")),
+            "no error");  // beside the wall
 }
 
 TEST(SceneErrorsTest, ImageTextureNeedsAnExistingFile) {

@@ -137,21 +137,26 @@ TEST(LoadMeshTest, TruncatedPlyHeaderIsAnErrorNotAHang) {
   TempDir dir;
   const std::string path = dir.File("truncated.ply");
   WriteText(path, "ply\nformat ascii 1.0\nelement vertex 8\n");
-  EXPECT_THAT(MeshErrorOf(path), HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
+  EXPECT_THAT(MeshErrorOf(path),
+              HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
   // found by fuzzing (tests/data/fuzz/mesh/ply_end_header_run_on.bin): text run on after
   // end_header on its line hung assimp as a missing one does
   WriteText(path, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                   "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
                   "end_headervn \n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  EXPECT_THAT(MeshErrorOf(path), HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
+  EXPECT_THAT(MeshErrorOf(path),
+              HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
   // and followed by a vertical tab (tests/data/fuzz/mesh/ply_end_header_vertical_tab.bin)
-  WriteText(path, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                  "property float z\nend_header\v0 0 0\n1 0 0\n0 1 0\n");
-  EXPECT_THAT(MeshErrorOf(path), HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
+  WriteText(path,
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+            "property float z\nend_header\v0 0 0\n1 0 0\n0 1 0\n");
+  EXPECT_THAT(MeshErrorOf(path),
+              HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
   // and joined to the line before it (tests/data/fuzz/mesh/ply_end_header_joined.bin)
   WriteText(path, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                   "propend_header\n0 0 0\n1 0 0\n0 1 0\n");
-  EXPECT_THAT(MeshErrorOf(path), HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
+  EXPECT_THAT(MeshErrorOf(path),
+              HasSubstr(path + ": cannot read mesh: PLY header has no end_header"));
 }
 
 // found by fuzzing (tests/data/fuzz/mesh/ply_face_without_indices.bin): a face of no indices
@@ -164,7 +169,7 @@ TEST(LoadMeshTest, AFaceWithoutIndicesIsAnErrorNotAnAbort) {
                   "property float z\nelement face 2\nproperty list uchar int vertex_indices\n"
                   "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0\n");
   EXPECT_THAT(MeshErrorOf(path), HasSubstr(path + ": cannot read mesh: Validation failed: "
-                                              "aiMesh::mFaces[1].mNumIndices is 0"));
+                                                  "aiMesh::mFaces[1].mNumIndices is 0"));
 }
 
 // OFF: a header line, vertex lines, face lines (count, then indices); comments and the edge count
@@ -187,18 +192,19 @@ TEST(LoadMeshTest, AnOffFileThatDisagreesWithItsHeaderIsAnErrorNotACrash) {
   const std::string path = dir.File("bad.off");
   const std::string triangle = "0 0 0\n1 0 0\n0 1 0\n";
   WriteText(path, "OFF\n3 1 0\n" + triangle + "usemtl a\n0\n3 0 1 2\n");
-  EXPECT_THAT(MeshErrorOf(path), HasSubstr(path + ": cannot read mesh: OFF face 0 (line 6) does not "
-                                              "start with its number of vertices"));
+  EXPECT_THAT(MeshErrorOf(path),
+              HasSubstr(path + ": cannot read mesh: OFF face 0 (line 6) does not "
+                               "start with its number of vertices"));
   WriteText(path, "OFF\n3 11111111111 0\n" + triangle + "3 0 1 2\n");
   EXPECT_THAT(MeshErrorOf(path),
               HasSubstr(path + ": cannot read mesh: OFF header says 3 vertices and 11111111111 "
                                "faces, but the file has only 4 lines after it (truncated file?)"));
   WriteText(path, "OFF\n3 1 0\n" + triangle + "3 0 1 3\n");
   EXPECT_THAT(MeshErrorOf(path), HasSubstr(path + ": cannot read mesh: OFF face 0 (line 6) names "
-                                              "vertex 3, but the file has 3 (0 to 2)"));
+                                                  "vertex 3, but the file has 3 (0 to 2)"));
   WriteText(path, "OFF\n3 1 0\n" + triangle + "3 0 1\n");
   EXPECT_THAT(MeshErrorOf(path), HasSubstr(": OFF face 0 (line 6) lists fewer vertex indices than "
-                                      "the 3 it starts with"));
+                                           "the 3 it starts with"));
   WriteText(path, "OFF\n3 1 0\n" + triangle + "12 0 1 2 0 1 2 0 1 2 0 1 2\n");
   EXPECT_THAT(MeshErrorOf(path), HasSubstr(": OFF face 0 (line 6) has 12 vertices; 1 to 9 are"));
   WriteText(path, "OFF\n3 1 0\n" + triangle + "3 0 1 2" + std::string(5000, ' ') + "\n");
@@ -226,8 +232,9 @@ TEST(LoadMeshTest, AGltfFileLoadsAndOneThatIsNotIsAnError) {
   WriteText(path, kTriangleGltf);
   EXPECT_EQ(LoadMesh(path).indices.size(), 3u);
   WriteText(path, "quick3ds\r\r\r\r-\r\r\r\r`\r\r\r\r\r\r\b");
-  EXPECT_THAT(MeshErrorOf(path), HasSubstr(path + ": cannot read mesh: not a .gltf file (refused by "
-                                              "assimp's glTF Importer and glTF2 Importer)"));
+  EXPECT_THAT(MeshErrorOf(path),
+              HasSubstr(path + ": cannot read mesh: not a .gltf file (refused by "
+                               "assimp's glTF Importer and glTF2 Importer)"));
 }
 
 TEST(LoadMeshTest, UnknownFormatIsAnError) {

@@ -10,9 +10,9 @@
 #include <sstream>
 #include <vector>
 
+#include "../scenes/temp_dir.hpp"
 #include "glassbot/error.hpp"
 #include "glassbot/file_io.hpp"
-#include "../scenes/temp_dir.hpp"
 #include "test_scenes.hpp"
 
 namespace glassbot::sim {
