@@ -116,6 +116,8 @@ void NavigationFunction::Compute(const OccupancyGrid& grid, const DistanceField&
   origin_ = {grid.origin_x(), grid.origin_y()};
   goal_ = goal;
   grid_cells_ = n;
+  reach_m_ = reach_m;
+  options_ = options;
   const int m = cells_;
   stride_ = m + 2;  // a border of cells that are never entered saves the bounds checks
   const std::size_t count = static_cast<std::size_t>(stride_) * stride_;
@@ -127,17 +129,13 @@ void NavigationFunction::Compute(const OccupancyGrid& grid, const DistanceField&
   for (int b = 0; b < m; ++b)
     for (int a = 0; a < m; ++a) {
       double nearest = std::numeric_limits<double>::infinity();
+      bool seen = false;
       for (int j = b * factor_; j < std::min(n, (b + 1) * factor_); ++j)
-        for (int i = a * factor_; i < std::min(n, (a + 1) * factor_); ++i)
+        for (int i = a * factor_; i < std::min(n, (a + 1) * factor_); ++i) {
           nearest = std::min(nearest, distance.AtCell(i, j));
-      const double clearance = nearest - grid.resolution() / 2;
-      double cost = options.lethal_cost;
-      if (clearance >= reach_m) {
-        const double beyond = clearance - reach_m;
-        const double near =
-            options.inflation_m > 0 ? std::max(0.0, 1.0 - beyond / options.inflation_m) : 0.0;
-        cost = 1.0 + options.obstacle_cost * near;
-      }
+          seen = seen || grid.State(i, j) != CellState::kUnknown;
+        }
+      const double cost = CellCost(nearest - grid.resolution() / 2, seen);
       cost_[Index(a, b)] = static_cast<float>(cost);
       done_[Index(a, b)] = 0;
     }
@@ -182,7 +180,8 @@ void NavigationFunction::Compute(const OccupancyGrid& grid, const DistanceField&
     lowest = std::min<double>(lowest, value_[index]);
     highest = std::max<double>(highest, value_[index]);
   }
-  const double dearest = h * std::max(options.lethal_cost, 1.0 + options.obstacle_cost);
+  const double dearest = h * std::max({options.lethal_cost, options.tight_cost,
+                                       options.unknown_cost + options.obstacle_cost});
   const long ring = static_cast<long>(std::ceil((highest - lowest + dearest) * per_width)) + 2;
   if (static_cast<long>(buckets_.size()) < ring) buckets_.resize(ring);
   for (std::vector<int>& bucket : buckets_) bucket.clear();
@@ -225,6 +224,27 @@ void NavigationFunction::Compute(const OccupancyGrid& grid, const DistanceField&
     }
     bucket.clear();
   }
+}
+
+double NavigationFunction::CellCost(double clearance_m, bool seen) const {
+  const PlannerOptions& o = options_;
+  if (clearance_m < reach_m_) return o.lethal_cost;
+  const double beyond = clearance_m - reach_m_ - o.navfn_margin_m;
+  if (beyond < 0) return o.tight_cost;
+  const double near = o.inflation_m > 0 ? std::max(0.0, 1.0 - beyond / o.inflation_m) : 0.0;
+  return (seen ? 1.0 : o.unknown_cost) + o.obstacle_cost * near;
+}
+
+bool NavigationFunction::Narrowed(double cost, double clearance_m) const {
+  // the bands by cost (as stored: in floats): lethal, tight, open (the open band's costs lie
+  // below tight_cost unless the options make them overlap; then those count as tight)
+  auto band = [this](double c) {
+    const float f = static_cast<float>(c);
+    return f >= static_cast<float>(options_.lethal_cost)  ? 2
+           : f >= static_cast<float>(options_.tight_cost) ? 1
+                                                          : 0;
+  };
+  return band(CellCost(clearance_m, /*seen=*/true)) > band(cost);
 }
 
 double NavigationFunction::At(const Eigen::Vector2d& p) const {

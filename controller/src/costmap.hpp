@@ -34,14 +34,23 @@ class DistanceField {
 
 // The cost to the goal by fast marching from the goal (or, for a goal outside the window, from
 // every border cell at its straight-line distance to the goal: beyond the window nothing is
-// known, so free) over cells of navfn_resolution_m. A cell costs 1 per metre in the open, more near obstacles (obstacle_cost
-// over inflation_m beyond the footprint's reach) and lethal_cost where the footprint does not
-// fit, so every cell has a finite value and paths keep to the middle of gaps.
+// known, so free) over cells of navfn_resolution_m. A cell costs 1 per metre in the open
+// (unknown_cost where no sensor has seen it), more near obstacles (obstacle_cost over
+// inflation_m beyond the footprint's reach and navfn_margin_m), tight_cost where only the arcs'
+// margin fits and lethal_cost where the footprint does not fit, so every cell has a finite value
+// and paths keep to the middle of gaps.
 class NavigationFunction {
  public:
-  // `reach_m`: the clearance the footprint needs at its circles' centres (radius plus margin).
+  // `reach_m`: the clearance the footprint needs at its circles' centres (radius plus the arcs'
+  // safety margin).
   void Compute(const OccupancyGrid& grid, const DistanceField& distance,
                const Eigen::Vector2d& goal, double reach_m, const PlannerOptions& options);
+  // The cost per metre of a cell whose nearest obstacle is `clearance_m` beyond it, as the last
+  // Compute priced it (`seen`: some sensor saw the cell).
+  double CellCost(double clearance_m, bool seen) const;
+  // Whether a cell that the last Compute priced at `cost` (CostAt) is now, at `clearance_m`,
+  // in a harder band: tight or lethal where it was open, lethal where it was tight.
+  bool Narrowed(double cost, double clearance_m) const;
   // Cost to the goal at p (m, bilinear between cell centres, clamped to the window).
   double At(const Eigen::Vector2d& p) const;
   // The cost per metre of the cell holding p (clamped to the window).
@@ -70,6 +79,8 @@ class NavigationFunction {
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();
   int grid_cells_ = -1;
+  double reach_m_ = 0.0;
+  PlannerOptions options_;
   std::vector<float> cost_;   // per metre
   std::vector<float> value_;  // cost to the goal (m)
   // Compute's scratch

@@ -373,15 +373,15 @@ Command Planner::Step(const Observation& obs) {
 
   // the costmap and the path toward the goal: the navigation function afresh every
   // replan_period_s, or sooner when it no longer fits the window or the goal, or when the path
-  // it gives now crosses cells the footprint no longer fits in that it did fit in
+  // it gives now crosses cells that have narrowed (tight or lethal where they were not)
   s.distance.Compute(s.grid);
-  const double reach = s.radius + o.safety_margin_m + o.navfn_margin_m;
+  const double reach = s.radius + o.safety_margin_m;
   bool replan = !s.navfn.ComputedFor(s.grid, obs.goal) || obs.t - s.navfn_t >= o.replan_period_s;
   if (!replan) {
     s.path = s.navfn.PathFrom(p);
     for (const Eigen::Vector2d& q : s.path)
-      replan |= s.distance.At(q, kOutsideClearance) - s.grid.resolution() / 2 < reach &&
-                s.navfn.CostAt(q) < o.lethal_cost;
+      replan |= s.navfn.Narrowed(s.navfn.CostAt(q),
+                                 s.distance.At(q, kOutsideClearance) - s.grid.resolution() / 2);
   }
   if (replan) {
     s.navfn.Compute(s.grid, s.distance, obs.goal, reach, o);

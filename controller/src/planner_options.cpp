@@ -31,6 +31,7 @@ constexpr std::array kPlannerFields{
     GLASSBOT_FIELD(clearance_soft_m),   GLASSBOT_FIELD(lookahead_m),
     GLASSBOT_FIELD(navfn_resolution_m), GLASSBOT_FIELD(navfn_margin_m),
     GLASSBOT_FIELD(inflation_m),        GLASSBOT_FIELD(obstacle_cost),
+    GLASSBOT_FIELD(unknown_cost),       GLASSBOT_FIELD(tight_cost),
     GLASSBOT_FIELD(lethal_cost),        GLASSBOT_FIELD(replan_period_s),
     GLASSBOT_FIELD(goal_tolerance_m),   GLASSBOT_FIELD(stuck_time_s),
     GLASSBOT_FIELD(stuck_distance_m),   GLASSBOT_FIELD(blocked_frames),
@@ -106,7 +107,10 @@ void PlannerOptions::Validate() const {
   require(NonNegative(navfn_margin_m), "navfn_margin_m", ">= 0", navfn_margin_m);
   require(NonNegative(inflation_m), "inflation_m", ">= 0", inflation_m);
   require(NonNegative(obstacle_cost), "obstacle_cost", ">= 0", obstacle_cost);
+  require(std::isfinite(unknown_cost) && unknown_cost >= 1, "unknown_cost", ">= 1", unknown_cost);
   require(std::isfinite(lethal_cost) && lethal_cost >= 1, "lethal_cost", ">= 1", lethal_cost);
+  require(std::isfinite(tight_cost) && tight_cost >= 1 && tight_cost <= lethal_cost, "tight_cost",
+          "in [1, lethal_cost]", tight_cost);
   require(In(replan_period_s, 0, 10), "replan_period_s", "in [0, 10]", replan_period_s);
   require(NonNegative(goal_tolerance_m), "goal_tolerance_m", ">= 0", goal_tolerance_m);
   require(Positive(stuck_time_s), "stuck_time_s", "> 0", stuck_time_s);

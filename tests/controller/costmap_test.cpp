@@ -13,12 +13,17 @@ namespace {
 
 const Pose kOrigin{0.0, 0.0, 0.0};
 
-// a grid around the origin with laser hits at `points`
-OccupancyGrid GridWith(const PlannerOptions& options, const std::vector<Eigen::Vector2d>& points) {
+// a grid around the origin with laser hits at `points` and the floor seen free everywhere else
+// with y >= seen_from_y (a hit wins over free in its cell)
+OccupancyGrid GridWith(const PlannerOptions& options, const std::vector<Eigen::Vector2d>& points,
+                       double seen_from_y = -1e9) {
   OccupancyGrid grid(options);
   grid.Follow({0.0, 0.0});
   FloorEvidence e;
   e.hits = points;
+  const double half = options.grid_size_m / 2, r = options.grid_resolution_m;
+  for (double y = std::max(-half, seen_from_y) + r / 2; y < half; y += r)
+    e.free.push_back({{-half, y}, {half, y}});
   grid.Integrate(Layer::kLaser, e, kOrigin);
   return grid;
 }
@@ -95,6 +100,74 @@ TEST(CostmapTest, AGoalInsideIsTheLowestCellAndDistancesAreMetric) {
     EXPECT_NEAR(navfn.At(p) / (p - goal).norm(), 1.0, 0.085) << p.transpose();
   const std::vector<Eigen::Vector2d> path = navfn.PathFrom({-2.0, -2.0});
   EXPECT_LT((path.back() - goal).norm(), 0.08);
+}
+
+TEST(CostmapTest, AGapOnlyTheArcsFitIsTightAndTakenWhereThereIsNoWiderOne) {
+  // a wall across x = 1 with one gap centred on a navigation cell's centre, y = 1.05; the goal
+  // beyond it; the footprint's reach 0.24 m, navfn_margin_m 0.05
+  PlannerOptions options;
+  const double reach = 0.24;
+  auto navfn_for = [&](double gap) {
+    std::vector<Eigen::Vector2d> wall;
+    for (double y = -3.9; y < 3.9; y += 0.02)
+      if (std::abs(y - 1.05) > gap / 2) wall.emplace_back(1.0, y);
+    const OccupancyGrid grid = GridWith(options, wall);
+    DistanceField field;
+    field.Compute(grid);
+    NavigationFunction navfn;
+    navfn.Compute(grid, field, {3.0, 0.0}, reach, options);
+    return navfn;
+  };
+  // a wide gap is open; one the arcs fit through, but not with the margin, is tight; one the
+  // footprint does not fit is lethal
+  EXPECT_LT(navfn_for(1.0).CostAt({1.05, 1.05}), options.tight_cost);
+  const NavigationFunction tight = navfn_for(0.68);  // 0.275 m from the gap's middle cells
+  EXPECT_EQ(tight.CostAt({1.05, 1.05}), options.tight_cost);
+  EXPECT_EQ(navfn_for(0.4).CostAt({1.05, 1.05}), options.lethal_cost);
+  // the tight gap is still the way through: cheaper than crossing the wall
+  bool crossed = false;
+  const std::vector<Eigen::Vector2d> path = tight.PathFrom({0.0, 0.0});
+  for (std::size_t k = 1; k < path.size(); ++k)
+    if ((path[k - 1].x() - 1.0) * (path[k].x() - 1.0) <= 0) {
+      EXPECT_NEAR(path[k].y(), 1.05, 0.1);
+      crossed = true;
+    }
+  EXPECT_TRUE(crossed);
+  // a cell narrows when its clearance now puts it in a harder band
+  EXPECT_TRUE(tight.Narrowed(1.0, reach - 0.01));                 // open -> lethal
+  EXPECT_TRUE(tight.Narrowed(1.0, reach + 0.01));                 // open -> tight
+  EXPECT_TRUE(tight.Narrowed(options.tight_cost, reach - 0.01));  // tight -> lethal
+  EXPECT_FALSE(tight.Narrowed(options.tight_cost, reach + 0.01));
+  EXPECT_FALSE(tight.Narrowed(1.0, reach + 0.06));
+  EXPECT_FALSE(tight.Narrowed(options.lethal_cost, 0.0));
+}
+
+TEST(CostmapTest, FloorNoSensorHasSeenCostsMoreThanFloorSeenFree) {
+  // floor seen free for y >= -0.5 only; a wall across x = 1 for |y| < 1, so the ways round it
+  // above and below are as long, but the one below crosses unknown floor
+  PlannerOptions options;
+  options.obstacle_cost = 0.0;
+  std::vector<Eigen::Vector2d> wall;
+  for (double y = -1.0; y <= 1.0; y += 0.02) wall.emplace_back(1.0, y);
+  const OccupancyGrid grid = GridWith(options, wall, -0.5);
+  DistanceField field;
+  field.Compute(grid);
+  NavigationFunction navfn;
+  navfn.Compute(grid, field, {2.0, 0.0}, 0.24, options);
+  EXPECT_EQ(navfn.CostAt({-2.0, 2.0}), 1.0);
+  EXPECT_EQ(navfn.CostAt({-2.0, -2.0}), options.unknown_cost);
+  const std::vector<Eigen::Vector2d> path = navfn.PathFrom({0.0, 0.0});
+  double highest = 0.0, lowest = 0.0;
+  for (const Eigen::Vector2d& q : path) {
+    highest = std::max(highest, q.y());
+    lowest = std::min(lowest, q.y());
+  }
+  EXPECT_GT(highest, 1.0);  // round the top, through floor seen free
+  EXPECT_GT(lowest, -0.5);
+  // with unknown_cost 1 the two ways cost the same
+  options.unknown_cost = 1.0;
+  navfn.Compute(grid, field, {2.0, 0.0}, 0.24, options);
+  EXPECT_EQ(navfn.CostAt({-2.0, -2.0}), 1.0);
 }
 
 }  // namespace

@@ -275,6 +275,7 @@ TEST(PlannerTest, BadOptionsNameTheField) {
       {"horizon_s", "20"},          {"rollout_dt_s", "2"},           {"navfn_resolution_m", "0.01"},
       {"lethal_cost", "0.5"},       {"blocked_frames", "0"},         {"recovery_yaw_rate", "3"},
       {"recovery_turn_rad", "7"},   {"heading_tolerance", "0"},      {"camera_max_range_m", "0"},
+      {"unknown_cost", "0.9"},      {"tight_cost", "60"},
   };
   for (const auto& [name, value] : bad) {
     PlannerOptions options;
@@ -295,7 +296,7 @@ TEST(PlannerTest, BadOptionsNameTheField) {
     EXPECT_NE(std::string(e.what()).find("max_speed"), std::string::npos) << e.what();
   }
   EXPECT_THROW(options.Set("speed_samples", "2.5"), Error);
-  EXPECT_EQ(PlannerOptions::FieldNames().size(), 45u);
+  EXPECT_EQ(PlannerOptions::FieldNames().size(), 47u);
   EXPECT_NO_THROW(PlannerOptions{}.Validate());
 }
 

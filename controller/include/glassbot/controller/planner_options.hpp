@@ -71,14 +71,21 @@ struct PlannerOptions {
   double navfn_resolution_m = 0.1;  // m, >= grid_resolution_m: its cell (rounded to a whole
                                     // number of grid cells; coarser = faster, gaps less exact)
   double navfn_margin_m = 0.05;     // m, >= 0: clearance it asks beyond the arcs' (footprint and
-                                    // safety margin): a gap the arcs would barely pass costs as
-                                    // lethal, so the path takes a wider way where there is one
+                                    // safety margin): a gap the arcs would barely pass costs
+                                    // tight_cost, so the path takes a wider way where there is one
   double inflation_m = 0.4;         // m, >= 0: distance beyond the footprint over which cells near
                                     // obstacles cost extra (keeps paths in the middle of gaps)
   double obstacle_cost = 3.0;       // >= 0: extra cost per metre at the footprint's edge, falling
                                     // linearly to 0 at inflation_m
-  double lethal_cost = 50.0;        // >= 1: cost per metre where the footprint does not fit
-                                    // (finite, so every cell has a value; detours are cheaper)
+  double unknown_cost = 2.0;        // >= 1: cost per metre in the open where no sensor has seen
+                                    // the floor (1 = unknown is free): a way through floor seen
+                                    // free is taken before one through walls not yet seen
+  double tight_cost = 20.0;         // [1, lethal_cost]: cost per metre where the footprint fits
+                                    // with the arcs' margin but not navfn_margin_m beyond it (a
+                                    // narrow gap is still a way: cheaper than a wall)
+  double lethal_cost = 50.0;        // >= 1: cost per metre where the footprint does not fit even
+                                    // with the arcs' margin (finite, so every cell has a value;
+                                    // detours are cheaper)
   double replan_period_s = 0.5;     // s, [0, 10]: how often it is computed afresh (0 = every
                                     // frame); sooner when the window rolls, the goal moves or an
                                     // obstacle appears on the path (arcs see every frame's grid)
