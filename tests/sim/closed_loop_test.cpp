@@ -170,10 +170,13 @@ INSTANTIATE_TEST_SUITE_P(Scenes, PlannerNetTest,
                                                               "opaque_control"),
                                             ::testing::Values(1, 2, 3)),
                          SceneSeedName);
-// DISABLED (not yet managed, 2026-12-17), with the model of results/net.md: in glass_door the
-// planner times out (60 s) for seeds 1-3 (on the start frame the net's map reaches pixel IoU 0.10
-// with the door's); in bottles it hits vase_cylinder (seeds 1 and 2, after 29.6 and 42.9 s) and
-// bottle_b (seed 3, 22.7 s); in water_spill it enters the spill after 5.7-7.5 s.
+// DISABLED (not yet managed), with the model of results/net.md. Rerun 2026-12-17 with the
+// planner's unknown_cost and tight_cost (`sim_test --gtest_also_run_disabled_tests
+// --gtest_filter='DISABLED_NotYetSeen/*'`): in glass_door it times out (60 s) for seeds 1-3 (on
+// the start frame the net's map reaches pixel IoU 0.10 with the door's); in bottles seed 2
+// reaches the goal, seed 1 hits bottle_b (44.0 s) and seed 3 bottle_lying (26.0 s); in
+// water_spill it enters the spill after 7.2-10.4 s. (Before those costs: bottles hit
+// vase_cylinder, seeds 1 and 2, and bottle_b, seed 3; the spill was entered after 5.7-7.5 s.)
 INSTANTIATE_TEST_SUITE_P(DISABLED_NotYetSeen, PlannerNetTest,
                          ::testing::Combine(::testing::Values("glass_door", "bottles",
                                                               "water_spill"),
