@@ -3,8 +3,11 @@
 // frame's size and scanned with the per-pixel region rule.
 #include "net_detector.hpp"
 
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <opencv2/dnn.hpp>
 #include <opencv2/imgproc.hpp>
@@ -115,6 +118,10 @@ class NetDetector final : public GlassDetector {
     const OnnxInfo info = ReadOnnxInfo(bytes, path);
     CheckOnnxWiring(info, path);
     contract_ = ReadContract(path, info);
+    for (int c = 0; c < 3; ++c)
+      for (int v = 0; v < 256; ++v)
+        lut_[c * 256 + v] =
+            (static_cast<float>(v) * contract_.scale - contract_.mean[c]) / contract_.std[c];
     metadata_ = info.metadata;
     hash_ = Hex(Fnv1a(bytes));
     try {
@@ -199,17 +206,28 @@ class NetDetector final : public GlassDetector {
       resized_ = bgr;
     else
       cv::resize(bgr, resized_, contract_.input, 0, 0, cv::INTER_AREA);
-    if (contract_.rgb)
-      cv::cvtColor(resized_, converted_, cv::COLOR_BGR2RGB);
-    else
-      converted_ = resized_;
-    converted_.convertTo(normalised_, CV_32FC3, contract_.scale);
-    normalised_ -= cv::Scalar(contract_.mean[0], contract_.mean[1], contract_.mean[2]);
-    cv::divide(normalised_, cv::Scalar(contract_.std[0], contract_.std[1], contract_.std[2]),
-               normalised_);
-    cv::dnn::blobFromImage(normalised_, blob_);
+    FillInput(resized_);
     net_.setInput(blob_);
     return net_.forward();
+  }
+
+  // The input blob (1 x 3 x H x W) from an 8-bit BGR image of the input's size in one pass: the
+  // planes in the contract's channel order, each value scaled and normalised through a table of
+  // the 256 it can take.
+  void FillInput(const cv::Mat& bgr) {
+    const int h = bgr.rows, w = bgr.cols;
+    const int size[4] = {1, 3, h, w};
+    blob_.create(4, size, CV_32F);
+    for (int c = 0; c < 3; ++c) {
+      const int source = contract_.rgb ? 2 - c : c;  // the BGR byte that becomes plane c
+      const float* table = lut_.data() + c * 256;
+      float* plane = blob_.ptr<float>(0, c);
+      for (int y = 0; y < h; ++y) {
+        const std::uint8_t* row = bgr.ptr<std::uint8_t>(y) + source;
+        float* out = plane + static_cast<std::ptrdiff_t>(y) * w;
+        for (int x = 0; x < w; ++x) out[x] = table[row[3 * x]];
+      }
+    }
   }
 
   std::string name_, path_, hash_;
@@ -218,7 +236,8 @@ class NetDetector final : public GlassDetector {
   std::vector<std::pair<std::string, std::string>> metadata_;
   cv::dnn::Net net_;
   cv::Size output_size_;
-  cv::Mat resized_, converted_, normalised_, blob_;  // reused frame after frame
+  cv::Mat resized_, blob_;  // reused frame after frame
+  std::array<float, 3 * 256> lut_;  // FillInput's tables: plane c's value of byte v at c * 256 + v
 };
 
 }  // namespace
