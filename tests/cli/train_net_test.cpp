@@ -32,10 +32,11 @@ TEST(TrainNetTest, OneEpochOnTinyRendersExportsAModelGlassbotRunsWithItsProvenan
   const std::string model = (dir / "tiny.onnx").string();
   const std::string train = kTrainNet + " --train-dir " + (dir / "train").string() + " --val-dir " +
                             (dir / "val").string() + " --epochs 1 --batch 3 --input 64x48 " +
-                            "--width 4 --threads 1 --seed 3 --no-eval --out ";
+                            "--width 4 --threads 1 --seed 3 --foot-weight 2 --no-eval --out ";
   const CliResult trained = RunShell(train + model);
   ASSERT_EQ(trained.exit_code, 0) << trained.output;
   EXPECT_THAT(trained.output, HasSubstr("epoch   1  loss"));
+  EXPECT_THAT(trained.output, HasSubstr("feet false"));
   EXPECT_THAT(trained.output, HasSubstr("wrote " + model));
   EXPECT_TRUE(fs::exists(dir / "tiny_reference_frame.png"));
   EXPECT_TRUE(fs::exists(dir / "tiny_reference_probability.png"));
@@ -55,7 +56,8 @@ TEST(TrainNetTest, OneEpochOnTinyRendersExportsAModelGlassbotRunsWithItsProvenan
 
   // bad flags: argparse's one line and exit 2, nothing written
   for (const std::string& args : {std::string(" --input 64"), std::string(" --input 60x45"),
-                                  std::string(" --epochs 0"), std::string(" --batch 9")}) {
+                                  std::string(" --epochs 0"), std::string(" --batch 9"),
+                                  std::string(" --foot-weight 0")}) {
     const CliResult bad = RunShell(train + (dir / "bad.onnx").string() + args);
     EXPECT_NE(bad.exit_code, 0) << args << "\n" << bad.output;
     EXPECT_FALSE(fs::exists(dir / "bad.onnx")) << args;
