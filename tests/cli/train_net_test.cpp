@@ -1,6 +1,7 @@
 // scripts/train-net end to end, as CI can afford it: a handful of tiny renders, one epoch of a
 // narrow network, the ONNX export loaded by `glassbot detect --detector onnx:FILE`, which prints
-// and records the provenance the script wrote into the model.
+// and records the provenance the script wrote into the model; the epoch kept by the fewest false
+// feet, every epoch exported beside it.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -19,7 +20,7 @@ using ::testing::HasSubstr;
 
 const std::string kTrainNet = "/usr/bin/python3 " + std::string(GLASSBOT_SOURCE_DIR) + "/scripts/train-net";
 
-TEST(TrainNetTest, OneEpochOnTinyRendersExportsAModelGlassbotRunsWithItsProvenance) {
+TEST(TrainNetTest, TwoEpochsOnTinyRendersExportAModelGlassbotRunsWithItsProvenance) {
   const fs::path dir = fs::temp_directory_path() / ("glassbot_train_net_" + std::to_string(getpid()));
   fs::remove_all(dir);
   const std::string spec = std::string(GLASSBOT_SOURCE_DIR) + "/scenes/datagen/train.yaml";
@@ -31,12 +32,17 @@ TEST(TrainNetTest, OneEpochOnTinyRendersExportsAModelGlassbotRunsWithItsProvenan
   }
   const std::string model = (dir / "tiny.onnx").string();
   const std::string train = kTrainNet + " --train-dir " + (dir / "train").string() + " --val-dir " +
-                            (dir / "val").string() + " --epochs 1 --batch 3 --input 64x48 " +
-                            "--width 4 --threads 1 --seed 3 --foot-weight 2 --no-eval --out ";
+                            (dir / "val").string() + " --epochs 2 --batch 3 --input 64x48 " +
+                            "--width 4 --threads 1 --seed 3 --foot-weight 2 --no-eval " +
+                            "--keep-by false-feet --checkpoints " + (dir / "epochs").string() +
+                            " --out ";
   const CliResult trained = RunShell(train + model);
   ASSERT_EQ(trained.exit_code, 0) << trained.output;
   EXPECT_THAT(trained.output, HasSubstr("epoch   1  loss"));
   EXPECT_THAT(trained.output, HasSubstr("feet false"));
+  EXPECT_THAT(trained.output, HasSubstr("calibrated false"));
+  EXPECT_TRUE(fs::exists(dir / "epochs" / "epoch_01.onnx"));
+  EXPECT_TRUE(fs::exists(dir / "epochs" / "epoch_02.onnx"));
   EXPECT_THAT(trained.output, HasSubstr("wrote " + model));
   EXPECT_TRUE(fs::exists(dir / "tiny_reference_frame.png"));
   EXPECT_TRUE(fs::exists(dir / "tiny_reference_probability.png"));
@@ -53,11 +59,19 @@ TEST(TrainNetTest, OneEpochOnTinyRendersExportsAModelGlassbotRunsWithItsProvenan
   EXPECT_EQ(json["model"]["output"], "logits");
   EXPECT_THAT(json["model"]["command"].get<std::string>(), HasSubstr("scripts/train-net --train-dir"));
   EXPECT_THAT(json["model"]["data_spec"].get<std::string>(), HasSubstr((dir / "train").string()));
+  EXPECT_THAT(json["model"]["training"].get<std::string>(), HasSubstr("kept (by false-feet)"));
+
+  // an epoch's checkpoint is a model of its own, in the same slot
+  const CliResult epoch = RunGlassbot("detect " + image + " --detector onnx:" +
+                                      (dir / "epochs" / "epoch_01.onnx").string() + " --out " +
+                                      (dir / "detect_epoch").string());
+  ASSERT_EQ(epoch.exit_code, 0) << epoch.output;
+  EXPECT_THAT(epoch.output, HasSubstr("epoch 1 of 2"));
 
   // bad flags: argparse's one line and exit 2, nothing written
   for (const std::string& args : {std::string(" --input 64"), std::string(" --input 60x45"),
                                   std::string(" --epochs 0"), std::string(" --batch 9"),
-                                  std::string(" --foot-weight 0")}) {
+                                  std::string(" --foot-weight 0"), std::string(" --keep-by iou")}) {
     const CliResult bad = RunShell(train + (dir / "bad.onnx").string() + args);
     EXPECT_NE(bad.exit_code, 0) << args << "\n" << bad.output;
     EXPECT_FALSE(fs::exists(dir / "bad.onnx")) << args;
