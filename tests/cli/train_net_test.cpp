@@ -1,4 +1,4 @@
-// scripts/train-net end to end, as CI can afford it: a handful of tiny renders, one epoch of a
+// scripts/train-net end to end, as CI can afford it: a handful of tiny renders, two epochs of a
 // narrow network, the ONNX export loaded by `glassbot detect --detector onnx:FILE`, which prints
 // and records the provenance the script wrote into the model; the epoch kept by the fewest false
 // feet, every epoch exported beside it.
