@@ -75,7 +75,19 @@ void Add(GroupResult& into, const GroupResult& one) {
     a->union_px += b->union_px;
   }
   into.probability_images += one.probability_images;
+  into.feet.Add(one.feet);
   into.highlight_map.Add(one.highlight_map);
+}
+
+// Each column's lowest nonzero row of a CV_8UC1 map (-1 where the column has none).
+std::vector<int> LowestRows(const cv::Mat& map) {
+  std::vector<int> lowest(map.cols, -1);
+  for (int y = 0; y < map.rows; ++y) {
+    const std::uint8_t* row = map.ptr<std::uint8_t>(y);
+    for (int x = 0; x < map.cols; ++x)
+      if (row[x]) lowest[x] = y;
+  }
+  return lowest;
 }
 
 }  // namespace
@@ -125,6 +137,31 @@ void PixelOverlap::Add(const cv::Mat& predicted, const cv::Mat& mask) {
   cv::bitwise_or(p, m, either);
   intersection_px += cv::countNonZero(both);
   union_px += cv::countNonZero(either);
+}
+
+double FootFigures::FalseShare() const {
+  return columns > 0 ? static_cast<double>(false_feet) / columns : 0.0;
+}
+double FootFigures::LostShare() const {
+  return columns > 0 ? static_cast<double>(lost_feet) / columns : 0.0;
+}
+
+void FootFigures::Add(const cv::Mat& predicted, const cv::Mat& mask) {
+  GLASSBOT_CHECK(predicted.type() == CV_8UC1 && mask.type() == CV_8UC1 &&
+                 predicted.size() == mask.size());
+  const std::vector<int> found = LowestRows(predicted), truth = LowestRows(mask);
+  const double tolerance = 0.02 * mask.rows;
+  for (int x = 0; x < mask.cols; ++x) {
+    false_feet += found[x] >= 0 && (truth[x] < 0 || found[x] > truth[x] + tolerance);
+    lost_feet += truth[x] >= 0 && (found[x] < 0 || found[x] < truth[x] - tolerance);
+  }
+  columns += mask.cols;
+}
+
+void FootFigures::Add(const FootFigures& other) {
+  columns += other.columns;
+  false_feet += other.false_feet;
+  lost_feet += other.lost_feet;
 }
 
 double HighlightMapFigures::OnGlassShare() const {
@@ -212,7 +249,9 @@ void Accumulate(const Detection& predicted, const Detection& truth, const cv::Ma
     const ProbabilityMap& p = predicted.probability;
     GLASSBOT_CHECK(p.width == mask.cols && p.height == mask.rows);
     const cv::Mat map(p.height, p.width, CV_32FC1, const_cast<float*>(p.values.data()));
-    result.probability.Add(map >= 0.5f, mask);
+    const cv::Mat glass = map >= 0.5f;
+    result.probability.Add(glass, mask);
+    result.feet.Add(glass, mask);
     ++result.probability_images;
   }
   ++result.images;

@@ -57,8 +57,8 @@ TEST(EvalCliTest, BothModesSideBySideWithFamiliesPlotAndJson) {
   fs::remove_all(dir);
 }
 
-// Any detector is scored alike: the ground truth scores 1 everywhere, with its probability map;
-// a detector without modes refuses --mode both.
+// Any detector is scored alike: the ground truth scores 1 everywhere, with its probability map
+// (and its feet); a detector without modes refuses --mode both.
 TEST(EvalCliTest, TheGroundTruthDetectorScoresOneAndNoneScoresZero) {
   const fs::path dir =
       fs::temp_directory_path() / ("glassbot_eval_cli_truth_" + std::to_string(getpid()));
@@ -78,6 +78,10 @@ TEST(EvalCliTest, TheGroundTruthDetectorScoresOneAndNoneScoresZero) {
   EXPECT_EQ(j["regions"]["mcc"], 1.0);
   EXPECT_EQ(j["nodes"]["f1"], 1.0);
   EXPECT_EQ(j["probability_pixel_iou"], 1.0);
+  // the feet the planner would read: every column's, and none of them wrong
+  EXPECT_GT(j["feet"]["columns"], 0);
+  EXPECT_EQ(j["feet"]["false_share"], 0.0);
+  EXPECT_EQ(j["feet"]["lost_share"], 0.0);
   EXPECT_FALSE(j.contains("mode"));
 
   const CliResult none =
@@ -87,6 +91,7 @@ TEST(EvalCliTest, TheGroundTruthDetectorScoresOneAndNoneScoresZero) {
   EXPECT_EQ(n["regions"]["tp"], 0);
   EXPECT_EQ(n["regions"]["fp"], 0);
   EXPECT_TRUE(n["probability_pixel_iou"].is_null());
+  EXPECT_TRUE(n["feet"].is_null());
 
   const CliResult both =
       RunGlassbot("eval " + (dir / "set").string() + " --detector truth --mode both");

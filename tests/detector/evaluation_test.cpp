@@ -47,6 +47,30 @@ TEST(EvaluationTest, PixelIoUCountsOverlapOverUnionAcrossImages) {
   EXPECT_DOUBLE_EQ(PixelOverlap{}.IoU(), 1.0);  // nothing anywhere: a perfect match
 }
 
+TEST(EvaluationTest, FeetCountColumnsWhoseLowestGlassLiesBelowAboveOrNowhereNearTheTruth) {
+  // a 100-row image, 10 columns; the true pane stands in columns 2-7 with its foot at row 60
+  cv::Mat mask(100, 10, CV_8UC1, cv::Scalar(0));
+  mask(cv::Rect(2, 20, 6, 41)) = 1;
+  cv::Mat predicted(100, 10, CV_8UC1, cv::Scalar(0));
+  predicted(cv::Rect(2, 20, 2, 42)) = 255;  // columns 2-3: foot at 61, within 2 % (2 rows): right
+  predicted(cv::Rect(4, 20, 1, 45)) = 255;  // column 4: foot at 64, below the true one: false
+  predicted(cv::Rect(5, 20, 1, 30)) = 255;  // column 5: foot at 49, above it: lost
+  // column 6: nothing: lost; column 7: right
+  predicted(cv::Rect(7, 40, 1, 21)) = 255;
+  predicted(cv::Rect(9, 90, 1, 5)) = 255;  // column 9: glass where there is none: false
+  FootFigures feet;
+  feet.Add(predicted, mask);
+  EXPECT_EQ(feet.columns, 10);
+  EXPECT_EQ(feet.false_feet, 2);
+  EXPECT_EQ(feet.lost_feet, 2);
+  EXPECT_DOUBLE_EQ(feet.FalseShare(), 0.2);
+  // the truth against itself has neither; shares add up over images
+  feet.Add(mask, mask);
+  EXPECT_EQ(feet.columns, 20);
+  EXPECT_DOUBLE_EQ(feet.LostShare(), 0.1);
+  EXPECT_DOUBLE_EQ(FootFigures{}.FalseShare(), 0.0);
+}
+
 // A 2x2 grid over a 20x20 image, four nodes per region.
 Detection Grid() {
   Detection d;

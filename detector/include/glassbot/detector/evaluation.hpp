@@ -1,6 +1,7 @@
 // Evaluation of a reward model on a labelled data set: node-level and region-level precision,
 // recall and F1 against the masks, in the detector's own grid and nodes; pixel IoU of the
-// highlighted-region map; a breakdown by a meta.jsonl field (e.g. the glass family); and the
+// highlighted-region map and of a probability map, and the feet the planner reads from it; a
+// breakdown by a meta.jsonl field (e.g. the glass family); and the
 // precision-recall curves over the ensemble threshold.
 #pragma once
 
@@ -54,6 +55,20 @@ struct HighlightMapFigures {
   void Add(const HighlightMapFigures& other);
 };
 
+// The feet the local planner reads from a glass map: each image column's lowest glass pixel,
+// against the mask's. A false foot lies more than 2 % of the image height below the true one or
+// stands in a column without glass (an obstacle in front of the glass, or in the open); a lost
+// foot lies more than that above the true one, or is missing (glass placed too far, or not at
+// all). scripts/train-net prints the same two shares for every epoch.
+struct FootFigures {
+  long columns = 0, false_feet = 0, lost_feet = 0;  // over every column of every image
+  double FalseShare() const;                        // false_feet / columns; 0 without columns
+  double LostShare() const;                         // lost_feet / columns; 0 without columns
+  // Adds one image: `predicted` and `mask` CV_8UC1 of one size, nonzero = glass.
+  void Add(const cv::Mat& predicted, const cv::Mat& mask);
+  void Add(const FootFigures& other);
+};
+
 // The figures of a set of images (the whole data set or one group of it).
 struct GroupResult {
   int images = 0;
@@ -68,6 +83,7 @@ struct GroupResult {
   // `probability_images` images where it has one (none for crba)
   PixelOverlap probability;
   int probability_images = 0;
+  FootFigures feet;                   // of the probability map (>= 0.5), over the same images
   HighlightMapFigures highlight_map;  // filled by Evaluate where EvalOptions::highlight_map
 };
 
@@ -84,7 +100,7 @@ struct ImageResult {
 
 struct EvalResult : GroupResult {
   std::vector<ImageResult> per_image;  // in data-set order
-  double mean_total_ms = 0.0;  // Detect time per image
+  double mean_total_ms = 0.0;          // Detect time per image
   double median_total_ms = 0.0;
   std::string group_key;                      // the meta.jsonl field of `groups`
   std::map<std::string, GroupResult> groups;  // by its value; empty without DIR/meta.jsonl
