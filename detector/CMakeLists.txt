@@ -13,6 +13,7 @@ glassbot_add_library(detector
     src/evaluation.cpp
     src/features.cpp
     src/fitness.cpp
+    src/glass_columns.cpp
     src/glass_detector.cpp
     src/net_detector.cpp
     src/nodes.cpp

@@ -1,7 +1,7 @@
 // `glassbot eval DATASET`: node-level and region-level precision / recall / F1 / MCC of a detector
-// on a labelled data set, pixel IoU of the highlighted regions (and of its probability map, and
-// the feet the planner reads from it, where it has one), a per-family breakdown from meta.jsonl,
-// crba's fast and native side by side, the precision-recall curve as a PNG, and JSON.
+// on a labelled data set, pixel IoU of the highlighted regions (and of its probability map where
+// it has one), the feet the planner reads from the detection, a per-family breakdown from
+// meta.jsonl, crba's fast and native side by side, the precision-recall curve as a PNG, and JSON.
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
@@ -59,10 +59,10 @@ nlohmann::json GroupJson(const detector::GroupResult& g) {
           {"probability_pixel_iou",
            g.probability_images > 0 ? nlohmann::json(g.probability.IoU()) : nlohmann::json()},
           {"grid_oracle_pixel_iou", g.grid_oracle.IoU()},
-          {"feet", g.probability_images > 0 ? nlohmann::json{{"columns", g.feet.columns},
-                                                             {"false_share", g.feet.FalseShare()},
-                                                             {"lost_share", g.feet.LostShare()}}
-                                            : nlohmann::json()},
+          {"feet",
+           {{"columns", g.feet.columns},
+            {"false_share", g.feet.FalseShare()},
+            {"lost_share", g.feet.LostShare()}}},
           {"highlight_map",
            {{"pixels", g.highlight_map.pixels},
             {"glass_images", g.highlight_map.glass_images},
@@ -165,14 +165,13 @@ void RunEval(const EvalArgs& args) {
     std::cout << "  region MCC " << r.regions.Mcc() << "\n";
     std::cout << "  pixel IoU of the highlighted regions " << r.highlighted.IoU()
               << " (the ground truth's regions reach " << r.grid_oracle.IoU() << ")\n";
-    if (r.probability_images > 0) {
+    if (r.probability_images > 0)
       std::cout << "  pixel IoU of the probability map (>= 0.5) " << r.probability.IoU() << "\n";
-      std::cout << std::setprecision(1) << "  feet (each column's lowest glass pixel, as the "
-                << "planner reads them): " << 100 * r.feet.FalseShare()
-                << " % of the columns false (below the true foot or without glass), "
-                << 100 * r.feet.LostShare() << " % lost (above it or missing)\n"
-                << std::setprecision(3);
-    }
+    std::cout << std::setprecision(1) << "  feet (each column's lowest glass pixel, as the "
+              << "planner reads them): " << 100 * r.feet.FalseShare()
+              << " % of the columns false (below the true foot or without glass), "
+              << 100 * r.feet.LostShare() << " % lost (above it or missing)\n"
+              << std::setprecision(3);
     std::cout << "  time per image: mean " << r.mean_total_ms << " ms, median " << r.median_total_ms
               << " ms\n";
   }

@@ -7,11 +7,11 @@
 #include <limits>
 #include <numbers>
 
+#include "angles.hpp"
 #include "costmap.hpp"
 #include "glassbot/controller/floor_evidence.hpp"
 #include "glassbot/enum_names.hpp"
 #include "glassbot/error.hpp"
-#include "angles.hpp"
 
 namespace glassbot::controller {
 namespace {
@@ -367,7 +367,8 @@ Command Planner::Step(const Observation& obs) {
   if (obs.detection) {
     obs.camera.Validate();
     s.evidence.clear();
-    AddCameraEvidence(LowestGlass(*obs.detection, o.glass_probability), obs.camera, o, s.evidence);
+    AddCameraEvidence(detector::LowestGlass(*obs.detection, o.glass_probability), obs.camera, o,
+                      s.evidence);
     s.grid.Integrate(Layer::kGlass, s.evidence, obs.odometry);
   }
 

@@ -146,14 +146,15 @@ double FootFigures::LostShare() const {
   return columns > 0 ? static_cast<double>(lost_feet) / columns : 0.0;
 }
 
-void FootFigures::Add(const cv::Mat& predicted, const cv::Mat& mask) {
-  GLASSBOT_CHECK(predicted.type() == CV_8UC1 && mask.type() == CV_8UC1 &&
-                 predicted.size() == mask.size());
-  const std::vector<int> found = LowestRows(predicted), truth = LowestRows(mask);
+void FootFigures::Add(const GlassColumns& found, const cv::Mat& mask) {
+  GLASSBOT_CHECK(mask.type() == CV_8UC1 && found.width == mask.cols && found.height == mask.rows &&
+                 found.lowest_row.size() == static_cast<std::size_t>(mask.cols));
+  const std::vector<int>& foot = found.lowest_row;
+  const std::vector<int> truth = LowestRows(mask);
   const double tolerance = 0.02 * mask.rows;
   for (int x = 0; x < mask.cols; ++x) {
-    false_feet += found[x] >= 0 && (truth[x] < 0 || found[x] > truth[x] + tolerance);
-    lost_feet += truth[x] >= 0 && (found[x] < 0 || found[x] < truth[x] - tolerance);
+    false_feet += foot[x] >= 0 && (truth[x] < 0 || foot[x] > truth[x] + tolerance);
+    lost_feet += truth[x] >= 0 && (foot[x] < 0 || foot[x] < truth[x] - tolerance);
   }
   columns += mask.cols;
 }
@@ -243,15 +244,14 @@ void Accumulate(const Detection& predicted, const Detection& truth, const cv::Ma
       result.region_rows.resize(region.row + 1);
     result.region_rows[region.row].Add(region.highlighted, truth.regions[r].highlighted);
   }
+  result.feet.Add(LowestGlass(predicted, 0.5), mask);
   result.highlighted.Add(HighlightedMap(predicted), mask);
   result.grid_oracle.Add(HighlightedMap(truth), mask);
   if (!predicted.probability.empty()) {
     const ProbabilityMap& p = predicted.probability;
     GLASSBOT_CHECK(p.width == mask.cols && p.height == mask.rows);
     const cv::Mat map(p.height, p.width, CV_32FC1, const_cast<float*>(p.values.data()));
-    const cv::Mat glass = map >= 0.5f;
-    result.probability.Add(glass, mask);
-    result.feet.Add(glass, mask);
+    result.probability.Add(map >= 0.5f, mask);
     ++result.probability_images;
   }
   ++result.images;

@@ -86,8 +86,8 @@ void BM_CameraEvidence(benchmark::State& bench) {
     const Observation& obs = recorded.observations[k];
     k = (k + 1) % recorded.observations.size();
     evidence.clear();
-    AddCameraEvidence(LowestGlass(*obs.detection, options.glass_probability), obs.camera, options,
-                      evidence);
+    AddCameraEvidence(detector::LowestGlass(*obs.detection, options.glass_probability), obs.camera,
+                      options, evidence);
     benchmark::DoNotOptimize(evidence.free.data());
   }
   bench.SetItemsProcessed(bench.iterations());

@@ -91,7 +91,8 @@ TEST(EvalCliTest, TheGroundTruthDetectorScoresOneAndNoneScoresZero) {
   EXPECT_EQ(n["regions"]["tp"], 0);
   EXPECT_EQ(n["regions"]["fp"], 0);
   EXPECT_TRUE(n["probability_pixel_iou"].is_null());
-  EXPECT_TRUE(n["feet"].is_null());
+  EXPECT_EQ(n["feet"]["false_share"], 0.0);  // sees nothing: every foot lost, none false
+  EXPECT_GT(n["feet"]["lost_share"], 0.0);
 
   const CliResult both =
       RunGlassbot("eval " + (dir / "set").string() + " --detector truth --mode both");

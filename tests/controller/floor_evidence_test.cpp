@@ -13,6 +13,9 @@
 namespace glassbot::controller {
 namespace {
 
+using detector::GlassColumns;
+using detector::LowestGlass;
+
 // pixel of a point in the robot frame, by the pinhole model
 Eigen::Vector2d Pixel(const CameraGeometry& camera, const Eigen::Vector3d& p_R) {
   const Eigen::Vector3d p_C = camera.X_RC.inverse() * p_R;

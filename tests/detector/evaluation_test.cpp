@@ -51,24 +51,32 @@ TEST(EvaluationTest, FeetCountColumnsWhoseLowestGlassLiesBelowAboveOrNowhereNear
   // a 100-row image, 10 columns; the true pane stands in columns 2-7 with its foot at row 60
   cv::Mat mask(100, 10, CV_8UC1, cv::Scalar(0));
   mask(cv::Rect(2, 20, 6, 41)) = 1;
-  cv::Mat predicted(100, 10, CV_8UC1, cv::Scalar(0));
-  predicted(cv::Rect(2, 20, 2, 42)) = 255;  // columns 2-3: foot at 61, within 2 % (2 rows): right
-  predicted(cv::Rect(4, 20, 1, 45)) = 255;  // column 4: foot at 64, below the true one: false
-  predicted(cv::Rect(5, 20, 1, 30)) = 255;  // column 5: foot at 49, above it: lost
-  // column 6: nothing: lost; column 7: right
-  predicted(cv::Rect(7, 40, 1, 21)) = 255;
-  predicted(cv::Rect(9, 90, 1, 5)) = 255;  // column 9: glass where there is none: false
+  GlassColumns found{10, 100, std::vector<int>(10, -1)};
+  found.lowest_row[2] = found.lowest_row[3] = 61;  // within 2 % (2 rows) of the true foot: right
+  found.lowest_row[4] = 64;                        // below it: an obstacle in front: false
+  found.lowest_row[5] = 49;                        // above it: lost; column 6 none: lost
+  found.lowest_row[7] = 60;
+  found.lowest_row[9] = 94;  // glass where there is none: false
   FootFigures feet;
-  feet.Add(predicted, mask);
+  feet.Add(found, mask);
   EXPECT_EQ(feet.columns, 10);
   EXPECT_EQ(feet.false_feet, 2);
   EXPECT_EQ(feet.lost_feet, 2);
   EXPECT_DOUBLE_EQ(feet.FalseShare(), 0.2);
-  // the truth against itself has neither; shares add up over images
-  feet.Add(mask, mask);
+  // the ground truth's own detection has neither; shares add up over images
+  Detection truth;
+  truth.width = 10;
+  truth.height = 100;
+  truth.probability.width = 10;
+  truth.probability.height = 100;
+  for (int y = 0; y < 100; ++y)
+    for (int x = 0; x < 10; ++x) truth.probability.values.push_back(mask.at<std::uint8_t>(y, x));
+  feet.Add(LowestGlass(truth, 0.5), mask);
   EXPECT_EQ(feet.columns, 20);
   EXPECT_DOUBLE_EQ(feet.LostShare(), 0.1);
   EXPECT_DOUBLE_EQ(FootFigures{}.FalseShare(), 0.0);
+  // columns of another size than the mask are a programming error
+  EXPECT_THROW(feet.Add(GlassColumns{5, 100, std::vector<int>(5, -1)}, mask), std::exception);
 }
 
 // A 2x2 grid over a 20x20 image, four nodes per region.
@@ -250,8 +258,10 @@ TEST(EvaluationTest, ScoresTheHighlightMapAgainstTheMasksAtTheAnalysisSize) {
     const double s = item.size.width / 320.0;
     const cv::Rect glass(cv::Point(40 * s, 40 * s), cv::Size(100 * s, 100 * s));
     if (item.glass) mask(glass) = 255;
-    const cv::Point spot = item.spot_on_glass ? cv::Point(90 * s, 90 * s) : cv::Point(240 * s, 180 * s);
-    if (item.spot) cv::circle(bgr, spot, static_cast<int>(3 * s), cv::Scalar(252, 252, 252), cv::FILLED);
+    const cv::Point spot =
+        item.spot_on_glass ? cv::Point(90 * s, 90 * s) : cv::Point(240 * s, 180 * s);
+    if (item.spot)
+      cv::circle(bgr, spot, static_cast<int>(3 * s), cv::Scalar(252, 252, 252), cv::FILLED);
     cv::imwrite((dir / "images" / (item.name + ".png")).string(), bgr);
     cv::imwrite((dir / "masks" / (item.name + ".png")).string(), mask);
   }

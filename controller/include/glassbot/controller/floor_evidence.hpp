@@ -11,7 +11,7 @@
 
 #include "glassbot/controller/observation.hpp"
 #include "glassbot/controller/planner_options.hpp"
-#include "glassbot/detector/detection.hpp"
+#include "glassbot/detector/glass_columns.hpp"
 
 namespace glassbot::controller {
 
@@ -28,20 +28,6 @@ struct FloorEvidence {
   }
 };
 
-// The lowest glass pixel of every column of a detection's image, in that image's pixels
-// (width x height: the probability map's size where there is one, else the detection's).
-// With a probability map: the lowest pixel >= glass_probability. Without one (the
-// collective-reward detector classifies point nodes on a grid, not pixels): every transparent
-// node stands for the stride x stride block of pixels around it, the stride being the smallest
-// gap between two nodes of a row, so a column's lowest glass pixel is the bottom of the lowest
-// transparent node's block that covers it. The region grid alone is not read: a highlighted
-// bottom region spans the image's lower third and would put glass under the robot's nose.
-struct GlassColumns {
-  int width = 0, height = 0;
-  std::vector<int> lowest_row;  // width entries; -1 = no glass in the column
-};
-GlassColumns LowestGlass(const detector::Detection& detection, double glass_probability);
-
 // The point of the floor plane (robot frame, z = 0) seen at pixel (u, v) of the camera (pixel
 // centres at integer coordinates); none when that ray does not descend (at or above the horizon).
 std::optional<Eigen::Vector3d> FloorPoint(const CameraGeometry& camera, double u, double v);
@@ -51,8 +37,9 @@ std::optional<Eigen::Vector3d> FloorPoint(const CameraGeometry& camera, double u
 // with glass whose foot lies within camera_max_range_m, a hit at the foot and free floor up to
 // free_margin_m short of it; without (or farther), free floor up to camera_max_range_m or as far
 // as the image's top edge reaches; with glass down to the bottom row, nothing (its foot is
-// nearer than the camera sees the floor: the grid remembers it from farther away). Appends to `out`.
-void AddCameraEvidence(const GlassColumns& columns, const CameraGeometry& camera,
+// nearer than the camera sees the floor: the grid remembers it from farther away). Appends to
+// `out`.
+void AddCameraEvidence(const detector::GlassColumns& columns, const CameraGeometry& camera,
                        const PlannerOptions& options, FloorEvidence& out);
 
 // Laser evidence of one scan (robot frame): free from the mount to each reading, a hit at each

@@ -1,6 +1,6 @@
 // Evaluation of a reward model on a labelled data set: node-level and region-level precision,
 // recall and F1 against the masks, in the detector's own grid and nodes; pixel IoU of the
-// highlighted-region map and of a probability map, and the feet the planner reads from it; a
+// highlighted-region map and of a probability map; the feet the planner reads from a detection; a
 // breakdown by a meta.jsonl field (e.g. the glass family); and the
 // precision-recall curves over the ensemble threshold.
 #pragma once
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "glassbot/detector/detection.hpp"
+#include "glassbot/detector/glass_columns.hpp"
 #include "glassbot/detector/glass_detector.hpp"
 #include "glassbot/detector/options.hpp"
 #include "glassbot/detector/reward_model.hpp"
@@ -55,17 +56,18 @@ struct HighlightMapFigures {
   void Add(const HighlightMapFigures& other);
 };
 
-// The feet the local planner reads from a glass map: each image column's lowest glass pixel,
-// against the mask's. A false foot lies more than 2 % of the image height below the true one or
-// stands in a column without glass (an obstacle in front of the glass, or in the open); a lost
-// foot lies more than that above the true one, or is missing (glass placed too far, or not at
-// all). scripts/train-net prints the same two shares for every epoch.
+// The feet the local planner reads from a detection: each image column's lowest glass pixel
+// (LowestGlass at probability 0.5, or the transparent nodes' blocks), against the mask's. A false
+// foot lies more than 2 % of the image height below the true one or stands in a column without
+// glass (an obstacle in front of the glass, or in the open); a lost foot lies more than that above
+// the true one, or is missing (glass placed too far, or not at all). scripts/train-net prints the
+// same two shares for every epoch.
 struct FootFigures {
   long columns = 0, false_feet = 0, lost_feet = 0;  // over every column of every image
   double FalseShare() const;                        // false_feet / columns; 0 without columns
   double LostShare() const;                         // lost_feet / columns; 0 without columns
-  // Adds one image: `predicted` and `mask` CV_8UC1 of one size, nonzero = glass.
-  void Add(const cv::Mat& predicted, const cv::Mat& mask);
+  // Adds one image: `found` of the mask's size, `mask` CV_8UC1, nonzero = glass.
+  void Add(const GlassColumns& found, const cv::Mat& mask);
   void Add(const FootFigures& other);
 };
 
@@ -83,7 +85,7 @@ struct GroupResult {
   // `probability_images` images where it has one (none for crba)
   PixelOverlap probability;
   int probability_images = 0;
-  FootFigures feet;                   // of the probability map (>= 0.5), over the same images
+  FootFigures feet;
   HighlightMapFigures highlight_map;  // filled by Evaluate where EvalOptions::highlight_map
 };
 
