@@ -33,7 +33,7 @@ struct RunArgs {
   bool continue_after_collision = false;
   double latency = 0.0;
   std::string model;
-  std::vector<std::string> overrides;  // --option NAME=VALUE
+  std::vector<std::string> overrides;             // --option NAME=VALUE
   std::vector<std::string> controller_overrides;  // --controller-option NAME=VALUE
   std::vector<std::string> planner_overrides;     // --planner-option NAME=VALUE
   std::string sweep;  // replay an episode of a sweep: its varied scene, controller and seed
@@ -149,9 +149,12 @@ void AddRunCommand(CLI::App& app) {
                       " (turn = Algorithm 1, the turn maneuver; planner = the local planner on a "
                       "floor grid from camera and laser); default turn. With --sweep: replaces "
                       "the sweep's list");
-  CLI::Option* seed = cmd->add_option("--seed", args->seed,
-                                      "Seed of the episode (renderer noise, detector, odometry)")
-                          ->capture_default_str();
+  CLI::Option* seed =
+      cmd->add_option(
+             "--seed", args->seed,
+             "Seed of the episode: crba's random draws (the shipped scenes have no camera or "
+             "odometry noise, so with net, truth or none every seed drives alike)")
+          ->capture_default_str();
   cmd->add_option("--sweep", args->sweep,
                   "Replay an episode of this sweep file (its scene, detector, controller, seed)");
   cmd->add_option("--episode", args->episode, "Episode id in the sweep (see its report)");
