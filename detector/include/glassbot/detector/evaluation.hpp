@@ -1,8 +1,8 @@
 // Evaluation of a reward model on a labelled data set: node-level and region-level precision,
 // recall and F1 against the masks, in the detector's own grid and nodes; pixel IoU of the
-// highlighted-region map and of a probability map; the feet the planner reads from a detection; a
-// breakdown by a meta.jsonl field (e.g. the glass family); and the
-// precision-recall curves over the ensemble threshold.
+// highlighted-region map and of a probability map; the feet the planner reads from a detection;
+// a breakdown by a meta.jsonl field (e.g. the glass family); and the precision-recall curves
+// over the ensemble threshold.
 #pragma once
 
 #include <cstdint>
