@@ -32,6 +32,8 @@ struct RunArgs {
   int threads = 1;
   bool continue_after_collision = false;
   double latency = 0.0;
+  std::string sensor;           // --sensor: clean or webcam; empty = the sweep's, else clean
+  double odometry_noise = -1;   // --odometry-noise; < 0 = the sweep's, else 0
   std::string model;
   std::vector<std::string> overrides;             // --option NAME=VALUE
   std::vector<std::string> controller_overrides;  // --controller-option NAME=VALUE
@@ -91,6 +93,8 @@ void Run(const RunArgs& args) {
   // flags add to what a replayed sweep episode sets, never undo it
   options.continue_after_collision |= args.continue_after_collision;
   if (args.latency > 0) options.latency_s = args.latency;
+  if (!args.sensor.empty()) options.render = render::Options::ForSensor(args.sensor);
+  if (args.odometry_noise >= 0) options.world.odometry_noise = args.odometry_noise;
   if (!args.model.empty()) options.model_path = args.model;
   ApplyDetectorOptions(args.overrides, options.detector);
   ApplyOverrides("--controller-option", args.controller_overrides, options.controller);
@@ -152,8 +156,9 @@ void AddRunCommand(CLI::App& app) {
   CLI::Option* seed =
       cmd->add_option(
              "--seed", args->seed,
-             "Seed of the episode: crba's random draws (the shipped scenes have no camera or "
-             "odometry noise, so with net, truth or none every seed drives alike)")
+             "Seed of the episode: the camera's noise (--sensor webcam), the odometry's "
+             "(--odometry-noise) and crba's random draws; without noise, net, truth and none "
+             "drive every seed alike")
           ->capture_default_str();
   cmd->add_option("--sweep", args->sweep,
                   "Replay an episode of this sweep file (its scene, detector, controller, seed)");
@@ -174,6 +179,14 @@ void AddRunCommand(CLI::App& app) {
                   "Capture-to-actuation delay of commands (s); from one camera period on, each "
                   "frame is detected while the next renders")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--sensor", args->sensor,
+                  "Camera sensor model: clean (default: pixels as rendered) or webcam (noise, "
+                  "lens blur, vignetting; seeded by --seed)")
+      ->check(CLI::IsMember({"clean", "webcam"}));
+  cmd->add_option("--odometry-noise", args->odometry_noise,
+                  "Relative std of each wheel-angle increment of the odometry, [0, 0.5] "
+                  "(default 0: exact odometry; seeded by --seed)")
+      ->check(CLI::Range(0.0, 0.5));
   args->model_flag = cmd->add_option("--model", args->model,
                                      "Reward model file for crba (default: the shipped one)");
   AddDetectorOptionFlag(*cmd, args->overrides);

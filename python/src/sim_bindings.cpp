@@ -44,7 +44,8 @@ py::dict EpisodeToDict(const sim::EpisodeResult& result) {
 
 // The episode options `glassbot run` builds from its flags.
 sim::EpisodeOptions EpisodeOptionsFrom(double max_time, double latency, int threads,
-                                       bool continue_after_collision,
+                                       bool continue_after_collision, double odometry_noise,
+                                       const std::string& sensor,
                                        const std::optional<std::string>& model,
                                        const py::dict& options, const py::dict& controller_options,
                                        const py::dict& planner_options,
@@ -54,6 +55,8 @@ sim::EpisodeOptions EpisodeOptionsFrom(double max_time, double latency, int thre
   o.latency_s = latency;
   o.threads = threads;
   o.continue_after_collision = continue_after_collision;
+  o.world.odometry_noise = odometry_noise;
+  o.render = render::Options::ForSensor(sensor);  // render_options override its fields
   if (model) o.model_path = *model;
   SetOptions(options, o.detector);
   SetOptions(controller_options, o.controller);
@@ -66,6 +69,7 @@ sim::EpisodeOptions EpisodeOptionsFrom(double max_time, double latency, int thre
 py::dict RunEpisode(std::shared_ptr<const scenes::Scene> scene, const std::string& detector,
                     const std::string& controller, std::uint64_t seed, double max_time,
                     double latency, int threads, bool continue_after_collision,
+                    double odometry_noise, const std::string& sensor,
                     const std::optional<std::string>& model, const py::dict& options,
                     const py::dict& controller_options, const py::dict& planner_options,
                     const py::dict& render_options) {
@@ -73,8 +77,9 @@ py::dict RunEpisode(std::shared_ptr<const scenes::Scene> scene, const std::strin
   sim::CheckAgent(agent);
   if (model) detector::CheckRewardModelGiven(detector, "model=");
   const sim::EpisodeOptions o =
-      EpisodeOptionsFrom(max_time, latency, threads, continue_after_collision, model, options,
-                         controller_options, planner_options, render_options);
+      EpisodeOptionsFrom(max_time, latency, threads, continue_after_collision, odometry_noise,
+                         sensor, model, options, controller_options, planner_options,
+                         render_options);
   sim::EpisodeResult result;
   {
     py::gil_scoped_release release;
@@ -170,7 +175,8 @@ void BindSim(py::module_& m) {
   m.def("run_episode", &RunEpisode, py::arg("scene"), py::arg("detector") = "crba",
         py::arg("controller") = "turn", py::arg("seed") = 1, py::arg("max_time") = 0.0,
         py::arg("latency") = 0.0, py::arg("threads") = 1,
-        py::arg("continue_after_collision") = false, py::arg("model") = py::none(),
+        py::arg("continue_after_collision") = false, py::arg("odometry_noise") = 0.0,
+        py::arg("sensor") = "clean", py::arg("model") = py::none(),
         py::arg("options") = py::dict(), py::arg("controller_options") = py::dict(),
         py::arg("planner_options") = py::dict(), py::arg("render_options") = py::dict(),
         run_doc.c_str());

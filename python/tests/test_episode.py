@@ -43,6 +43,22 @@ def test_same_seed_same_episode():
     np.testing.assert_array_equal(a["trajectory"]["x"], b["trajectory"]["x"])
 
 
+def test_odometry_noise_is_drawn_from_the_seed_as_the_cli_draws_it(cli, tmp_path):
+    cli("run", SCENE, "--detector", "truth", "--controller", "planner", "--seed", "3",
+        "--max-time", "3", "--odometry-noise", "0.05", "--sensor", "webcam", "--out", str(tmp_path))
+    scene = glassbot.Scene.load(SCENE)
+    noisy = [glassbot.run_episode(scene, detector="truth", controller="planner", seed=seed,
+                                  max_time=3, odometry_noise=0.05, sensor="webcam")
+             for seed in (3, 4)]
+    written = json.loads((tmp_path / "summary.json").read_text())
+    assert without_timings(noisy[0]["summary"]) == without_timings(written)
+    assert not np.array_equal(noisy[0]["trajectory"]["x"], noisy[1]["trajectory"]["x"])
+    with pytest.raises(glassbot.Error, match="odometry_noise"):
+        glassbot.run_episode(scene, odometry_noise=0.9)
+    with pytest.raises(glassbot.Error, match="fisheye"):
+        glassbot.run_episode(scene, sensor="fisheye")
+
+
 def test_bad_agents_and_options_raise_with_their_messages():
     scene = glassbot.Scene.load(SCENE)
     with pytest.raises(glassbot.Error, match="'dancer' is not one of.*turn"):

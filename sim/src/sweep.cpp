@@ -416,7 +416,8 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
 
   if (auto e = map.Get("episode")) {
     const Map m(*e, {"max_time", "width", "height", "camera_rate", "latency",
-                     "continue_after_collision", "goal", "controller", "planner", "detector"});
+                     "continue_after_collision", "goal", "sensor", "odometry_noise",
+                     "controller", "planner", "detector"});
     EpisodeOptions& o = sweep.episode;
     o.max_time_s = m.Positive("max_time", 0.0);
     if (auto w = m.Get("width")) o.width = w->PositiveInt();
@@ -426,6 +427,11 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
     if (auto c = m.Get("continue_after_collision"))
       o.continue_after_collision = c->Choice({"false", "true"}) == 1;
     if (auto g = m.Get("goal")) sweep.goal = g->Numbers(2);
+    if (auto sensor = m.Get("sensor")) {
+      const std::vector<std::string> sensors = {"clean", "webcam"};
+      o.render = render::Options::ForSensor(sensors[sensor->Choice(sensors)]);
+    }
+    o.world.odometry_noise = m.InRange("odometry_noise", 0.0, 0.5, 0.0);
     if (auto c = m.Get("controller")) SetOptions(*c, o.controller);
     if (auto p = m.Get("planner")) SetOptions(*p, o.planner);
     if (auto d = m.Get("detector")) SetOptions(*d, o.detector);

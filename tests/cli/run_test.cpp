@@ -65,6 +65,37 @@ TEST_F(RunCommandTest, SameSeedWritesTheSameTrajectory) {
   EXPECT_EQ(ReadFile(dir_ / "a" / "trajectory.csv"), ReadFile(dir_ / "b" / "trajectory.csv"));
 }
 
+// Without noise every seed drives alike (none, truth and net draw nothing); the odometry's noise
+// and the camera's sensor model make the seed matter, and the same seed still repeats itself.
+TEST_F(RunCommandTest, NoiseMakesTheSeedMatterAndTheSameSeedRepeats) {
+  WriteFileAtomically(dir_ / "laser.yaml", std::string(kCrateScene) + "robot: {range_sensor: {}}\n");
+  const std::string base =
+      "run " + Path("laser.yaml") + " --detector truth --controller planner --max-time 3 ";
+  const auto trajectory = [&](const std::string& flags, const std::string& out) {
+    const auto r = RunGlassbot(base + flags + " --out " + Path(out));
+    EXPECT_EQ(r.exit_code, 0) << flags << "\n" << r.output;
+    return ReadFile(dir_ / out / "trajectory.csv");
+  };
+  EXPECT_EQ(trajectory("--seed 1", "exact1"), trajectory("--seed 2", "exact2"));
+  const std::string noisy1 = trajectory("--odometry-noise 0.05 --seed 1", "noisy1");
+  EXPECT_NE(noisy1, trajectory("--odometry-noise 0.05 --seed 2", "noisy2"));
+  EXPECT_EQ(noisy1, trajectory("--odometry-noise 0.05 --seed 1", "noisy1_again"));
+  EXPECT_NE(noisy1, ReadFile(dir_ / "exact1" / "trajectory.csv"));
+  // the webcam's noise is in the frames the detector gets, seeded by --seed
+  const std::string frames = "run " + Path("crate.yaml") + " --detector none --max-time 0.3 --frames ";
+  for (const char* seed : {"1", "2"}) {
+    const auto r = RunGlassbot(frames + "--sensor webcam --seed " + seed + " --out " +
+                               Path(std::string("webcam") + seed));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  ASSERT_EQ(RunGlassbot(frames + "--out " + Path("clean")).exit_code, 0);
+  const auto frame = [&](const char* run) {
+    return ReadFile(dir_ / run / "frames" / "images" / "000001.png");
+  };
+  EXPECT_NE(frame("webcam1"), frame("webcam2"));
+  EXPECT_NE(frame("webcam1"), frame("clean"));
+}
+
 TEST_F(RunCommandTest, ControllerOptionsChangeTheManeuver) {
   const std::string base = "run " + Path("crate.yaml") + " --detector none --max-time 2 ";
   ASSERT_EQ(RunGlassbot(base + "--out " + Path("default")).exit_code, 0);
@@ -115,6 +146,9 @@ TEST_F(RunCommandTest, BadInputExitsWithTwoAndWritesNothing) {
         "run " + Path("crate.yaml") + " --controller planner --planner-option speed_samples=1.5",
         "run " + Path("crate.yaml") + " --option k=0",
         "run " + Path("crate.yaml") + " --max-time -1",
+        "run " + Path("crate.yaml") + " --sensor fisheye",
+        "run " + Path("crate.yaml") + " --odometry-noise 0.6",
+        "run " + Path("crate.yaml") + " --odometry-noise -0.1",
         "run " + Path("crate.yaml") + " --threads 0", "run " + Path("crate.yaml") + " --seed x"}) {
     auto r = RunGlassbot(args + " --out " + Path("bad"));
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
@@ -124,6 +158,10 @@ TEST_F(RunCommandTest, BadInputExitsWithTwoAndWritesNothing) {
   EXPECT_NE(r.output.find("missing.yaml"), std::string::npos) << r.output;
   r = RunGlassbot("run " + Path("crate.yaml") + " --controller lidar --out " + Path("bad"));
   EXPECT_NE(r.output.find("lidar"), std::string::npos) << r.output;
+  r = RunGlassbot("run " + Path("crate.yaml") + " --sensor fisheye --out " + Path("bad"));
+  EXPECT_NE(r.output.find("--sensor: fisheye not in {clean,webcam}"), std::string::npos) << r.output;
+  r = RunGlassbot("run " + Path("crate.yaml") + " --odometry-noise 0.6 --out " + Path("bad"));
+  EXPECT_NE(r.output.find("--odometry-noise: Value 0.6 not in range"), std::string::npos) << r.output;
   // the controller kinds of old: each says which detector it became
   for (const auto& [old, now] :
        {std::pair{"crba", "crba"}, {"oracle", "truth"}, {"blind", "none"}}) {

@@ -213,6 +213,19 @@ parameters: []
   EXPECT_EQ(sweep.episode.controller.clear_frames, 5);
   EXPECT_DOUBLE_EQ(sweep.episode.controller.turn_rate, controller::TurnOptions{}.turn_rate);  // unset: kept
   EXPECT_EQ(sweep.episode.detector.k, 16);
+  // no noise unless asked for
+  EXPECT_EQ(sweep.episode.world.odometry_noise, 0.0);
+  EXPECT_EQ(sweep.episode.render.noise_sigma, 0.0);
+}
+
+TEST(SweepTest, EpisodeNoiseSetsTheOdometryAndTheCameraSensorOfEveryEpisode) {
+  const Sweep sweep = Parse(R"(sampling: {method: grid}
+episode: {odometry_noise: 0.05, sensor: webcam}
+parameters: []
+)");
+  EXPECT_DOUBLE_EQ(sweep.episode.world.odometry_noise, 0.05);
+  EXPECT_DOUBLE_EQ(sweep.episode.render.noise_sigma, render::Options::Webcam().noise_sigma);
+  EXPECT_DOUBLE_EQ(sweep.episode.render.vignetting, render::Options::Webcam().vignetting);
 }
 
 TEST(SweepTest, GlassInPathTellsWhetherTheStraightLaneMeetsThePane) {
@@ -308,6 +321,10 @@ TEST(SweepTest, BadSweepFilesNameTheFileLineKeyAndValue) {
       {grid + "episode: {detector: {k: 0}}\nparameters: []\n", "detector option k = 0 violates"},
       {grid + "episode: {planner: {max_speed: 0}}\nparameters: []\n",
        "planner option max_speed = 0 must be > 0"},
+      {grid + "episode: {odometry_noise: 0.6}\nparameters: []\n",
+       "episode.odometry_noise: must be in [0, 0.5], got '0.6'"},
+      {grid + "episode: {sensor: fisheye}\nparameters: []\n",
+       "episode.sensor: expected one of clean, webcam"},
       {grid + "episode: {planner: {max_sped: 1}}\nparameters: []\n",
        "episode.planner.max_sped: unknown key 'max_sped'; did you mean 'max_speed'?"},
   };
