@@ -38,6 +38,7 @@ struct RunArgs {
   std::vector<std::string> overrides;             // --option NAME=VALUE
   std::vector<std::string> controller_overrides;  // --controller-option NAME=VALUE
   std::vector<std::string> planner_overrides;     // --planner-option NAME=VALUE
+  std::vector<std::string> render_overrides;      // --render-option NAME=VALUE
   std::string sweep;  // replay an episode of a sweep: its varied scene, controller and seed
   int episode = -1;
   bool seed_given = false;
@@ -94,6 +95,7 @@ void Run(const RunArgs& args) {
   options.continue_after_collision |= args.continue_after_collision;
   if (args.latency > 0) options.latency_s = args.latency;
   if (!args.sensor.empty()) options.render = render::Options::ForSensor(args.sensor);
+  ApplyOverrides("--render-option", args.render_overrides, options.render);  // over --sensor
   if (args.odometry_noise >= 0) options.world.odometry_noise = args.odometry_noise;
   if (!args.model.empty()) options.model_path = args.model;
   ApplyDetectorOptions(args.overrides, options.detector);
@@ -198,6 +200,10 @@ void AddRunCommand(CLI::App& app) {
       "controller/include/glassbot/controller/planner_options.hpp; the footprint is the scene "
       "robot's",
       args->planner_overrides);
+  AddOverrideFlag<render::Options>(*cmd, "--render-option", "renderer",
+                                   "render/include/glassbot/render/renderer.hpp; applied over "
+                                   "--sensor",
+                                   args->render_overrides);
   cmd->callback([args, seed] {
     args->seed_given = seed->count() > 0;
     Run(*args);

@@ -416,7 +416,7 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
 
   if (auto e = map.Get("episode")) {
     const Map m(*e, {"max_time", "width", "height", "camera_rate", "latency",
-                     "continue_after_collision", "goal", "sensor", "odometry_noise",
+                     "continue_after_collision", "goal", "sensor", "odometry_noise", "render",
                      "controller", "planner", "detector"});
     EpisodeOptions& o = sweep.episode;
     o.max_time_s = m.Positive("max_time", 0.0);
@@ -431,6 +431,7 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
       const std::vector<std::string> sensors = {"clean", "webcam"};
       o.render = render::Options::ForSensor(sensors[sensor->Choice(sensors)]);
     }
+    if (auto r = m.Get("render")) SetOptions(*r, o.render);  // over the sensor's preset
     o.world.odometry_noise = m.InRange("odometry_noise", 0.0, 0.5, 0.0);
     if (auto c = m.Get("controller")) SetOptions(*c, o.controller);
     if (auto p = m.Get("planner")) SetOptions(*p, o.planner);

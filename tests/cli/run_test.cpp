@@ -94,6 +94,14 @@ TEST_F(RunCommandTest, NoiseMakesTheSeedMatterAndTheSameSeedRepeats) {
   };
   EXPECT_NE(frame("webcam1"), frame("webcam2"));
   EXPECT_NE(frame("webcam1"), frame("clean"));
+  // a render option over the sensor's preset: without its noise, the webcam's seed matters not
+  for (const char* seed : {"1", "2"}) {
+    const auto r = RunGlassbot(frames + "--sensor webcam --render-option noise_sigma=0 --seed " +
+                               seed + " --out " + Path(std::string("quiet") + seed));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  EXPECT_EQ(frame("quiet1"), frame("quiet2"));
+  EXPECT_NE(frame("quiet1"), frame("clean"));  // still blurred and vignetted
 }
 
 TEST_F(RunCommandTest, ControllerOptionsChangeTheManeuver) {
@@ -149,6 +157,8 @@ TEST_F(RunCommandTest, BadInputExitsWithTwoAndWritesNothing) {
         "run " + Path("crate.yaml") + " --sensor fisheye",
         "run " + Path("crate.yaml") + " --odometry-noise 0.6",
         "run " + Path("crate.yaml") + " --odometry-noise -0.1",
+        "run " + Path("crate.yaml") + " --render-option noise_sigma=90",
+        "run " + Path("crate.yaml") + " --render-option nois=1",
         "run " + Path("crate.yaml") + " --threads 0", "run " + Path("crate.yaml") + " --seed x"}) {
     auto r = RunGlassbot(args + " --out " + Path("bad"));
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;

@@ -220,12 +220,14 @@ parameters: []
 
 TEST(SweepTest, EpisodeNoiseSetsTheOdometryAndTheCameraSensorOfEveryEpisode) {
   const Sweep sweep = Parse(R"(sampling: {method: grid}
-episode: {odometry_noise: 0.05, sensor: webcam}
+episode: {odometry_noise: 0.05, sensor: webcam, render: {noise_sigma: 4}}
 parameters: []
 )");
   EXPECT_DOUBLE_EQ(sweep.episode.world.odometry_noise, 0.05);
-  EXPECT_DOUBLE_EQ(sweep.episode.render.noise_sigma, render::Options::Webcam().noise_sigma);
+  // the render map's fields override the sensor's preset, the rest of the preset stays
+  EXPECT_DOUBLE_EQ(sweep.episode.render.noise_sigma, 4.0);
   EXPECT_DOUBLE_EQ(sweep.episode.render.vignetting, render::Options::Webcam().vignetting);
+  EXPECT_DOUBLE_EQ(sweep.episode.render.blur_sigma_px, render::Options::Webcam().blur_sigma_px);
 }
 
 TEST(SweepTest, GlassInPathTellsWhetherTheStraightLaneMeetsThePane) {
@@ -325,6 +327,10 @@ TEST(SweepTest, BadSweepFilesNameTheFileLineKeyAndValue) {
        "episode.odometry_noise: must be in [0, 0.5], got '0.6'"},
       {grid + "episode: {sensor: fisheye}\nparameters: []\n",
        "episode.sensor: expected one of clean, webcam"},
+      {grid + "episode: {render: {noise_sigma: 90}}\nparameters: []\n",
+       "render options: noise_sigma = 90 must be in [0, 50]"},
+      {grid + "episode: {render: {nois: 1}}\nparameters: []\n",
+       "bad.yaml:5:20: episode.render.nois: unknown key 'nois'; expected one of: near_m"},
       {grid + "episode: {planner: {max_sped: 1}}\nparameters: []\n",
        "episode.planner.max_sped: unknown key 'max_sped'; did you mean 'max_speed'?"},
   };
