@@ -34,13 +34,15 @@ TEST(TrainNetTest, TwoEpochsOnTinyRendersExportAModelGlassbotRunsWithItsProvenan
   const std::string train = kTrainNet + " --train-dir " + (dir / "train").string() + " --val-dir " +
                             (dir / "val").string() + " --epochs 2 --batch 3 --input 64x48 " +
                             "--width 4 --threads 1 --seed 3 --foot-weight 2 --no-eval " +
-                            "--keep-by false-feet --checkpoints " + (dir / "epochs").string() +
+                            "--keep-by false-feet --loop-val-dir " + (dir / "val").string() +
+                            " --checkpoints " + (dir / "epochs").string() +
                             " --out ";
   const CliResult trained = RunShell(train + model);
   ASSERT_EQ(trained.exit_code, 0) << trained.output;
   EXPECT_THAT(trained.output, HasSubstr("epoch   1  loss"));
   EXPECT_THAT(trained.output, HasSubstr("feet false"));
   EXPECT_THAT(trained.output, HasSubstr("calibrated false"));
+  EXPECT_THAT(trained.output, HasSubstr("loop frames calibrated false"));
   EXPECT_TRUE(fs::exists(dir / "epochs" / "epoch_01.onnx"));
   EXPECT_TRUE(fs::exists(dir / "epochs" / "epoch_02.onnx"));
   EXPECT_THAT(trained.output, HasSubstr("wrote " + model));
@@ -60,6 +62,8 @@ TEST(TrainNetTest, TwoEpochsOnTinyRendersExportAModelGlassbotRunsWithItsProvenan
   EXPECT_THAT(json["model"]["command"].get<std::string>(), HasSubstr("scripts/train-net --train-dir"));
   EXPECT_THAT(json["model"]["data_spec"].get<std::string>(), HasSubstr((dir / "train").string()));
   EXPECT_THAT(json["model"]["training"].get<std::string>(), HasSubstr("kept (by false-feet)"));
+  EXPECT_THAT(json["model"]["loop_validation"].get<std::string>(),
+              HasSubstr((dir / "val").string() + ": columns with a false foot"));
 
   // an epoch's checkpoint is a model of its own, in the same slot
   const CliResult epoch = RunGlassbot("detect " + image + " --detector onnx:" +
