@@ -24,7 +24,7 @@ namespace {
 py::dict EpisodeToDict(const sim::EpisodeResult& result) {
   const std::vector<sim::TrajectoryRow>& rows = result.trajectory;
   const std::size_t n = rows.size();
-  py::array_t<double> t(n), x(n), y(n), yaw(n), v(n), omega(n);
+  py::array_t<double> t(n), x(n), y(n), yaw(n), v(n), omega(n), odom_x(n), odom_y(n), odom_yaw(n);
   py::array_t<std::int32_t> highlighted(n);
   py::list state;
   for (std::size_t i = 0; i < n; ++i) {
@@ -32,12 +32,15 @@ py::dict EpisodeToDict(const sim::EpisodeResult& result) {
     t.mutable_at(i) = r.t, x.mutable_at(i) = r.x, y.mutable_at(i) = r.y;
     yaw.mutable_at(i) = r.yaw, v.mutable_at(i) = r.v, omega.mutable_at(i) = r.omega;
     highlighted.mutable_at(i) = r.highlighted;
+    odom_x.mutable_at(i) = r.odom_x, odom_y.mutable_at(i) = r.odom_y;
+    odom_yaw.mutable_at(i) = r.odom_yaw;
     state.append(r.state);
   }
   py::dict trajectory(py::arg("t") = t, py::arg("x") = x, py::arg("y") = y, py::arg("yaw") = yaw,
                       py::arg("v") = v, py::arg("omega") = omega,
                       py::arg("state") = py::module_::import("numpy").attr("array")(state),
-                      py::arg("highlighted") = highlighted);
+                      py::arg("highlighted") = highlighted, py::arg("odom_x") = odom_x,
+                      py::arg("odom_y") = odom_y, py::arg("odom_yaw") = odom_yaw);
   return py::dict(py::arg("summary") = FromJson(sim::SummaryToJson(result.summary)),
                   py::arg("trajectory") = trajectory);
 }

@@ -28,7 +28,8 @@ def test_episode_equals_what_the_cli_writes(cli, tmp_path, controller):
     rows = list(csv.DictReader(open(tmp_path / "trajectory.csv")))
     trajectory = result["trajectory"]
     assert len(rows) == len(trajectory["t"]) == written["frames"] > 30
-    for key, decimals in (("t", 4), ("x", 5), ("y", 5), ("yaw", 5), ("v", 4), ("omega", 4)):
+    for key, decimals in (("t", 4), ("x", 5), ("y", 5), ("yaw", 5), ("v", 4), ("omega", 4),
+                          ("odom_x", 5), ("odom_y", 5), ("odom_yaw", 5)):
         np.testing.assert_allclose(trajectory[key], [float(r[key]) for r in rows],
                                    atol=0.6 * 10.0 ** -decimals, rtol=0)
     assert list(trajectory["state"]) == [r["state"] for r in rows]

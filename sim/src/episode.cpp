@@ -389,6 +389,9 @@ EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, const Agent& agent,
     row.omega = command.omega;
     row.state = control->StateName();
     row.highlighted = detection ? detection->HighlightedCount() : 0;
+    row.odom_x = shot.odometry.x;
+    row.odom_y = shot.odometry.y;
+    row.odom_yaw = shot.odometry.yaw;
     if (row.highlighted > 0) ++summary.highlighted_frames;
     result.trajectory.push_back(row);
     ++summary.frames;
@@ -510,11 +513,12 @@ std::string SummaryToJson(const EpisodeSummary& s) {
 }
 
 std::string TrajectoryToCsv(const std::vector<TrajectoryRow>& trajectory) {
-  std::string out = "t,x,y,yaw,v,omega,state,highlighted\n";
+  std::string out = "t,x,y,yaw,v,omega,state,highlighted,odom_x,odom_y,odom_yaw\n";
   for (const TrajectoryRow& r : trajectory) {
     out += Fixed(r.t, 4) + "," + Fixed(r.x, 5) + "," + Fixed(r.y, 5) + "," + Fixed(r.yaw, 5) + "," +
            Fixed(r.v, 4) + "," + Fixed(r.omega, 4) + "," + r.state + "," +
-           std::to_string(r.highlighted) + "\n";
+           std::to_string(r.highlighted) + "," + Fixed(r.odom_x, 5) + "," + Fixed(r.odom_y, 5) +
+           "," + Fixed(r.odom_yaw, 5) + "\n";
   }
   return out;
 }

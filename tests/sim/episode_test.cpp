@@ -115,6 +115,26 @@ TEST(EpisodeTest, SameSeedGivesAnIdenticalTrajectory) {
   EXPECT_NE(a, c);  // the seed drives the odometry noise
 }
 
+// The trajectory keeps the pose the controller believed beside the true one: the same without
+// odometry noise, drifting from it with the noise (and growing with the distance driven).
+TEST(EpisodeTest, TheTrajectoryKeepsTheOdometryBesideTheTruePose) {
+  const scenes::Scene scene = GoalAhead();
+  EpisodeOptions options;
+  options.max_time_s = 4.0;
+  const auto drift = [&](double noise) {
+    options.world.odometry_noise = noise;
+    const EpisodeResult result = RunEpisode(scene, Agent{"none"}, 7, options);
+    EXPECT_GT(result.trajectory.size(), 30u);
+    double worst = 0.0;
+    for (const TrajectoryRow& r : result.trajectory)
+      worst = std::max(worst, std::hypot(r.odom_x - r.x, r.odom_y - r.y));
+    return worst;
+  };
+  const double exact = drift(0.0), noisy = drift(0.5);
+  EXPECT_LT(exact, 0.02);  // the wheels' rim contacts slip a little (world.cpp)
+  EXPECT_GT(noisy, 2 * exact) << "exact " << exact;
+}
+
 TEST(EpisodeTest, ARunnerReusedAcrossScenesGivesWhatFreshRunsGive) {
   scenes::Scene near_box = GoalAhead(), far_box = GoalAhead();
   AddBox(near_box, "crate", 1.0, 0.3, {0.3, 0.3, 0.4});
@@ -176,8 +196,9 @@ TEST(EpisodeTest, WritesSummaryAndTrajectoryFiles) {
   AddBox(scene, "crate", 1.0, 2.0, {0.3, 0.3, 0.3});
   WriteEpisode(dir.string(), RunEpisode(scene, Agent{"none"}, 3));
   const std::string csv = ReadFile(dir / "trajectory.csv");
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,x,y,yaw,v,omega,state,highlighted");
-  EXPECT_NE(csv.find(",cruise,0\n"), std::string::npos);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "t,x,y,yaw,v,omega,state,highlighted,odom_x,odom_y,odom_yaw");
+  EXPECT_NE(csv.find(",cruise,0,"), std::string::npos);
   const std::string json = ReadFile(dir / "summary.json");
   for (const char* key :
        {"\"scene\"", "\"controller\"", "\"seed\"", "\"outcome\"", "\"time_s\"", "\"path_length_m\"",

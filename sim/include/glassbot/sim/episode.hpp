@@ -70,6 +70,9 @@ struct TrajectoryRow {
   double v = 0.0, omega = 0.0;     // the command issued at this frame (m/s, rad/s)
   std::string state;               // the controller's state after this frame (StateName)
   int highlighted = 0;             // highlighted regions in this frame
+  // the pose the controller was given: odometry, dead reckoning from the start pose in the same
+  // frame as x, y, yaw (equal to them without odometry noise or wheel slip; m, rad)
+  double odom_x = 0.0, odom_y = 0.0, odom_yaw = 0.0;
 };
 
 struct ObstacleClearance {
@@ -163,7 +166,8 @@ class EpisodeRunner {
 
 // summary.json as issue 4 lists it (plus message, anomalies, highlighted_frames, wall_s).
 std::string SummaryToJson(const EpisodeSummary& summary);
-// trajectory.csv: header t,x,y,yaw,v,omega,state,highlighted then one row per frame.
+// trajectory.csv: header t,x,y,yaw,v,omega,state,highlighted,odom_x,odom_y,odom_yaw then one
+// row per frame.
 std::string TrajectoryToCsv(const std::vector<TrajectoryRow>& trajectory);
 // Writes DIR/summary.json and DIR/trajectory.csv atomically (creates DIR).
 void WriteEpisode(const std::string& dir, const EpisodeResult& result);
