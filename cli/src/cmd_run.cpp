@@ -184,7 +184,7 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--sensor", args->sensor,
                   "Camera sensor model: clean (default: pixels as rendered) or webcam (noise, "
                   "lens blur, vignetting; seeded by --seed)")
-      ->check(CLI::IsMember({"clean", "webcam"}));
+      ->check(CLI::IsMember(render::Options::SensorNames()));
   cmd->add_option("--odometry-noise", args->odometry_noise,
                   "Relative std of each wheel-angle increment of the odometry, [0, 0.5] "
                   "(default 0: exact odometry; seeded by --seed)")

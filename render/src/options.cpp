@@ -54,10 +54,14 @@ Options Options::Webcam() {
   return options;
 }
 
+std::vector<std::string> Options::SensorNames() { return {"clean", "webcam"}; }
+
 Options Options::ForSensor(const std::string& sensor) {
   if (sensor == "clean") return Options();
   if (sensor == "webcam") return Webcam();
-  throw Error("sensor '" + sensor + "' is not one of clean, webcam");
+  std::string names;
+  for (const std::string& name : SensorNames()) names += (names.empty() ? "" : ", ") + name;
+  throw Error("sensor '" + sensor + "' is not one of " + names);
 }
 
 void Options::Validate() const {

@@ -428,7 +428,7 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& source_name,
       o.continue_after_collision = c->Choice({"false", "true"}) == 1;
     if (auto g = m.Get("goal")) sweep.goal = g->Numbers(2);
     if (auto sensor = m.Get("sensor")) {
-      const std::vector<std::string> sensors = {"clean", "webcam"};
+      const std::vector<std::string> sensors = render::Options::SensorNames();
       o.render = render::Options::ForSensor(sensors[sensor->Choice(sensors)]);
     }
     if (auto r = m.Get("render")) SetOptions(*r, o.render);  // over the sensor's preset

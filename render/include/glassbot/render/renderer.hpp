@@ -78,6 +78,7 @@ struct Options {
   // The options of a sensor model by name: "clean" (the defaults) or "webcam" (Webcam()); throws
   // Error naming the value otherwise.
   static Options ForSensor(const std::string& sensor);
+  static std::vector<std::string> SensorNames();  // the names ForSensor accepts: clean, webcam
   // Throws Error naming the field and its bound.
   void Validate() const;
   // Sets the field called `name` (as spelled above, e.g. "reflections") from `value`; throws
