@@ -28,3 +28,9 @@ glassbot_add_test(train_net_test
   SOURCES train_net_test.cpp
   LIBS glassbot::base nlohmann_json::nlohmann_json)
 add_dependencies(train_net_test glassbot)
+
+# scripts/validate: the validation sweeps and the loop frames, on a few short episodes
+glassbot_add_test(validate_test
+  SOURCES validate_test.cpp
+  LIBS glassbot::base nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+add_dependencies(validate_test glassbot)
