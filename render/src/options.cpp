@@ -54,11 +54,27 @@ Options Options::Webcam() {
   return options;
 }
 
-std::vector<std::string> Options::SensorNames() { return {"clean", "webcam"}; }
+namespace {
+
+// The sensor models by name: the one table SensorNames and ForSensor read.
+struct SensorPreset {
+  const char* name;
+  Options (*make)();
+};
+constexpr SensorPreset kSensors[] = {{"clean", [] { return Options(); }},
+                                     {"webcam", &Options::Webcam}};
+
+}  // namespace
+
+std::vector<std::string> Options::SensorNames() {
+  std::vector<std::string> names;
+  for (const SensorPreset& preset : kSensors) names.emplace_back(preset.name);
+  return names;
+}
 
 Options Options::ForSensor(const std::string& sensor) {
-  if (sensor == "clean") return Options();
-  if (sensor == "webcam") return Webcam();
+  for (const SensorPreset& preset : kSensors)
+    if (sensor == preset.name) return preset.make();
   std::string names;
   for (const std::string& name : SensorNames()) names += (names.empty() ? "" : ", ") + name;
   throw Error("sensor '" + sensor + "' is not one of " + names);
