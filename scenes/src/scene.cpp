@@ -11,7 +11,7 @@
 namespace glassbot::scenes {
 namespace {
 
-constexpr EnumNames<TextureKind, 8> kTextureKinds{{
+constexpr EnumNames<TextureKind, 9> kTextureKinds{{
     {TextureKind::kNone, "none"},
     {TextureKind::kTiles, "tiles"},
     {TextureKind::kWood, "wood"},
@@ -19,6 +19,7 @@ constexpr EnumNames<TextureKind, 8> kTextureKinds{{
     {TextureKind::kBrick, "brick"},
     {TextureKind::kStripes, "stripes"},
     {TextureKind::kPoster, "poster"},
+    {TextureKind::kRandom, "random"},
     {TextureKind::kImage, "image"},
 }};
 constexpr EnumNames<Shape, 6> kShapes{{

@@ -284,6 +284,71 @@ cv::Mat Poster(const Texture& t, int n, std::mt19937_64& rng) {
   return img;
 }
 
+// domain randomisation (Tobin et al. 2017, "Domain randomization for transferring deep neural
+// networks from simulation to the real world"): a pattern of none of the families above, so that
+// to a learner no one look of a wall or floor stands for "not glass". Per seed one of: fractal
+// noise, smooth or pushed into blotches; a checker or grid along a random integer direction
+// (seamless); overlapping ellipses and strokes. Between color_a and color_b, with a random hue
+// over part of the tile on half of the seeds.
+cv::Mat RandomPattern(const Texture& t, int n, std::mt19937_64& rng) {
+  cv::Mat mix(n, n, CV_32F, cv::Scalar(0));
+  const int pattern = UniformInt(rng, 0, 2);
+  if (pattern == 0) {
+    mix = FractalNoise(n, UniformInt(rng, 2, 8), UniformInt(rng, 1, 5), Uniform(rng, 0.3, 0.8), rng);
+    const float slope = static_cast<float>(Uniform(rng, 0.5, 6.0));  // smooth ... blotchy
+    mix.forEach<float>([slope](float& v, const int*) { v = 1.0f / (1.0f + std::exp(-slope * v)); });
+  } else if (pattern == 1) {
+    // u along (a, b), v along (-b, a): whole periods across the tile either way, so it wraps
+    const int a = UniformInt(rng, 1, 6), b = UniformInt(rng, 0, 6);
+    const bool grid = Uniform(rng, 0, 1) < 0.4;
+    const double line = Uniform(rng, 0.05, 0.25);
+    for (int y = 0; y < n; ++y) {
+      float* m = mix.ptr<float>(y);
+      for (int x = 0; x < n; ++x) {
+        double u = static_cast<double>(a * x + b * y) / n, v = static_cast<double>(a * y - b * x) / n;
+        u -= std::floor(u);
+        v -= std::floor(v);
+        m[x] = grid ? (u < line || v < line ? 1.0f : 0.0f) : ((u < 0.5) != (v < 0.5) ? 1.0f : 0.0f);
+      }
+    }
+    mix = BlurPeriodic(mix, 0.6 * n / 256.0);
+  } else {
+    const int shapes = UniformInt(rng, 4, 24);
+    for (int i = 0; i < shapes; ++i) {
+      const cv::Scalar value(Uniform(rng, 0, 1));
+      const cv::Point c(UniformInt(rng, 0, n - 1), UniformInt(rng, 0, n - 1));
+      const cv::Size axes(static_cast<int>(n * Uniform(rng, 0.02, 0.3)) + 1,
+                          static_cast<int>(n * Uniform(rng, 0.02, 0.3)) + 1);
+      const double angle = Uniform(rng, 0, 180);
+      const bool stroke = Uniform(rng, 0, 1) < 0.35;
+      const int thickness = stroke ? std::max(1, static_cast<int>(n * Uniform(rng, 0.005, 0.03))) : cv::FILLED;
+      DrawWrapped(n, [&](int dx, int dy) {
+        cv::ellipse(mix, c + cv::Point(dx, dy), axes, angle, 0, 360, value, thickness);
+      });
+    }
+    mix = BlurPeriodic(mix, 0.8 * n / 256.0);
+  }
+  cv::Mat img = Mix(Bgr(t.color_a), Bgr(t.color_b), mix);
+  if (Uniform(rng, 0, 1) < 0.5) {
+    const cv::Vec3f srgb =
+        internal::HsvToBgr(Uniform(rng, 0, 360), Uniform(rng, 0.3, 0.9), Uniform(rng, 0.2, 0.9));
+    const cv::Vec3f hue(internal::SrgbToLinear(srgb[0]), internal::SrgbToLinear(srgb[1]),
+                        internal::SrgbToLinear(srgb[2]));
+    cv::Mat where = FractalNoise(n, UniformInt(rng, 2, 6), 3, 0.5, rng);
+    const float level = static_cast<float>(Uniform(rng, -0.5, 1.0));
+    where.forEach<float>([level](float& v, const int*) {
+      v = 1.0f / (1.0f + std::exp(-4.0f * (v - level)));  // about a third of the tile
+    });
+    cv::Mat accent(n, n, CV_32FC3, ToScalar(hue));
+    img = img + (accent - img).mul([&] {
+      cv::Mat w3;
+      cv::merge(std::vector<cv::Mat>{where, where, where}, w3);
+      return w3;
+    }());
+  }
+  return img;
+}
+
 // circular shift by (dx, dy): keeps the tile seamless and moves the wrap line off the pattern's
 // own grid (plank seams, stripe edges)
 cv::Mat Roll(const cv::Mat& img, int dx, int dy) {
@@ -332,6 +397,9 @@ cv::Mat MakeTextureTile(const Texture& texture, int size_px) {
       break;
     case TextureKind::kPoster:
       linear = Poster(texture, n, rng);
+      break;
+    case TextureKind::kRandom:
+      linear = RandomPattern(texture, n, rng);
       break;
     case TextureKind::kImage:
       GLASSBOT_CHECK(false);

@@ -14,9 +14,10 @@
 namespace glassbot::scenes {
 namespace {
 
-constexpr TextureKind kProcedural[] = {TextureKind::kTiles,   TextureKind::kWood,
-                                       TextureKind::kCarpet,  TextureKind::kBrick,
-                                       TextureKind::kStripes, TextureKind::kPoster};
+constexpr TextureKind kProcedural[] = {TextureKind::kTiles,  TextureKind::kWood,
+                                       TextureKind::kCarpet, TextureKind::kBrick,
+                                       TextureKind::kStripes, TextureKind::kPoster,
+                                       TextureKind::kRandom};
 
 Texture Make(TextureKind kind, std::uint64_t seed = 7) {
   Texture t;

@@ -25,7 +25,11 @@ struct Pose2 {
   double x = 0.0, y = 0.0, yaw = 0.0;
 };
 
-enum class TextureKind { kNone, kTiles, kWood, kCarpet, kBrick, kStripes, kPoster, kImage };
+enum class TextureKind {
+  kNone, kTiles, kWood, kCarpet, kBrick, kStripes, kPoster,
+  kRandom,  // domain randomisation: a pattern of no named family (scenes/README.md)
+  kImage
+};
 std::string ToString(TextureKind kind);
 TextureKind TextureKindFromString(const std::string& text);  // throws Error naming the value
 
