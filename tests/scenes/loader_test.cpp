@@ -115,6 +115,17 @@ TEST(ParseSceneTest, CompleteSceneFillsTheModel) {
   EXPECT_DOUBLE_EQ(scene.robot.camera.mount_pitch_deg, 15.0);
 }
 
+TEST(ParseSceneTest, TextureShorthandNamesEveryProceduralKind) {
+  for (const std::string name :
+       {"none", "tiles", "wood", "carpet", "brick", "stripes", "poster", "random"}) {
+    const Scene scene =
+        ParseScene(Edit("texture: {kind: tiles, scale: 0.5, seed: 7}", "texture: " + name), "t.yaml");
+    EXPECT_EQ(ToString(scene.materials[0].opaque.texture.kind), name);
+  }
+  EXPECT_THAT(SceneErrorOf(Edit("texture: {kind: tiles, scale: 0.5, seed: 7}", "texture: marble")),
+              AllOf(HasSubstr("marble"), HasSubstr("random")));
+}
+
 TEST(ParseSceneTest, DefaultsApplyWhenSectionsAreLeftOut) {
   const Scene scene = ParseScene("materials: [{name: m}]\n", "tiny.yaml");
   EXPECT_TRUE(scene.objects.empty());
