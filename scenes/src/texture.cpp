@@ -294,7 +294,8 @@ cv::Mat RandomPattern(const Texture& t, int n, std::mt19937_64& rng) {
   cv::Mat mix(n, n, CV_32F, cv::Scalar(0));
   const int pattern = UniformInt(rng, 0, 2);
   if (pattern == 0) {
-    mix = FractalNoise(n, UniformInt(rng, 2, 8), UniformInt(rng, 1, 5), Uniform(rng, 0.3, 0.8), rng);
+    mix =
+        FractalNoise(n, UniformInt(rng, 2, 8), UniformInt(rng, 1, 5), Uniform(rng, 0.3, 0.8), rng);
     const float slope = static_cast<float>(Uniform(rng, 0.5, 6.0));  // smooth ... blotchy
     mix.forEach<float>([slope](float& v, const int*) { v = 1.0f / (1.0f + std::exp(-slope * v)); });
   } else if (pattern == 1) {
@@ -305,7 +306,8 @@ cv::Mat RandomPattern(const Texture& t, int n, std::mt19937_64& rng) {
     for (int y = 0; y < n; ++y) {
       float* m = mix.ptr<float>(y);
       for (int x = 0; x < n; ++x) {
-        double u = static_cast<double>(a * x + b * y) / n, v = static_cast<double>(a * y - b * x) / n;
+        double u = static_cast<double>(a * x + b * y) / n,
+               v = static_cast<double>(a * y - b * x) / n;
         u -= std::floor(u);
         v -= std::floor(v);
         m[x] = grid ? (u < line || v < line ? 1.0f : 0.0f) : ((u < 0.5) != (v < 0.5) ? 1.0f : 0.0f);
@@ -321,7 +323,8 @@ cv::Mat RandomPattern(const Texture& t, int n, std::mt19937_64& rng) {
                           static_cast<int>(n * Uniform(rng, 0.02, 0.3)) + 1);
       const double angle = Uniform(rng, 0, 180);
       const bool stroke = Uniform(rng, 0, 1) < 0.35;
-      const int thickness = stroke ? std::max(1, static_cast<int>(n * Uniform(rng, 0.005, 0.03))) : cv::FILLED;
+      const int thickness =
+          stroke ? std::max(1, static_cast<int>(n * Uniform(rng, 0.005, 0.03))) : cv::FILLED;
       DrawWrapped(n, [&](int dx, int dy) {
         cv::ellipse(mix, c + cv::Point(dx, dy), axes, angle, 0, 360, value, thickness);
       });
@@ -337,14 +340,12 @@ cv::Mat RandomPattern(const Texture& t, int n, std::mt19937_64& rng) {
     cv::Mat where = FractalNoise(n, UniformInt(rng, 2, 6), 3, 0.5, rng);
     const float level = static_cast<float>(Uniform(rng, -0.5, 1.0));
     where.forEach<float>([level](float& v, const int*) {
-      v = 1.0f / (1.0f + std::exp(-4.0f * (v - level)));  // about a third of the tile
+      v = 1.0f / (1.0f + std::exp(-4.0f * (v - level)));  // a sixth to two thirds of the tile
     });
-    cv::Mat accent(n, n, CV_32FC3, ToScalar(hue));
-    img = img + (accent - img).mul([&] {
-      cv::Mat w3;
-      cv::merge(std::vector<cv::Mat>{where, where, where}, w3);
-      return w3;
-    }());
+    cv::Mat where3;
+    cv::merge(std::vector<cv::Mat>{where, where, where}, where3);
+    const cv::Mat accent(n, n, CV_32FC3, ToScalar(hue));
+    img += (accent - img).mul(where3);
   }
   return img;
 }

@@ -118,8 +118,8 @@ TEST(ParseSceneTest, CompleteSceneFillsTheModel) {
 TEST(ParseSceneTest, TextureShorthandNamesEveryProceduralKind) {
   for (const std::string name :
        {"none", "tiles", "wood", "carpet", "brick", "stripes", "poster", "random"}) {
-    const Scene scene =
-        ParseScene(Edit("texture: {kind: tiles, scale: 0.5, seed: 7}", "texture: " + name), "t.yaml");
+    const Scene scene = ParseScene(
+        Edit("texture: {kind: tiles, scale: 0.5, seed: 7}", "texture: " + name), "t.yaml");
     EXPECT_EQ(ToString(scene.materials[0].opaque.texture.kind), name);
   }
   EXPECT_THAT(SceneErrorOf(Edit("texture: {kind: tiles, scale: 0.5, seed: 7}", "texture: marble")),

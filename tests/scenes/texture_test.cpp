@@ -14,10 +14,9 @@
 namespace glassbot::scenes {
 namespace {
 
-constexpr TextureKind kProcedural[] = {TextureKind::kTiles,  TextureKind::kWood,
-                                       TextureKind::kCarpet, TextureKind::kBrick,
-                                       TextureKind::kStripes, TextureKind::kPoster,
-                                       TextureKind::kRandom};
+constexpr TextureKind kProcedural[] = {
+    TextureKind::kTiles,   TextureKind::kWood,   TextureKind::kCarpet, TextureKind::kBrick,
+    TextureKind::kStripes, TextureKind::kPoster, TextureKind::kRandom};
 
 Texture Make(TextureKind kind, std::uint64_t seed = 7) {
   Texture t;

@@ -26,7 +26,13 @@ struct Pose2 {
 };
 
 enum class TextureKind {
-  kNone, kTiles, kWood, kCarpet, kBrick, kStripes, kPoster,
+  kNone,
+  kTiles,
+  kWood,
+  kCarpet,
+  kBrick,
+  kStripes,
+  kPoster,
   kRandom,  // domain randomisation: a pattern of no named family (scenes/README.md)
   kImage
 };
