@@ -38,8 +38,12 @@ constexpr double kWallMargin_m = 0.05;  // objects keep this far inside the floo
 const std::vector<std::string> kGlassShapeNames = {"pane", "box",  "cylinder", "bottle",
                                                    "vase", "door", "spill"};
 const std::vector<std::string> kDistractorNames = {"box", "cylinder", "sphere"};
-const std::vector<std::string> kSurfaceKinds = {"none",  "tiles",   "wood",   "carpet",
-                                                "brick", "stripes", "poster", "random"};
+// the procedural kinds: an image texture needs a file, which a spec's surfaces do not name
+const std::vector<std::string> kSurfaceKinds = [] {
+  std::vector<std::string> names = TextureKindNames();
+  std::erase(names, ToString(TextureKind::kImage));
+  return names;
+}();
 
 std::uint64_t SplitMix64(std::uint64_t x) {
   x += 0x9E3779B97F4A7C15ull;

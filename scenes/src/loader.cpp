@@ -162,8 +162,7 @@ class SceneParser {
 
   // `texture: brick` or `texture: {kind: brick, scale: 0.25, ...}`
   Texture ParseTexture(const Value& v) {
-    static const std::vector<std::string> kKinds = {
-        "none", "tiles", "wood", "carpet", "brick", "stripes", "poster", "random", "image"};
+    static const std::vector<std::string> kKinds = TextureKindNames();
     Texture texture;
     if (v.IsScalar()) {
       texture.kind = TextureKindFromString(kKinds[v.Choice(kKinds)]);

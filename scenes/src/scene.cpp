@@ -99,6 +99,11 @@ std::string ToString(TextureKind kind) { return EnumName(kTextureKinds, kind); }
 TextureKind TextureKindFromString(const std::string& text) {
   return EnumFromName(kTextureKinds, text, "texture");
 }
+std::vector<std::string> TextureKindNames() {
+  std::vector<std::string> names;
+  for (const auto& [kind, name] : kTextureKinds) names.emplace_back(name);
+  return names;
+}
 std::string ToString(Shape shape) { return EnumName(kShapes, shape); }
 Shape ShapeFromString(const std::string& text) { return EnumFromName(kShapes, text, "shape"); }
 std::string ToString(Physics physics) { return EnumName(kPhysics, physics); }

@@ -38,6 +38,7 @@ enum class TextureKind {
 };
 std::string ToString(TextureKind kind);
 TextureKind TextureKindFromString(const std::string& text);  // throws Error naming the value
+std::vector<std::string> TextureKindNames();  // every kind's name, in declaration order
 
 // A procedural or image texture, mapped by the mesh's uv coordinates (in metres for
 // primitives, so `scale_m` is the world size of one repeat).
