@@ -214,17 +214,15 @@ float MaxOf(vec3 c) { return max(c.r, max(c.g, c.b)); }
 
 // what is seen through the glass: four bilinear taps on a diagonal cross (a ~4x4 box blur); a
 // blur wider than 3 px takes its taps from the mipmap levels (which the renderer builds for
-// materials that blur that wide)
+// materials that blur that wide), texels of 2/3 the radius with the taps half a radius out (a
+// smooth blur about as wide); a sharp one (<= 0.25 px) puts all four on the pixel. One path with
+// its offset and level selected, no branch: llvmpipe runs every side of a branch whose condition
+// varies over the pixels (the radius does behind scattering glass and dirt), and the branched
+// form cost two_panes_gap's glass pass a fifth more at 320x240
 vec3 Background(vec2 uv, float radius) {
-  if (radius <= 0.25) return Decoded(uv);
-  if (radius <= 3.0) {
-    vec2 d = radius * u_inv_size;
-    return 0.25 * (Decoded(uv + vec2(d.x, d.y)) + Decoded(uv + vec2(-d.x, d.y)) +
-                   Decoded(uv + vec2(d.x, -d.y)) + Decoded(uv + vec2(-d.x, -d.y)));
-  }
-  // texels of 2/3 the radius, four taps half a radius out: a smooth blur about as wide
-  float lod = log2(radius / 1.5);
-  vec2 d = 0.5 * radius * u_inv_size;
+  float reach = radius <= 0.25 ? 0.0 : radius <= 3.0 ? radius : 0.5 * radius;
+  float lod = radius <= 3.0 ? 0.0 : log2(radius / 1.5);
+  vec2 d = reach * u_inv_size;
   vec3 a = textureLod(u_background, uv + vec2(d.x, d.y), lod).rgb;
   vec3 b = textureLod(u_background, uv + vec2(-d.x, d.y), lod).rgb;
   vec3 c = textureLod(u_background, uv + vec2(d.x, -d.y), lod).rgb;
