@@ -72,10 +72,24 @@ TEST(TrainNetTest, TwoEpochsOnTinyRendersExportAModelGlassbotRunsWithItsProvenan
   ASSERT_EQ(epoch.exit_code, 0) << epoch.output;
   EXPECT_THAT(epoch.output, HasSubstr("epoch 1 of 2"));
 
+  // the patchify stem trains, exports and runs in the same slot, and says so in its provenance
+  const std::string patch = (dir / "patch.onnx").string();
+  const CliResult patched = RunShell(kTrainNet + " --train-dir " + (dir / "train").string() +
+                                     " --val-dir " + (dir / "val").string() +
+                                     " --epochs 1 --batch 3 --input 64x48 --width 4 --threads 1" +
+                                     " --no-eval --stem patch --out " + patch);
+  ASSERT_EQ(patched.exit_code, 0) << patched.output;
+  const CliResult patch_detected = RunGlassbot("detect " + image + " --detector onnx:" + patch +
+                                               " --out " + (dir / "detect_patch").string());
+  ASSERT_EQ(patch_detected.exit_code, 0) << patch_detected.output;
+  EXPECT_THAT(patch_detected.output, HasSubstr("reduce 1 stem patch"));
+  EXPECT_THAT(patch_detected.output, HasSubstr("16x12 out"));  // 1/4 of the input, as conv's
+
   // bad flags: argparse's one line and exit 2, nothing written
   for (const std::string& args : {std::string(" --input 64"), std::string(" --input 60x45"),
                                   std::string(" --epochs 0"), std::string(" --batch 9"),
-                                  std::string(" --foot-weight 0"), std::string(" --keep-by iou")}) {
+                                  std::string(" --foot-weight 0"), std::string(" --keep-by iou"),
+                                  std::string(" --stem fast")}) {
     const CliResult bad = RunShell(train + (dir / "bad.onnx").string() + args);
     EXPECT_NE(bad.exit_code, 0) << args << "\n" << bad.output;
     EXPECT_FALSE(fs::exists(dir / "bad.onnx")) << args;
