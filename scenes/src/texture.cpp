@@ -333,10 +333,8 @@ cv::Mat RandomPattern(const Texture& t, int n, std::mt19937_64& rng) {
   }
   cv::Mat img = Mix(Bgr(t.color_a), Bgr(t.color_b), mix);
   if (Uniform(rng, 0, 1) < 0.5) {
-    const cv::Vec3f srgb =
-        internal::HsvToBgr(Uniform(rng, 0, 360), Uniform(rng, 0.3, 0.9), Uniform(rng, 0.2, 0.9));
-    const cv::Vec3f hue(internal::SrgbToLinear(srgb[0]), internal::SrgbToLinear(srgb[1]),
-                        internal::SrgbToLinear(srgb[2]));
+    const cv::Vec3f hue = Bgr(internal::SrgbBgrToLinearRgb(
+        internal::HsvToBgr(Uniform(rng, 0, 360), Uniform(rng, 0.3, 0.9), Uniform(rng, 0.2, 0.9))));
     cv::Mat where = FractalNoise(n, UniformInt(rng, 2, 6), 3, 0.5, rng);
     const float level = static_cast<float>(Uniform(rng, -0.5, 1.0));
     where.forEach<float>([level](float& v, const int*) {
