@@ -340,9 +340,9 @@ EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, const Agent& agent,
       shot.range.bearing_rad.push_back(sensor.Bearing(ray));
 
   // frame n: captured (rendered, scanned) at t_n, detected, turned into a command; then the
-  // physics runs to t_(n+1). Overlapped, frame n is detected on the worker while the physics
-  // runs and frame n+1 is captured, and its command is issued after that (it takes effect at
-  // t_(n+1) or later either way).
+  // physics runs to t_(n+1). Overlapped, frame n is detected and its command decided on the
+  // worker while the physics runs and frame n+1 is captured, and the command is queued after
+  // that (it takes effect at t_(n+1) or later either way).
   const detector::Detection* detection = nullptr;
   FrameView view;
   auto capture = [&](int frame) {
@@ -369,15 +369,21 @@ EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, const Agent& agent,
   auto detect = [&](int frame) {
     detection = perception.Detect(frame % 2, Mix(seed, 1000 + frame), detect_ms);
   };
-  auto issue_command = [&](const Shot& shot) {
+  // the controller's command for a frame's shot and detection; reads nothing the physics or the
+  // next capture writes, so overlapped it runs on the worker after the detection
+  controller::Command command;
+  auto decide = [&](const Shot& shot) {
     const auto start = Clock::now();
     observation.t = shot.t;
     observation.odometry = shot.odometry;
     observation.goal = shot.goal;
     observation.detection = detection;
     observation.scan = sensor.enabled ? &shot.range : nullptr;
-    const controller::Command command = control->Step(observation);
+    command = control->Step(observation);
     control_ms += MsSince(start);
+  };
+  // the command queued to take effect after the latency, and the frame's record
+  auto issue_command = [&](const Shot& shot) {
     pending.emplace_back(shot.step + latency_steps, command);
 
     TrajectoryRow row;
@@ -412,9 +418,13 @@ EpisodeResult EpisodeRunner::Run(const scenes::Scene& scene, const Agent& agent,
   for (int frame = 0; !done; ++frame) {
     const Shot& shot = shots[frame % 2];
     if (worker) {
-      worker->Start([&detect, frame] { detect(frame); });
+      worker->Start([&detect, &decide, &shot, frame] {
+        detect(frame);
+        decide(shot);
+      });
     } else {
       detect(frame);
+      decide(shot);
       issue_command(shot);
     }
 

@@ -5,6 +5,11 @@ glassbot_add_benchmark(detector_bench
 glassbot_add_benchmark(sim_bench
   SOURCES sim_bench.cpp
   LIBS glassbot::sim glassbot::scenes)
+# the same episodes with overlapped frames, rasterised as glassbot run rasterises them then
+glassbot_add_benchmark(overlap_bench
+  SOURCES sim_bench.cpp
+  LIBS glassbot::sim glassbot::scenes)
+target_compile_definitions(overlap_bench PRIVATE GLASSBOT_OVERLAPPED_FRAMES)
 glassbot_add_benchmark(synth2d_bench
   SOURCES synth2d_bench.cpp
   LIBS glassbot::scenes)

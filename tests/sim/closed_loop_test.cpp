@@ -332,11 +332,14 @@ TEST(ClosedLoopTest, OverlappedFramesGiveWhatInOrderFramesGive) {
   in_order.overlap_frames = false;
   ASSERT_TRUE(OverlapsFrames(scene, overlapped));
   ASSERT_FALSE(OverlapsFrames(scene, in_order));
-  for (const Agent& kind : {Agent{"crba"}, Agent{"truth"}}) {
+  // overlapped, the worker decides each command too: the planner's state must not notice
+  for (const Agent& kind :
+       {Agent{"crba"}, Agent{"truth"}, Agent{"truth", "planner"}, Agent{"net", "planner"}}) {
     const EpisodeResult a = RunEpisode(scene, kind, 3, overlapped);
     const EpisodeResult b = RunEpisode(scene, kind, 3, in_order);
     EXPECT_GT(a.summary.frames, 10);
-    EXPECT_EQ(TrajectoryToCsv(a.trajectory), TrajectoryToCsv(b.trajectory)) << kind.detector;
+    EXPECT_EQ(TrajectoryToCsv(a.trajectory), TrajectoryToCsv(b.trajectory))
+        << kind.detector << " + " << kind.controller;
     EXPECT_EQ(ToString(a.summary.outcome), ToString(b.summary.outcome));
     EXPECT_EQ(a.summary.path_length_m, b.summary.path_length_m);
     EXPECT_EQ(a.summary.highlighted_frames, b.summary.highlighted_frames);

@@ -45,9 +45,10 @@ struct EpisodeOptions {
   bool continue_after_collision = false;  // keep going after the first collision (to the goal/limit)
   double camera_rate_hz = 0.0;    // Hz, >= 0: camera and control rate; 0 = the scene's camera rate
   double latency_s = 0.0;         // s, [0, 1]: capture-to-actuation delay of each command
-  // With a latency of at least one camera period, detect each frame on a thread of its own
-  // while the physics and the next frame's rendering go on (the results are the same either
-  // way; off, or with a frame callback, every frame runs in order on the calling thread).
+  // With a latency of at least one camera period, detect each frame and decide its command on
+  // a thread of its own while the physics and the next frame's rendering go on (the results are
+  // the same either way; off, or with a frame callback, every frame runs in order on the
+  // calling thread).
   bool overlap_frames = true;
   int width = 0, height = 0;      // px, >= 0: camera resolution; 0 = the scene's camera
   int threads = 1;                // [1, 64]: detector threads (results identical for any value)
