@@ -332,11 +332,13 @@ TEST(ClosedLoopTest, OverlappedFramesGiveWhatInOrderFramesGive) {
   in_order.overlap_frames = false;
   ASSERT_TRUE(OverlapsFrames(scene, overlapped));
   ASSERT_FALSE(OverlapsFrames(scene, in_order));
-  // overlapped, the worker decides each command too: the planner's state must not notice
+  // overlapped, the worker decides each command too: the planner's state must not notice.
+  // One runner for all (one renderer: fewer shader compilations, which TSan's lock count adds up)
+  EpisodeRunner runner;
   for (const Agent& kind :
        {Agent{"crba"}, Agent{"truth"}, Agent{"truth", "planner"}, Agent{"net", "planner"}}) {
-    const EpisodeResult a = RunEpisode(scene, kind, 3, overlapped);
-    const EpisodeResult b = RunEpisode(scene, kind, 3, in_order);
+    const EpisodeResult a = runner.Run(scene, kind, 3, overlapped);
+    const EpisodeResult b = runner.Run(scene, kind, 3, in_order);
     EXPECT_GT(a.summary.frames, 10);
     EXPECT_EQ(TrajectoryToCsv(a.trajectory), TrajectoryToCsv(b.trajectory))
         << kind.detector << " + " << kind.controller;
