@@ -50,7 +50,7 @@ void Transform1D(const double* f, int n, double* d, int* v, double* z) {
 
 }  // namespace
 
-void DistanceField::Compute(const OccupancyGrid& grid) {
+void DistanceField::Compute(const OccupancyGrid& grid, std::uint8_t layers) {
   const int n = grid.cells();
   cells_ = n;
   resolution_ = grid.resolution();
@@ -69,13 +69,13 @@ void DistanceField::Compute(const OccupancyGrid& grid) {
     const std::uint8_t* row = occupied.data() + static_cast<std::size_t>(j) * n;
     int last = -1;  // the last obstacle seen
     for (int i = 0; i < n; ++i) {
-      if (row[i]) last = i;
+      if (row[i] & layers) last = i;
       columns_[static_cast<std::size_t>(i) * n + j] =
           last < 0 ? kFar : double(i - last) * (i - last);
     }
     last = -1;
     for (int i = n - 1; i >= 0; --i) {
-      if (row[i]) last = i;
+      if (row[i] & layers) last = i;
       double& out = columns_[static_cast<std::size_t>(i) * n + j];
       if (last >= 0) out = std::min(out, double(last - i) * (last - i));
     }
@@ -106,8 +106,8 @@ double DistanceField::At(const Eigen::Vector2d& p, double outside) const {
 }
 
 void NavigationFunction::Compute(const OccupancyGrid& grid, const DistanceField& distance,
-                                 const Eigen::Vector2d& goal, double reach_m,
-                                 const PlannerOptions& options) {
+                                 const DistanceField& opaque, const Eigen::Vector2d& goal,
+                                 double reach_m, const PlannerOptions& options) {
   const int n = grid.cells();
   factor_ = std::max(
       1, static_cast<int>(std::lround(options.navfn_resolution_m / options.grid_resolution_m)));
@@ -128,14 +128,16 @@ void NavigationFunction::Compute(const OccupancyGrid& grid, const DistanceField&
   done_.assign(count, 1);
   for (int b = 0; b < m; ++b)
     for (int a = 0; a < m; ++a) {
-      double nearest = std::numeric_limits<double>::infinity();
+      double nearest = std::numeric_limits<double>::infinity(), nearest_opaque = nearest;
       bool seen = false;
       for (int j = b * factor_; j < std::min(n, (b + 1) * factor_); ++j)
         for (int i = a * factor_; i < std::min(n, (a + 1) * factor_); ++i) {
           nearest = std::min(nearest, distance.AtCell(i, j));
+          nearest_opaque = std::min(nearest_opaque, opaque.AtCell(i, j));
           seen = seen || grid.State(i, j) != CellState::kUnknown;
         }
-      const double cost = CellCost(nearest - grid.resolution() / 2, seen);
+      const double half_cell = grid.resolution() / 2;
+      const double cost = CellCost(nearest - half_cell, nearest_opaque - half_cell, seen);
       cost_[Index(a, b)] = static_cast<float>(cost);
       done_[Index(a, b)] = 0;
     }
@@ -180,7 +182,7 @@ void NavigationFunction::Compute(const OccupancyGrid& grid, const DistanceField&
     lowest = std::min<double>(lowest, value_[index]);
     highest = std::max<double>(highest, value_[index]);
   }
-  const double dearest = h * std::max({options.lethal_cost, options.tight_cost,
+  const double dearest = h * std::max({options.opaque_lethal_cost, options.tight_cost,
                                        options.unknown_cost + options.obstacle_cost});
   const long ring = static_cast<long>(std::ceil((highest - lowest + dearest) * per_width)) + 2;
   if (static_cast<long>(buckets_.size()) < ring) buckets_.resize(ring);
@@ -226,8 +228,10 @@ void NavigationFunction::Compute(const OccupancyGrid& grid, const DistanceField&
   }
 }
 
-double NavigationFunction::CellCost(double clearance_m, bool seen) const {
+double NavigationFunction::CellCost(double clearance_m, double opaque_clearance_m,
+                                    bool seen) const {
   const PlannerOptions& o = options_;
+  if (opaque_clearance_m < reach_m_) return o.opaque_lethal_cost;
   if (clearance_m < reach_m_) return o.lethal_cost;
   const double beyond = clearance_m - reach_m_ - o.navfn_margin_m;
   if (beyond < 0) return o.tight_cost;
@@ -244,7 +248,8 @@ bool NavigationFunction::Narrowed(double cost, double clearance_m) const {
            : f >= static_cast<float>(options_.tight_cost) ? 1
                                                           : 0;
   };
-  return band(CellCost(clearance_m, /*seen=*/true)) > band(cost);
+  // (glass or opaque: both lethal costs are in the lethal band)
+  return band(CellCost(clearance_m, clearance_m, /*seen=*/true)) > band(cost);
 }
 
 double NavigationFunction::At(const Eigen::Vector2d& p) const {

@@ -15,7 +15,8 @@ namespace glassbot::controller::internal {
 // Felzenszwalb and Huttenlocher's lower envelope of parabolas, one pass per axis.
 class DistanceField {
  public:
-  void Compute(const OccupancyGrid& grid);
+  // `layers`: the mask of LayerBit whose obstacles count (a cell occupied in another only is free)
+  void Compute(const OccupancyGrid& grid, std::uint8_t layers = kAllLayers);
   // Distance at p (odometry frame; bilinear between cell centres), or `outside` beyond the
   // window, where nothing is known: free.
   double At(const Eigen::Vector2d& p, double outside) const;
@@ -37,17 +38,21 @@ class DistanceField {
 // known, so free) over cells of navfn_resolution_m. A cell costs 1 per metre in the open
 // (unknown_cost where no sensor has seen it), more near obstacles (obstacle_cost over
 // inflation_m beyond the footprint's reach and navfn_margin_m), tight_cost where only the arcs'
-// margin fits and lethal_cost where the footprint does not fit, so every cell has a finite value
-// and paths keep to the middle of gaps.
+// margin fits, and where the footprint does not fit lethal_cost (opaque_lethal_cost where it
+// would overlap what the laser sees), so every cell has a finite value, paths keep to the middle
+// of gaps, and a way that only the camera's glass closes is dearer than an open one but cheaper
+// than one through a wall.
 class NavigationFunction {
  public:
-  // `reach_m`: the clearance the footprint needs at its circles' centres (radius plus the arcs'
-  // safety margin).
+  // `distance`: to every obstacle; `opaque`: to the laser layer's only. `reach_m`: the clearance
+  // the footprint needs at its circles' centres (radius plus the arcs' safety margin).
   void Compute(const OccupancyGrid& grid, const DistanceField& distance,
-               const Eigen::Vector2d& goal, double reach_m, const PlannerOptions& options);
-  // The cost per metre of a cell whose nearest obstacle is `clearance_m` beyond it, as the last
-  // Compute priced it (`seen`: some sensor saw the cell).
-  double CellCost(double clearance_m, bool seen) const;
+               const DistanceField& opaque, const Eigen::Vector2d& goal, double reach_m,
+               const PlannerOptions& options);
+  // The cost per metre of a cell whose nearest obstacle is `clearance_m` beyond it and nearest
+  // opaque obstacle `opaque_clearance_m`, as the last Compute priced it (`seen`: some sensor saw
+  // the cell).
+  double CellCost(double clearance_m, double opaque_clearance_m, bool seen) const;
   // Whether a cell that the last Compute priced at `cost` (CostAt) is now, at `clearance_m`,
   // in a harder band: tight or lethal where it was open, lethal where it was tight.
   bool Narrowed(double cost, double clearance_m) const;

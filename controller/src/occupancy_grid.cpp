@@ -149,9 +149,10 @@ void OccupancyGrid::Integrate(Layer layer, const FloorEvidence& evidence, const 
 }
 
 void OccupancyGrid::Refresh(int index) {
-  bool occupied = false;
-  for (const std::vector<float>& layer : log_odds_) occupied |= layer[index] >= occupied_at_;
-  occupied_[index] = occupied ? 1 : 0;
+  std::uint8_t occupied = 0;
+  for (int layer = 0; layer < kLayers; ++layer)
+    if (log_odds_[layer][index] >= occupied_at_) occupied |= LayerBit(static_cast<Layer>(layer));
+  occupied_[index] = occupied;
 }
 
 float OccupancyGrid::LogOdds(Layer layer, int i, int j) const {
@@ -162,6 +163,11 @@ float OccupancyGrid::LogOdds(Layer layer, int i, int j) const {
 bool OccupancyGrid::Occupied(int i, int j) const {
   GLASSBOT_CHECK_MSG(Contains(i, j), "cell " << i << "," << j);
   return occupied_[Index(i, j)] != 0;
+}
+
+bool OccupancyGrid::Occupied(Layer layer, int i, int j) const {
+  GLASSBOT_CHECK_MSG(Contains(i, j), "cell " << i << "," << j);
+  return (occupied_[Index(i, j)] & LayerBit(layer)) != 0;
 }
 
 CellState OccupancyGrid::State(int i, int j) const {

@@ -307,7 +307,8 @@ struct Planner::Impl {
 
   PlannerOptions options;
   OccupancyGrid grid;
-  internal::DistanceField distance;
+  internal::DistanceField distance;  // to every obstacle, each frame (the arcs' clearance)
+  internal::DistanceField opaque;    // to the laser's, at each replan (the navigation function's)
   internal::NavigationFunction navfn;
   FloorEvidence evidence;
   std::vector<double> circles_x;  // footprint circle centres along the robot's x axis (m)
@@ -385,7 +386,8 @@ Command Planner::Step(const Observation& obs) {
                                  s.distance.At(q, kOutsideClearance) - s.grid.resolution() / 2);
   }
   if (replan) {
-    s.navfn.Compute(s.grid, s.distance, obs.goal, reach, o);
+    s.opaque.Compute(s.grid, LayerBit(Layer::kLaser));
+    s.navfn.Compute(s.grid, s.distance, s.opaque, obs.goal, reach, o);
     s.navfn_t = obs.t;
     s.path = s.navfn.PathFrom(p);
   }

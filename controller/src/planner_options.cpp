@@ -32,12 +32,12 @@ constexpr std::array kPlannerFields{
     GLASSBOT_FIELD(navfn_resolution_m), GLASSBOT_FIELD(navfn_margin_m),
     GLASSBOT_FIELD(inflation_m),        GLASSBOT_FIELD(obstacle_cost),
     GLASSBOT_FIELD(unknown_cost),       GLASSBOT_FIELD(tight_cost),
-    GLASSBOT_FIELD(lethal_cost),        GLASSBOT_FIELD(replan_period_s),
-    GLASSBOT_FIELD(goal_tolerance_m),   GLASSBOT_FIELD(stuck_time_s),
-    GLASSBOT_FIELD(stuck_distance_m),   GLASSBOT_FIELD(blocked_frames),
-    GLASSBOT_FIELD(backoff_speed),      GLASSBOT_FIELD(backoff_m),
-    GLASSBOT_FIELD(recovery_yaw_rate),  GLASSBOT_FIELD(recovery_turn_rad),
-    GLASSBOT_FIELD(heading_tolerance),
+    GLASSBOT_FIELD(lethal_cost),        GLASSBOT_FIELD(opaque_lethal_cost),
+    GLASSBOT_FIELD(replan_period_s),    GLASSBOT_FIELD(goal_tolerance_m),
+    GLASSBOT_FIELD(stuck_time_s),       GLASSBOT_FIELD(stuck_distance_m),
+    GLASSBOT_FIELD(blocked_frames),     GLASSBOT_FIELD(backoff_speed),
+    GLASSBOT_FIELD(backoff_m),          GLASSBOT_FIELD(recovery_yaw_rate),
+    GLASSBOT_FIELD(recovery_turn_rad),  GLASSBOT_FIELD(heading_tolerance),
 };
 #undef GLASSBOT_FIELD
 
@@ -109,6 +109,8 @@ void PlannerOptions::Validate() const {
   require(NonNegative(obstacle_cost), "obstacle_cost", ">= 0", obstacle_cost);
   require(std::isfinite(unknown_cost) && unknown_cost >= 1, "unknown_cost", ">= 1", unknown_cost);
   require(std::isfinite(lethal_cost) && lethal_cost >= 1, "lethal_cost", ">= 1", lethal_cost);
+  require(std::isfinite(opaque_lethal_cost) && opaque_lethal_cost >= lethal_cost,
+          "opaque_lethal_cost", ">= lethal_cost", opaque_lethal_cost);
   require(std::isfinite(tight_cost) && tight_cost >= 1 && tight_cost <= lethal_cost, "tight_cost",
           "in [1, lethal_cost]", tight_cost);
   require(In(replan_period_s, 0, 10), "replan_period_s", "in [0, 10]", replan_period_s);

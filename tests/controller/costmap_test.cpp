@@ -28,6 +28,18 @@ OccupancyGrid GridWith(const PlannerOptions& options, const std::vector<Eigen::V
   return grid;
 }
 
+// the planner's navigation function on `grid`: the distance fields to every obstacle and to the
+// laser's, then the fast marching
+NavigationFunction NavfnOn(const OccupancyGrid& grid, const Eigen::Vector2d& goal, double reach,
+                           const PlannerOptions& options) {
+  DistanceField all, opaque;
+  all.Compute(grid);
+  opaque.Compute(grid, LayerBit(Layer::kLaser));
+  NavigationFunction navfn;
+  navfn.Compute(grid, all, opaque, goal, reach, options);
+  return navfn;
+}
+
 TEST(CostmapTest, DistanceFieldIsExactAtCellCentres) {
   PlannerOptions options;
   options.grid_size_m = 3.0;
@@ -58,11 +70,7 @@ TEST(CostmapTest, PathGoesThroughTheMiddleOfAGapToAGoalBeyondTheWindow) {
   for (double y = -3.9; y < 3.9; y += 0.02)
     if (y < 0.6 || y > 1.4) wall.emplace_back(1.0, y);
   const OccupancyGrid grid = GridWith(options, wall);
-  DistanceField field;
-  field.Compute(grid);
-  NavigationFunction navfn;
-  const double reach = 0.24;
-  navfn.Compute(grid, field, {10.0, 0.0}, reach, options);
+  const NavigationFunction navfn = NavfnOn(grid, {10.0, 0.0}, 0.24, options);
   const std::vector<Eigen::Vector2d> path = navfn.PathFrom({0.0, 0.0});
   ASSERT_GT(path.size(), 10u);
   bool crossed = false;
@@ -76,8 +84,8 @@ TEST(CostmapTest, PathGoesThroughTheMiddleOfAGapToAGoalBeyondTheWindow) {
   EXPECT_GT(path.back().x(), 3.8);
   for (std::size_t k = 1; k < path.size(); ++k)
     EXPECT_LT(navfn.At(path[k]), navfn.At(path[k - 1]) + 1e-9);
-  // in the wall the footprint does not fit; in the open a cell costs 1 per metre
-  EXPECT_EQ(navfn.CostAt({1.0, -2.0}), options.lethal_cost);
+  // in the wall (the laser's) the footprint does not fit; in the open a cell costs 1 per metre
+  EXPECT_EQ(navfn.CostAt({1.0, -2.0}), options.opaque_lethal_cost);
   EXPECT_EQ(navfn.CostAt({-2.0, -2.0}), 1.0);
   EXPECT_TRUE(navfn.ComputedFor(grid, {10.0, 0.0}));
   EXPECT_TRUE(navfn.ComputedFor(grid, {10.0, 0.04}));
@@ -88,11 +96,8 @@ TEST(CostmapTest, AGoalInsideIsTheLowestCellAndDistancesAreMetric) {
   PlannerOptions options;
   options.obstacle_cost = 0.0;
   const OccupancyGrid grid = GridWith(options, {});
-  DistanceField field;
-  field.Compute(grid);
-  NavigationFunction navfn;
   const Eigen::Vector2d goal(1.05, 0.55);
-  navfn.Compute(grid, field, goal, 0.24, options);
+  const NavigationFunction navfn = NavfnOn(grid, goal, 0.24, options);
   EXPECT_NEAR(navfn.At(goal), 0.0, 0.08);
   // 8-connected: within 8 % of the straight-line distance in open space
   for (const Eigen::Vector2d& p :
@@ -111,19 +116,14 @@ TEST(CostmapTest, AGapOnlyTheArcsFitIsTightAndTakenWhereThereIsNoWiderOne) {
     std::vector<Eigen::Vector2d> wall;
     for (double y = -3.9; y < 3.9; y += 0.02)
       if (std::abs(y - 1.05) > gap / 2) wall.emplace_back(1.0, y);
-    const OccupancyGrid grid = GridWith(options, wall);
-    DistanceField field;
-    field.Compute(grid);
-    NavigationFunction navfn;
-    navfn.Compute(grid, field, {3.0, 0.0}, reach, options);
-    return navfn;
+    return NavfnOn(GridWith(options, wall), {3.0, 0.0}, reach, options);
   };
   // a wide gap is open; one the arcs fit through, but not with the margin, is tight; one the
   // footprint does not fit is lethal
   EXPECT_LT(navfn_for(1.0).CostAt({1.05, 1.05}), options.tight_cost);
   const NavigationFunction tight = navfn_for(0.68);  // 0.275 m from the gap's middle cells
   EXPECT_EQ(tight.CostAt({1.05, 1.05}), options.tight_cost);
-  EXPECT_EQ(navfn_for(0.4).CostAt({1.05, 1.05}), options.lethal_cost);
+  EXPECT_EQ(navfn_for(0.4).CostAt({1.05, 1.05}), options.opaque_lethal_cost);
   // the tight gap is still the way through: cheaper than crossing the wall
   bool crossed = false;
   const std::vector<Eigen::Vector2d> path = tight.PathFrom({0.0, 0.0});
@@ -150,10 +150,7 @@ TEST(CostmapTest, FloorNoSensorHasSeenCostsMoreThanFloorSeenFree) {
   std::vector<Eigen::Vector2d> wall;
   for (double y = -1.0; y <= 1.0; y += 0.02) wall.emplace_back(1.0, y);
   const OccupancyGrid grid = GridWith(options, wall, -0.5);
-  DistanceField field;
-  field.Compute(grid);
-  NavigationFunction navfn;
-  navfn.Compute(grid, field, {2.0, 0.0}, 0.24, options);
+  NavigationFunction navfn = NavfnOn(grid, {2.0, 0.0}, 0.24, options);
   EXPECT_EQ(navfn.CostAt({-2.0, 2.0}), 1.0);
   EXPECT_EQ(navfn.CostAt({-2.0, -2.0}), options.unknown_cost);
   const std::vector<Eigen::Vector2d> path = navfn.PathFrom({0.0, 0.0});
@@ -166,8 +163,39 @@ TEST(CostmapTest, FloorNoSensorHasSeenCostsMoreThanFloorSeenFree) {
   EXPECT_GT(lowest, -0.5);
   // with unknown_cost 1 the two ways cost the same
   options.unknown_cost = 1.0;
-  navfn.Compute(grid, field, {2.0, 0.0}, 0.24, options);
+  navfn = NavfnOn(grid, {2.0, 0.0}, 0.24, options);
   EXPECT_EQ(navfn.CostAt({-2.0, -2.0}), 1.0);
+}
+
+TEST(CostmapTest, AWayOnlyTheCameraClosesIsTakenBeforeOneThroughAWall) {
+  // a laser wall across x = 1 with a gap at y in [0.6, 1.4] that the camera's glass closes with a
+  // band 0.3 m deep (deeper than the wall, so by length alone the wall would be cheaper to cross);
+  // the goal 3 m away straight ahead, inside the window (a goal beyond it would be reached by
+  // leaving the window on this side, where nothing is known); walls ten times dearer than glass
+  PlannerOptions options;
+  options.opaque_lethal_cost = 10 * options.lethal_cost;
+  std::vector<Eigen::Vector2d> wall;
+  for (double y = -4.0; y <= 4.0; y += 0.02)
+    if (y < 0.6 || y > 1.4) wall.emplace_back(1.0, y);
+  OccupancyGrid grid = GridWith(options, wall);
+  FloorEvidence glass;
+  for (double x = 1.0; x <= 1.3; x += 0.02)
+    for (double y = 0.6; y <= 1.4; y += 0.02) glass.hits.emplace_back(x, y);
+  grid.Integrate(Layer::kGlass, glass, kOrigin);
+  // where the wall crosses the straight line to the goal (y = 0), or in the glass band's middle
+  auto crossing = [&](const NavigationFunction& navfn) {
+    const std::vector<Eigen::Vector2d> path = navfn.PathFrom({0.0, 0.0});
+    for (std::size_t k = 1; k < path.size(); ++k)
+      if ((path[k - 1].x() - 1.0) * (path[k].x() - 1.0) <= 0) return path[k].y();
+    return std::numeric_limits<double>::quiet_NaN();
+  };
+  const NavigationFunction navfn = NavfnOn(grid, {3.0, 0.0}, 0.24, options);
+  EXPECT_EQ(navfn.CostAt({1.15, 1.0}), options.lethal_cost);  // glass only
+  EXPECT_EQ(navfn.CostAt({1.0, -2.0}), options.opaque_lethal_cost);
+  EXPECT_NEAR(crossing(navfn), 1.0, 0.15);
+  // priced alike, the thinner wall is the cheaper crossing: nearer the straight line
+  options.opaque_lethal_cost = options.lethal_cost;
+  EXPECT_LT(crossing(NavfnOn(grid, {3.0, 0.0}, 0.24, options)), 0.5);
 }
 
 }  // namespace

@@ -268,14 +268,30 @@ TEST(PlannerTest, StopsAtTheGoalAndIsDeterministic) {
 
 TEST(PlannerTest, BadOptionsNameTheField) {
   const std::vector<std::pair<std::string, std::string>> bad = {
-      {"glass_probability", "1.5"}, {"grid_resolution_m", "0"},      {"grid_size_m", "0.2"},
-      {"grid_recenter_m", "5"},     {"log_odds_max", "0.5"},         {"log_odds_min", "0"},
-      {"occupied_log_odds", "9"},   {"footprint_half_width_m", "0"}, {"footprint_circles", "0"},
-      {"max_speed", "-1"},          {"max_yaw_accel", "nan"},        {"speed_samples", "0"},
-      {"horizon_s", "20"},          {"rollout_dt_s", "2"},           {"navfn_resolution_m", "0.01"},
-      {"lethal_cost", "0.5"},       {"blocked_frames", "0"},         {"recovery_yaw_rate", "3"},
-      {"recovery_turn_rad", "7"},   {"heading_tolerance", "0"},      {"camera_max_range_m", "0"},
-      {"unknown_cost", "0.9"},      {"tight_cost", "60"},
+      {"glass_probability", "1.5"},
+      {"grid_resolution_m", "0"},
+      {"grid_size_m", "0.2"},
+      {"grid_recenter_m", "5"},
+      {"log_odds_max", "0.5"},
+      {"log_odds_min", "0"},
+      {"occupied_log_odds", "9"},
+      {"footprint_half_width_m", "0"},
+      {"footprint_circles", "0"},
+      {"max_speed", "-1"},
+      {"max_yaw_accel", "nan"},
+      {"speed_samples", "0"},
+      {"horizon_s", "20"},
+      {"rollout_dt_s", "2"},
+      {"navfn_resolution_m", "0.01"},
+      {"lethal_cost", "0.5"},
+      {"blocked_frames", "0"},
+      {"recovery_yaw_rate", "3"},
+      {"recovery_turn_rad", "7"},
+      {"heading_tolerance", "0"},
+      {"camera_max_range_m", "0"},
+      {"unknown_cost", "0.9"},
+      {"tight_cost", "60"},
+      {"opaque_lethal_cost", "40"},
   };
   for (const auto& [name, value] : bad) {
     PlannerOptions options;
@@ -296,7 +312,7 @@ TEST(PlannerTest, BadOptionsNameTheField) {
     EXPECT_NE(std::string(e.what()).find("max_speed"), std::string::npos) << e.what();
   }
   EXPECT_THROW(options.Set("speed_samples", "2.5"), Error);
-  EXPECT_EQ(PlannerOptions::FieldNames().size(), 47u);
+  EXPECT_EQ(PlannerOptions::FieldNames().size(), 48u);
   EXPECT_NO_THROW(PlannerOptions{}.Validate());
 }
 

@@ -21,6 +21,9 @@ enum class Layer {
   kLaser = 1,  // the laser's: opaque obstacles
 };
 inline constexpr int kLayers = 2;
+// A layer's bit in the masks of OccupancyGrid::occupied()
+constexpr std::uint8_t LayerBit(Layer layer) { return std::uint8_t(1u << static_cast<int>(layer)); }
+inline constexpr std::uint8_t kAllLayers = (1u << kLayers) - 1;
 
 enum class CellState { kUnknown, kFree, kOccupied };
 
@@ -56,9 +59,11 @@ class OccupancyGrid {
   // Preconditions: Contains(i, j) (checked).
   float LogOdds(Layer layer, int i, int j) const;
   bool Occupied(int i, int j) const;  // some layer at or above occupied_log_odds
+  bool Occupied(Layer layer, int i, int j) const;  // this layer at or above occupied_log_odds
   CellState State(int i,
                   int j) const;  // occupied; else free if some layer saw it free; else unknown
-  // Every cell's Occupied as 0/1, row-major (index j * cells() + i), for whole-grid passes.
+  // Every cell's occupied layers as a mask of LayerBit, row-major (index j * cells() + i), for
+  // whole-grid passes.
   const std::vector<std::uint8_t>& occupied() const { return occupied_; }
 
   void Clear();  // every cell unknown; the window stays where it is

@@ -86,6 +86,13 @@ struct PlannerOptions {
   double lethal_cost = 50.0;        // >= 1: cost per metre where the footprint does not fit even
                                     // with the arcs' margin (finite, so every cell has a value;
                                     // detours are cheaper)
+  double opaque_lethal_cost = 50.0;  // >= lethal_cost: the same where what the footprint would
+                                     // overlap is the laser's (walls, boards). Dearer makes a way
+                                     // that only the camera's glass closes be tried before one
+                                     // through a wall (a laser hit is seldom false, a glass cell
+                                     // often is); the default prices both alike, since on the
+                                     // validation sweeps 500 traded timeouts for collisions
+                                     // with panes the net sees late (results/sweeps.md)
   double replan_period_s = 0.5;     // s, [0, 10]: how often it is computed afresh (0 = every
                                     // frame); sooner when the window rolls, the goal moves or an
                                     // obstacle appears on the path (arcs see every frame's grid)
