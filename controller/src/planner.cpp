@@ -386,8 +386,11 @@ Command Planner::Step(const Observation& obs) {
                                  s.distance.At(q, kOutsideClearance) - s.grid.resolution() / 2);
   }
   if (replan) {
-    s.opaque.Compute(s.grid, LayerBit(Layer::kLaser));
-    s.navfn.Compute(s.grid, s.distance, s.opaque, obs.goal, reach, o);
+    // the laser's own distance field only where it changes a price (with both lethal costs
+    // alike, every obstacle's field gives the same costs)
+    const bool opaque_dearer = o.opaque_lethal_cost > o.lethal_cost;
+    if (opaque_dearer) s.opaque.Compute(s.grid, LayerBit(Layer::kLaser));
+    s.navfn.Compute(s.grid, s.distance, opaque_dearer ? s.opaque : s.distance, obs.goal, reach, o);
     s.navfn_t = obs.t;
     s.path = s.navfn.PathFrom(p);
   }

@@ -139,14 +139,19 @@ TEST(PlannerTest, ViewsOfBareFloorClearAGlassFalseAlarm) {
   EXPECT_FALSE(OccupiedAt(planner, {1.22, 0.0}));
 }
 
-TEST(PlannerTest, DrivesAroundAGlassWallAndAnOpaqueOneToTheGoal) {
-  // a corridor 3.2 m wide; a 1.9 m glass wall from the right, then an opaque one from the left:
-  // the way is a slalom through 1.1 m openings, as in two_panes_gap
+// a corridor 3.2 m wide; a 1.9 m glass wall from the right, then an opaque one from the left:
+// the way is a slalom through 1.1 m openings, as in two_panes_gap
+testing::World Slalom() {
   testing::World world;
   world.walls.push_back({{-1.0, 1.6}, {9.0, 1.6}});
   world.walls.push_back({{-1.0, -1.6}, {9.0, -1.6}});
   world.panes.push_back({{{2.5, -1.6}, {2.5, 0.5}}, 1.3});
   world.walls.push_back({{4.5, 1.6}, {4.5, -0.4}});
+  return world;
+}
+
+TEST(PlannerTest, DrivesAroundAGlassWallAndAnOpaqueOneToTheGoal) {
+  const testing::World world = Slalom();
   Planner planner;
   testing::RunSetup setup;
   setup.goal = {7.0, 0.0};
@@ -168,6 +173,18 @@ TEST(PlannerTest, DrivesAroundAGlassWallAndAnOpaqueOneToTheGoal) {
           << k;
     }
   }
+}
+
+TEST(PlannerTest, WithWallsDearerThanGlassItStillDrivesTheSlalom) {
+  // the laser's obstacles priced apart (their own distance field at each replan)
+  PlannerOptions options;
+  options.opaque_lethal_cost = 10 * options.lethal_cost;
+  Planner planner(options);
+  testing::RunSetup setup;
+  setup.goal = {7.0, 0.0};
+  const testing::Run run = testing::Drive(Slalom(), planner, setup);
+  EXPECT_TRUE(run.reached) << "ended at " << run.poses.back().x << ", " << run.poses.back().y;
+  EXPECT_GT(run.min_clearance_m, 0.0);
 }
 
 TEST(PlannerTest, WithoutTheCameraItDrivesIntoTheGlass) {
