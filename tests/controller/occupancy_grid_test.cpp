@@ -99,6 +99,14 @@ TEST(OccupancyGridTest, TheLaserDoesNotClearGlassNorTheCameraWalls) {
   }
   EXPECT_TRUE(OccupiedAt(grid, {1.0, 0.0}));
   EXPECT_TRUE(OccupiedAt(grid, {0.0, 1.0}));
+  // each in its own layer, as the masks of occupied() say too
+  const Eigen::Vector2i pane = *grid.CellOf({1.0, 0.0}), wall = *grid.CellOf({0.0, 1.0});
+  EXPECT_TRUE(grid.Occupied(Layer::kGlass, pane.x(), pane.y()));
+  EXPECT_FALSE(grid.Occupied(Layer::kLaser, pane.x(), pane.y()));
+  EXPECT_TRUE(grid.Occupied(Layer::kLaser, wall.x(), wall.y()));
+  EXPECT_FALSE(grid.Occupied(Layer::kGlass, wall.x(), wall.y()));
+  EXPECT_EQ(grid.occupied()[pane.y() * grid.cells() + pane.x()], LayerBit(Layer::kGlass));
+  EXPECT_EQ(grid.occupied()[wall.y() * grid.cells() + wall.x()], LayerBit(Layer::kLaser));
 }
 
 TEST(OccupancyGridTest, MemorySurvivesTheRollAndWhatLeavesTheWindowIsForgotten) {
