@@ -86,12 +86,12 @@ TEST(TrainNetTest, TwoEpochsOnTinyRendersExportAModelGlassbotRunsWithItsProvenan
   EXPECT_THAT(patch_detected.output, HasSubstr("reduce 1 stem patch"));
   EXPECT_THAT(patch_detected.output, HasSubstr("16x12 out"));  // 1/4 of the input, as conv's
 
-  // the fine head's logits are at half the input's size, and the feet's likelihood trains it
+  // the fine head's logits are at half the input's size; the feet's band weighted in the loss
   const std::string fine = (dir / "fine.onnx").string();
   const CliResult fined = RunShell(kTrainNet + " --train-dir " + (dir / "train").string() +
                                    " --val-dir " + (dir / "val").string() +
                                    " --epochs 1 --batch 3 --input 64x48 --width 4 --threads 1" +
-                                   " --no-eval --fine-head --foot-loss 0.1 --out " + fine);
+                                   " --no-eval --fine-head --foot-band-weight 3 --out " + fine);
   ASSERT_EQ(fined.exit_code, 0) << fined.output;
   EXPECT_THAT(fined.output, Not(HasSubstr("loss nan")));
   const CliResult fine_detected = RunGlassbot("detect " + image + " --detector onnx:" + fine +
@@ -104,7 +104,7 @@ TEST(TrainNetTest, TwoEpochsOnTinyRendersExportAModelGlassbotRunsWithItsProvenan
   for (const std::string& args :
        {std::string(" --input 64"), std::string(" --input 60x45"), std::string(" --epochs 0"),
         std::string(" --batch 9"), std::string(" --foot-weight 0"), std::string(" --keep-by iou"),
-        std::string(" --stem fast"), std::string(" --foot-loss -1"),
+        std::string(" --stem fast"), std::string(" --foot-band-weight 0"),
         std::string(" --fine-head --stem patch"), std::string(" --fine-head --reduce 0")}) {
     const CliResult bad = RunShell(train + (dir / "bad.onnx").string() + args);
     EXPECT_EQ(bad.exit_code, 2) << args << "\n" << bad.output;
