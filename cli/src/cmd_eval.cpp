@@ -62,7 +62,10 @@ nlohmann::json GroupJson(const detector::GroupResult& g) {
           {"feet",
            {{"columns", g.feet.columns},
             {"false_share", g.feet.FalseShare()},
-            {"lost_share", g.feet.LostShare()}}},
+            {"lost_share", g.feet.LostShare()},
+            {"open_share", g.feet.OpenShare()},
+            {"end_lost_share", g.feet.EndLostShare()},
+            {"inside_lost_share", g.feet.InsideLostShare()}}},
           {"highlight_map",
            {{"pixels", g.highlight_map.pixels},
             {"glass_images", g.highlight_map.glass_images},
@@ -171,6 +174,11 @@ void RunEval(const EvalArgs& args) {
               << "planner reads them): " << 100 * r.feet.FalseShare()
               << " % of the columns false (below the true foot or without glass), "
               << 100 * r.feet.LostShare() << " % lost (above it or missing)\n"
+              << "  where: a false foot in " << 100 * r.feet.OpenShare()
+              << " % of the columns without glass; lost in " << 100 * r.feet.EndLostShare()
+              << " % of the glass columns at an object's ends ("
+              << 100 * detector::FootFigures::kEndShare << " % of the width each), "
+              << 100 * r.feet.InsideLostShare() << " % inside\n"
               << std::setprecision(3);
     std::cout << "  time per image: mean " << r.mean_total_ms << " ms, median " << r.median_total_ms
               << " ms\n";

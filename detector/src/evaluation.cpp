@@ -145,6 +145,16 @@ double FootFigures::FalseShare() const {
 double FootFigures::LostShare() const {
   return columns > 0 ? static_cast<double>(lost_feet) / columns : 0.0;
 }
+double FootFigures::OpenShare() const {
+  return free_columns > 0 ? static_cast<double>(open_feet) / free_columns : 0.0;
+}
+double FootFigures::EndLostShare() const {
+  return end_columns > 0 ? static_cast<double>(end_lost_feet) / end_columns : 0.0;
+}
+double FootFigures::InsideLostShare() const {
+  const long inside = columns - free_columns - end_columns;
+  return inside > 0 ? static_cast<double>(lost_feet - end_lost_feet) / inside : 0.0;
+}
 
 void FootFigures::Add(const GlassColumns& found, const cv::Mat& mask) {
   GLASSBOT_CHECK(mask.type() == CV_8UC1 && found.width == mask.cols && found.height == mask.rows &&
@@ -152,9 +162,25 @@ void FootFigures::Add(const GlassColumns& found, const cv::Mat& mask) {
   const std::vector<int>& foot = found.lowest_row;
   const std::vector<int> truth = LowestRows(mask);
   const double tolerance = 0.02 * mask.rows;
-  for (int x = 0; x < mask.cols; ++x) {
-    false_feet += foot[x] >= 0 && (truth[x] < 0 || foot[x] > truth[x] + tolerance);
-    lost_feet += truth[x] >= 0 && (foot[x] < 0 || foot[x] < truth[x] - tolerance);
+  const int end = static_cast<int>(std::ceil(kEndShare * mask.cols));
+  for (int x = 0, run_start = 0, run_end = 0; x < mask.cols; ++x) {
+    const bool is_false = foot[x] >= 0 && (truth[x] < 0 || foot[x] > truth[x] + tolerance);
+    const bool is_lost = truth[x] >= 0 && (foot[x] < 0 || foot[x] < truth[x] - tolerance);
+    false_feet += is_false;
+    lost_feet += is_lost;
+    if (truth[x] < 0) {
+      ++free_columns;
+      open_feet += is_false;
+      continue;
+    }
+    if (x == 0 || truth[x - 1] < 0) {  // a run of glass columns starts: find its last
+      run_start = run_end = x;
+      while (run_end + 1 < mask.cols && truth[run_end + 1] >= 0) ++run_end;
+    }
+    if (x - run_start < end || run_end - x < end) {
+      ++end_columns;
+      end_lost_feet += is_lost;
+    }
   }
   columns += mask.cols;
 }
@@ -163,6 +189,10 @@ void FootFigures::Add(const FootFigures& other) {
   columns += other.columns;
   false_feet += other.false_feet;
   lost_feet += other.lost_feet;
+  free_columns += other.free_columns;
+  open_feet += other.open_feet;
+  end_columns += other.end_columns;
+  end_lost_feet += other.end_lost_feet;
 }
 
 double HighlightMapFigures::OnGlassShare() const {

@@ -93,6 +93,11 @@ TEST(EvalCliTest, TheGroundTruthDetectorScoresOneAndNoneScoresZero) {
   EXPECT_TRUE(n["probability_pixel_iou"].is_null());
   EXPECT_EQ(n["feet"]["false_share"], 0.0);  // sees nothing: every foot lost, none false
   EXPECT_GT(n["feet"]["lost_share"], 0.0);
+  // and where: at the objects' ends as inside them, none in the open
+  EXPECT_EQ(n["feet"]["end_lost_share"], 1.0);
+  EXPECT_EQ(n["feet"]["inside_lost_share"], 1.0);
+  EXPECT_EQ(n["feet"]["open_share"], 0.0);
+  EXPECT_THAT(none.output, HasSubstr("lost in 100.0 % of the glass columns at an object's ends"));
 
   const CliResult both =
       RunGlassbot("eval " + (dir / "set").string() + " --detector truth --mode both");

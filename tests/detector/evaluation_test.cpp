@@ -63,6 +63,18 @@ TEST(EvaluationTest, FeetCountColumnsWhoseLowestGlassLiesBelowAboveOrNowhereNear
   EXPECT_EQ(feet.false_feet, 2);
   EXPECT_EQ(feet.lost_feet, 2);
   EXPECT_DOUBLE_EQ(feet.FalseShare(), 0.2);
+  // where: one false foot in the 4 columns without glass; of the pane's 6 columns, the 1 at
+  // either end (5 % of 10 columns, rounded up) are its ends, and the lost feet lie inside
+  EXPECT_EQ(feet.free_columns, 4);
+  EXPECT_DOUBLE_EQ(feet.OpenShare(), 0.25);
+  EXPECT_EQ(feet.end_columns, 2);
+  EXPECT_DOUBLE_EQ(feet.EndLostShare(), 0.0);
+  EXPECT_DOUBLE_EQ(feet.InsideLostShare(), 0.5);
+  FootFigures blind;  // no foot anywhere: every glass column lost, at its ends as inside
+  blind.Add(GlassColumns{10, 100, std::vector<int>(10, -1)}, mask);
+  EXPECT_DOUBLE_EQ(blind.EndLostShare(), 1.0);
+  EXPECT_DOUBLE_EQ(blind.InsideLostShare(), 1.0);
+  EXPECT_DOUBLE_EQ(blind.OpenShare(), 0.0);
   // the ground truth's own detection has neither; shares add up over images
   Detection truth;
   truth.width = 10;
@@ -75,6 +87,8 @@ TEST(EvaluationTest, FeetCountColumnsWhoseLowestGlassLiesBelowAboveOrNowhereNear
   EXPECT_EQ(feet.columns, 20);
   EXPECT_DOUBLE_EQ(feet.LostShare(), 0.1);
   EXPECT_DOUBLE_EQ(FootFigures{}.FalseShare(), 0.0);
+  EXPECT_DOUBLE_EQ(FootFigures{}.EndLostShare(), 0.0);
+  EXPECT_DOUBLE_EQ(feet.InsideLostShare(), 0.25);  // the second image's 4 inside lose none
   // columns of another size than the mask are a programming error
   EXPECT_THROW(feet.Add(GlassColumns{5, 100, std::vector<int>(5, -1)}, mask), std::exception);
 }

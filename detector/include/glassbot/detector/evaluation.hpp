@@ -61,11 +61,20 @@ struct HighlightMapFigures {
 // foot lies more than 2 % of the image height below the true one or stands in a column without
 // glass (an obstacle in front of the glass, or in the open); a lost foot lies more than that above
 // the true one, or is missing (glass placed too far, or not at all). scripts/train-net prints the
-// same two shares for every epoch.
+// same two shares for every epoch. Where they are: the false feet in the columns without glass (in
+// the open), and the lost feet at an object's ends, the glass columns within kEndShare of the
+// image's width of either end of their run of glass columns (where a coarse map rounds the
+// object's corners), apart from those inside.
 struct FootFigures {
+  static constexpr double kEndShare = 0.05;         // an end's width, of the image's (16 of 320)
   long columns = 0, false_feet = 0, lost_feet = 0;  // over every column of every image
+  long free_columns = 0, open_feet = 0;             // columns without glass; their false feet
+  long end_columns = 0, end_lost_feet = 0;          // glass columns at an end; their lost feet
   double FalseShare() const;                        // false_feet / columns; 0 without columns
   double LostShare() const;                         // lost_feet / columns; 0 without columns
+  double OpenShare() const;        // open_feet / free_columns; 0 without such columns
+  double EndLostShare() const;     // end_lost_feet / end_columns; 0 without such columns
+  double InsideLostShare() const;  // the other glass columns' lost feet, of them; 0 without
   // Adds one image: `found` of the mask's size, `mask` CV_8UC1, nonzero = glass.
   void Add(const GlassColumns& found, const cv::Mat& mask);
   void Add(const FootFigures& other);
