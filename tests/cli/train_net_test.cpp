@@ -86,12 +86,13 @@ TEST(TrainNetTest, TwoEpochsOnTinyRendersExportAModelGlassbotRunsWithItsProvenan
   EXPECT_THAT(patch_detected.output, HasSubstr("reduce 1 stem patch"));
   EXPECT_THAT(patch_detected.output, HasSubstr("16x12 out"));  // 1/4 of the input, as conv's
 
-  // the fine head's logits are at half the input's size; the feet's band weighted in the loss
+  // the fine head's logits at half the input's size, the feet's band in the loss, the feet's
+  // equal error as the operating point
   const std::string fine = (dir / "fine.onnx").string();
-  const CliResult fined = RunShell(kTrainNet + " --train-dir " + (dir / "train").string() +
-                                   " --val-dir " + (dir / "val").string() +
-                                   " --epochs 1 --batch 3 --input 64x48 --width 4 --threads 1" +
-                                   " --no-eval --fine-head --foot-band-weight 3 --out " + fine);
+  const CliResult fined = RunShell(
+      kTrainNet + " --train-dir " + (dir / "train").string() + " --val-dir " +
+      (dir / "val").string() + " --epochs 1 --batch 3 --input 64x48 --width 4 --threads 1" +
+      " --no-eval --fine-head --foot-band-weight 3 --calibrate feet --out " + fine);
   ASSERT_EQ(fined.exit_code, 0) << fined.output;
   EXPECT_THAT(fined.output, Not(HasSubstr("loss nan")));
   const CliResult fine_detected = RunGlassbot("detect " + image + " --detector onnx:" + fine +
@@ -99,13 +100,15 @@ TEST(TrainNetTest, TwoEpochsOnTinyRendersExportAModelGlassbotRunsWithItsProvenan
   ASSERT_EQ(fine_detected.exit_code, 0) << fine_detected.output;
   EXPECT_THAT(fine_detected.output, HasSubstr("stem conv fine head"));
   EXPECT_THAT(fine_detected.output, HasSubstr("32x24 out"));
+  EXPECT_THAT(fine_detected.output, HasSubstr("calibrated by feet (0.5 was "));
 
   // bad flags: argparse's one line and exit 2, nothing written
   for (const std::string& args :
        {std::string(" --input 64"), std::string(" --input 60x45"), std::string(" --epochs 0"),
         std::string(" --batch 9"), std::string(" --foot-weight 0"), std::string(" --keep-by iou"),
         std::string(" --stem fast"), std::string(" --foot-band-weight 0"),
-        std::string(" --fine-head --stem patch"), std::string(" --fine-head --reduce 0")}) {
+        std::string(" --calibrate auc"), std::string(" --fine-head --stem patch"),
+        std::string(" --fine-head --reduce 0")}) {
     const CliResult bad = RunShell(train + (dir / "bad.onnx").string() + args);
     EXPECT_EQ(bad.exit_code, 2) << args << "\n" << bad.output;
     EXPECT_FALSE(fs::exists(dir / "bad.onnx")) << args;
