@@ -26,7 +26,7 @@ add_dependencies(sweep_cli_test glassbot)
 # scripts/train-net (PyTorch, installed by scripts/setup) on tiny renders, the export run by glassbot
 glassbot_add_test(train_net_test
   SOURCES train_net_test.cpp
-  LIBS glassbot::base nlohmann_json::nlohmann_json)
+  LIBS glassbot::base nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 add_dependencies(train_net_test glassbot)
 
 # scripts/validate: the validation sweeps and the loop frames, on a few short episodes

@@ -8,6 +8,8 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "cli_runner.hpp"
 #include "glassbot/file_io.hpp"
@@ -101,6 +103,22 @@ TEST(TrainNetTest, TwoEpochsOnTinyRendersExportAModelGlassbotRunsWithItsProvenan
   EXPECT_THAT(fine_detected.output, HasSubstr("stem conv fine head"));
   EXPECT_THAT(fine_detected.output, HasSubstr("32x24 out"));
   EXPECT_THAT(fine_detected.output, HasSubstr("calibrated by feet (0.5 was "));
+
+  // the feet's equal error needs glass in the validation split: said before any training
+  fs::create_directories(dir / "free" / "images");
+  fs::create_directories(dir / "free" / "masks");
+  fs::copy_file(dir / "val" / "images" / "000000.png", dir / "free" / "images" / "000000.png");
+  const cv::Mat frame = cv::imread((dir / "free" / "images" / "000000.png").string());
+  cv::imwrite((dir / "free" / "masks" / "000000.png").string(),
+              cv::Mat(frame.size(), CV_8UC1, cv::Scalar(0)));
+  const CliResult free = RunShell(
+      kTrainNet + " --train-dir " + (dir / "train").string() + " --val-dir " +
+      (dir / "free").string() + " --epochs 1 --batch 3 --input 64x48 --width 4 --threads 1" +
+      " --no-eval --calibrate feet --out " + (dir / "bad.onnx").string());
+  EXPECT_EQ(free.exit_code, 2) << free.output;
+  EXPECT_THAT(free.output,
+              HasSubstr("the validation split " + (dir / "free").string() + " holds no glass"));
+  EXPECT_THAT(free.output, Not(HasSubstr("epoch   1")));
 
   // bad flags: argparse's one line and exit 2, nothing written
   for (const std::string& args :
